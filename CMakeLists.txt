@@ -1,0 +1,47 @@
+# semdp: safe RL in a Safety-Embedded MDP. One build: engine library, UI library, the `semdp`
+# program and the GoogleTest suite. Every dependency is a Debian 12 package (see setup.sh).
+cmake_minimum_required(VERSION 3.25)
+project(semdp VERSION 0.1.0 LANGUAGES C CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SEMDP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SEMDP_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SEMDP_BUILD_UI "Build the rendering layer and the viewer" ON)
+
+add_compile_options(-Wall -Wextra)
+if(SEMDP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(mujoco REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+
+# Where the program finds assets/ and shaders/ at run time (overridable with SEMDP_ROOT).
+set(SEMDP_SOURCE_ROOT "${CMAKE_SOURCE_DIR}")
+
+# ---- engine: simulation, LiDAR, planner, learning. No GL, GLFW or ImGui here. ----
+file(GLOB_RECURSE SEMDP_ENGINE_SOURCES CONFIGURE_DEPENDS engine/*.cpp)
+add_library(semdp_engine STATIC ${SEMDP_ENGINE_SOURCES})
+target_include_directories(semdp_engine PUBLIC ${CMAKE_SOURCE_DIR})
+target_compile_definitions(semdp_engine PUBLIC SEMDP_SOURCE_ROOT="${SEMDP_SOURCE_ROOT}")
+target_link_libraries(semdp_engine PUBLIC mujoco::mujoco Eigen3::Eigen PkgConfig::IPOPT)
+
+# ---- app: the command-line program ----
+file(GLOB SEMDP_APP_SOURCES CONFIGURE_DEPENDS app/*.cpp)
+add_executable(semdp ${SEMDP_APP_SOURCES})
+target_link_libraries(semdp PRIVATE semdp_engine)
+
+if(SEMDP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,14 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+file(GLOB SEMDP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(semdp_tests ${SEMDP_TEST_SOURCES})
+target_link_libraries(semdp_tests PRIVATE semdp_engine GTest::gtest GTest::gtest_main)
+target_compile_definitions(semdp_tests PRIVATE SEMDP_BINARY="$<TARGET_FILE:semdp>")
+add_dependencies(semdp_tests semdp)
+gtest_discover_tests(semdp_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# The code follows .clang-format: checked by the same test command.
+add_test(NAME clang_format
+         COMMAND ${CMAKE_SOURCE_DIR}/scripts/check-format.sh
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
