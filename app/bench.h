@@ -1,0 +1,10 @@
+// Benchmarks that live in their own files.
+#pragma once
+
+#include "app/commands.h"
+
+namespace semdp::app {
+
+int BenchPlan(const Args& args);
+
+}  // namespace semdp::app

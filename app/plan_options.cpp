@@ -1,0 +1,49 @@
+#include "app/plan_options.h"
+
+#include "engine/core/error.h"
+
+namespace semdp::app {
+
+std::vector<cli::Option> PlannerOptions() {
+  return {{"solver", "lm|ipopt", "trajectory optimizer backend", "lm"},
+          {"preset", "tuned|paper", "lm settings preset (paper = the authors' code)", "tuned"},
+          {"eps", "E", "eps': distance to keep from every obstacle point, m", "0.5"},
+          {"lambda0", "L", "first Lagrange multiplier", "1"},
+          {"lambda-max", "M", "largest Lagrange multiplier", "1024"},
+          {"escalation", "F", "lambda factor after an infeasible round", "2"},
+          {"margin", "D", "hinge margin above eps', m (preset: tuned 0.05, paper 0.01)", ""},
+          {"iterations", "K", "LM iterations per round (preset: tuned 15, paper 10)", ""},
+          {"init", "cold|straight|warm", "first iterate (preset: tuned straight, paper cold)", ""},
+          {"waypoints", "N", "number of waypoints", "30"},
+          {"fixed-lambda", "", "one round at lambda0 (training mode of the authors' code)", ""},
+          {"obstacles", "lidar|truth", "obstacle points from LiDAR or the true positions", "lidar"}};
+}
+
+PlannerChoice ParsePlannerOptions(const cli::Command& cmd) {
+  PlannerChoice c;
+  c.solver = ParseSolverName(cmd.Get("solver"));
+  const std::string preset = cmd.Get("preset");
+  if (preset == "tuned") c.settings = PlannerSettings::Tuned();
+  else if (preset == "paper") c.settings = PlannerSettings::Paper();
+  else ThrowBadInput("--preset: unknown preset '" + preset + "' (valid: tuned, paper)");
+  c.eps_m = cmd.GetDouble("eps");
+  c.settings.lambda0 = cmd.GetDouble("lambda0");
+  c.settings.lambda_max = cmd.GetDouble("lambda-max");
+  c.settings.escalation = cmd.GetDouble("escalation");
+  bool custom = cmd.Has("lambda0") || cmd.Has("lambda-max") || cmd.Has("escalation");
+  if (cmd.Has("margin")) c.settings.hinge_margin_m = cmd.GetDouble("margin");
+  if (cmd.Has("iterations")) c.settings.max_iterations = cmd.GetInt("iterations", 1);
+  if (cmd.Has("init")) c.settings.init = ParseInitMode(cmd.Get("init"));
+  if (c.settings.init == InitMode::kWarm)
+    ThrowBadInput("--init warm needs a previous plan; use it from the viewer or the loop");
+  if (cmd.Has("fixed-lambda")) c.settings.adaptive_lambda = false;
+  custom = custom || cmd.Has("margin") || cmd.Has("iterations") || cmd.Has("init") ||
+           cmd.Has("fixed-lambda");
+  if (custom) c.settings.preset_name = preset + "+custom";
+  c.waypoints = cmd.GetInt("waypoints", 2);
+  c.obstacles = ParseObstacleSource(cmd.Get("obstacles"));
+  if (!(c.eps_m > 0)) ThrowBadInput("--eps must be positive");
+  return c;
+}
+
+}  // namespace semdp::app
