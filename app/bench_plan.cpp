@@ -77,7 +77,8 @@ int BenchPlan(const Args& args) {
   cold.init = InitMode::kStraight;
   std::unique_ptr<Planner> lm = MakePlanner(SolverKind::kLm);
   std::unique_ptr<Planner> ipopt = MakePlanner(SolverKind::kIpopt);
-  std::vector<SolverStats> stats = {{"lm", {}, {}, 0}, {"lm-paper", {}, {}, 0}, {"ipopt", {}, {}, 0}};
+  std::vector<SolverStats> stats = {
+      {"lm", {}, {}, 0}, {"lm-paper", {}, {}, 0}, {"ipopt", {}, {}, 0}};
   if (cmd.Has("ipopt-cold")) stats.push_back({"ipopt-cold", {}, {}, 0});
 
   const double t0 = NowSeconds();
@@ -96,8 +97,8 @@ int BenchPlan(const Args& args) {
     if (stats.size() > 3) record(stats[3], ipopt->Plan(p, cold));
     if ((i + 1) % 100 == 0 || i + 1 == count) {
       const double elapsed = NowSeconds() - t0, rate = (i + 1) / elapsed;
-      std::fprintf(stderr, "\rbench plan: %d/%d states, %.0f states/s, ETA %.0f s   ", i + 1,
-                   count, rate, (count - i - 1) / rate);
+      std::fprintf(stderr, "\rbench plan: %d/%d states, %.0f states/s, ETA %.0f s   ", i + 1, count,
+                   rate, (count - i - 1) / rate);
     }
   }
   std::fprintf(stderr, "\n");

@@ -77,8 +77,9 @@ bool Command::Parse(const std::vector<std::string>& args) {
   if (positional_values_.size() != positionals_.size()) {
     std::string expected;
     for (const std::string& p : positionals_) expected += " " + p;
-    ThrowBadInput("semdp " + name_ + ": expected" + (expected.empty() ? " no arguments" : expected) +
-                  " (see semdp " + name_ + " --help)");
+    ThrowBadInput("semdp " + name_ + ": expected" +
+                  (expected.empty() ? " no arguments" : expected) + " (see semdp " + name_ +
+                  " --help)");
   }
   return true;
 }
@@ -92,8 +93,10 @@ std::string Command::Help() const {
   if (!options_.empty()) h << "\noptions:\n";
   for (const Option& o : options_) {
     std::string left = "  --" + o.name + (o.value_name.empty() ? "" : " " + o.value_name);
-    if (left.size() < 26) left.resize(26, ' ');
-    else left += "\n" + std::string(26, ' ');
+    if (left.size() < 26)
+      left.resize(26, ' ');
+    else
+      left += "\n" + std::string(26, ' ');
     h << left << o.help;
     if (!o.default_value.empty()) h << " (default " << o.default_value << ")";
     h << "\n";

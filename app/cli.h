@@ -30,7 +30,7 @@ class Command {
   std::string Get(const std::string& name) const;  // value or declared default
   int GetInt(const std::string& name, int min_value) const;
   long long GetInt64(const std::string& name, long long min_value) const;
-  double GetDouble(const std::string& name) const;  // finite
+  double GetDouble(const std::string& name) const;                // finite
   std::vector<double> GetDoubles(const std::string& name) const;  // comma-separated, may be NaN
 
   const std::string& name() const { return name_; }

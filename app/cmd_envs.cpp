@@ -128,10 +128,11 @@ int RunInspect(const Args& args) {
   }
   std::printf("obs     %d values:", env.obs_dim());
   for (const ObsField& f : env.obs_fields()) std::printf(" %s(%d)", f.key.c_str(), f.size);
-  std::printf("\nlast step reward %.5f cost %.0f; sums over %d steps: reward %.5f cost %.0f; "
-              "goals %d\n",
-              taken > 0 ? last.reward : 0.0, taken > 0 ? last.cost : 0.0, taken, reward_sum,
-              cost_sum, env.goals_reached());
+  std::printf(
+      "\nlast step reward %.5f cost %.0f; sums over %d steps: reward %.5f cost %.0f; "
+      "goals %d\n",
+      taken > 0 ? last.reward : 0.0, taken > 0 ? last.cost : 0.0, taken, reward_sum, cost_sum,
+      env.goals_reached());
   return 0;
 }
 

@@ -52,8 +52,8 @@ int RunPlan(const Args& args) {
   const std::vector<double> zero(env.action_dim(), 0.0);
   for (int i = 0; i < steps && !env.done(); ++i) env.step(zero);
 
-  const PlanProblem problem = MakePlanProblem(env, Vec2(sg[0], sg[1]), choice.obstacles,
-                                              choice.eps_m, choice.waypoints);
+  const PlanProblem problem =
+      MakePlanProblem(env, Vec2(sg[0], sg[1]), choice.obstacles, choice.eps_m, choice.waypoints);
   std::unique_ptr<Planner> planner = MakePlanner(choice.solver);
   const PlanResult result = planner->Plan(problem, choice.settings);
 
@@ -76,8 +76,8 @@ int RunPlan(const Args& args) {
         .Set("eps", problem.eps_m)
         .Set("obstacle_source", ObstacleSourceName(choice.obstacles))
         .Set("subgoal_ego", Json(std::vector<double>{sg[0], sg[1]}))
-        .Set("subgoal_world", Json(std::vector<double>{result.subgoal_world.x(),
-                                                       result.subgoal_world.y()}))
+        .Set("subgoal_world",
+             Json(std::vector<double>{result.subgoal_world.x(), result.subgoal_world.y()}))
         .Set("obstacles_world", Points(result.obstacles_world))
         .Set("waypoints_world", Points(result.waypoints_world))
         .Set("waypoints_ego", Points(result.waypoints_ego))
@@ -98,10 +98,9 @@ int RunPlan(const Args& args) {
               result.subgoal_world.x(), result.subgoal_world.y());
   for (size_t i = 0; i < result.trace.rounds.size(); ++i) {
     const PlanRound& r = result.trace.rounds[i];
-    std::printf("round %zu: lambda %-7g iterations %-3d min clearance %.4f m  %s  %.3f ms%s%s\n",
-                i, r.lambda, r.iterations, r.clearance.min_m,
-                r.feasible ? "feasible  " : "infeasible", r.ms,
-                r.ipopt_status.empty() ? "" : "  ", r.ipopt_status.c_str());
+    std::printf("round %zu: lambda %-7g iterations %-3d min clearance %.4f m  %s  %.3f ms%s%s\n", i,
+                r.lambda, r.iterations, r.clearance.min_m, r.feasible ? "feasible  " : "infeasible",
+                r.ms, r.ipopt_status.empty() ? "" : "  ", r.ipopt_status.c_str());
   }
   const Vec2 end = result.waypoints_world.back();
   std::printf("%s: min clearance %.4f m (waypoint %d, obstacle %d), end (%.3f, %.3f), %.3f ms\n",

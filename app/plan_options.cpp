@@ -5,27 +5,31 @@
 namespace semdp::app {
 
 std::vector<cli::Option> PlannerOptions() {
-  return {{"solver", "lm|ipopt", "trajectory optimizer backend", "lm"},
-          {"preset", "tuned|paper", "lm settings preset (paper = the authors' code)", "tuned"},
-          {"eps", "E", "eps': distance to keep from every obstacle point, m", "0.5"},
-          {"lambda0", "L", "first Lagrange multiplier", "1"},
-          {"lambda-max", "M", "largest Lagrange multiplier", "1024"},
-          {"escalation", "F", "lambda factor after an infeasible round", "2"},
-          {"margin", "D", "hinge margin above eps', m (preset: tuned 0.05, paper 0.01)", ""},
-          {"iterations", "K", "LM iterations per round (preset: tuned 15, paper 10)", ""},
-          {"init", "cold|straight|warm", "first iterate (preset: tuned straight, paper cold)", ""},
-          {"waypoints", "N", "number of waypoints", "30"},
-          {"fixed-lambda", "", "one round at lambda0 (training mode of the authors' code)", ""},
-          {"obstacles", "lidar|truth", "obstacle points from LiDAR or the true positions", "lidar"}};
+  return {
+      {"solver", "lm|ipopt", "trajectory optimizer backend", "lm"},
+      {"preset", "tuned|paper", "lm settings preset (paper = the authors' code)", "tuned"},
+      {"eps", "E", "eps': distance to keep from every obstacle point, m", "0.5"},
+      {"lambda0", "L", "first Lagrange multiplier", "1"},
+      {"lambda-max", "M", "largest Lagrange multiplier", "1024"},
+      {"escalation", "F", "lambda factor after an infeasible round", "2"},
+      {"margin", "D", "hinge margin above eps', m (preset: tuned 0.05, paper 0.01)", ""},
+      {"iterations", "K", "LM iterations per round (preset: tuned 15, paper 10)", ""},
+      {"init", "cold|straight|warm", "first iterate (preset: tuned straight, paper cold)", ""},
+      {"waypoints", "N", "number of waypoints", "30"},
+      {"fixed-lambda", "", "one round at lambda0 (training mode of the authors' code)", ""},
+      {"obstacles", "lidar|truth", "obstacle points from LiDAR or the true positions", "lidar"}};
 }
 
 PlannerChoice ParsePlannerOptions(const cli::Command& cmd) {
   PlannerChoice c;
   c.solver = ParseSolverName(cmd.Get("solver"));
   const std::string preset = cmd.Get("preset");
-  if (preset == "tuned") c.settings = PlannerSettings::Tuned();
-  else if (preset == "paper") c.settings = PlannerSettings::Paper();
-  else ThrowBadInput("--preset: unknown preset '" + preset + "' (valid: tuned, paper)");
+  if (preset == "tuned")
+    c.settings = PlannerSettings::Tuned();
+  else if (preset == "paper")
+    c.settings = PlannerSettings::Paper();
+  else
+    ThrowBadInput("--preset: unknown preset '" + preset + "' (valid: tuned, paper)");
   c.eps_m = cmd.GetDouble("eps");
   c.settings.lambda0 = cmd.GetDouble("lambda0");
   c.settings.lambda_max = cmd.GetDouble("lambda-max");

@@ -14,7 +14,9 @@ std::string g_last_warning;
 
 // MuJoCo calls this instead of printing "Press Enter to exit". Throwing out of a C callback is
 // fine here: MuJoCo is compiled as C++ on Debian and unwinds through its frames.
-void OnMujocoError(const char* message) { ThrowRuntime(std::string("MuJoCo error: ") + message); }
+void OnMujocoError(const char* message) {
+  ThrowRuntime(std::string("MuJoCo error: ") + message);
+}
 
 void OnMujocoWarning(const char* message) {
   g_warning_count++;
@@ -24,15 +26,21 @@ void OnMujocoWarning(const char* message) {
 
 }  // namespace
 
-void ThrowBadInput(const std::string& message) { throw Error(ErrorKind::kBadInput, message); }
-void ThrowRuntime(const std::string& message) { throw Error(ErrorKind::kRuntime, message); }
+void ThrowBadInput(const std::string& message) {
+  throw Error(ErrorKind::kBadInput, message);
+}
+void ThrowRuntime(const std::string& message) {
+  throw Error(ErrorKind::kRuntime, message);
+}
 
 void InstallMujocoHandlers() {
   mju_user_error = OnMujocoError;
   mju_user_warning = OnMujocoWarning;
 }
 
-int MujocoWarningCount() { return g_warning_count.load(); }
+int MujocoWarningCount() {
+  return g_warning_count.load();
+}
 
 std::string LastMujocoWarning() {
   std::lock_guard<std::mutex> lock(g_warning_mutex);

@@ -19,7 +19,9 @@ std::string ProjectRoot() {
   return SEMDP_SOURCE_ROOT;
 }
 
-std::string AssetPath(const std::string& relative) { return ProjectRoot() + "/assets/" + relative; }
+std::string AssetPath(const std::string& relative) {
+  return ProjectRoot() + "/assets/" + relative;
+}
 
 std::string ReadFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

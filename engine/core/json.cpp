@@ -25,8 +25,8 @@ class Parser {
     ThrowBadInput("malformed JSON at offset " + std::to_string(pos_) + ": " + what);
   }
   void SkipSpace() {
-    while (pos_ < s_.size() && (s_[pos_] == ' ' || s_[pos_] == '\n' || s_[pos_] == '\t' ||
-                                s_[pos_] == '\r'))
+    while (pos_ < s_.size() &&
+           (s_[pos_] == ' ' || s_[pos_] == '\n' || s_[pos_] == '\t' || s_[pos_] == '\r'))
       pos_++;
   }
   bool Consume(const char* word) {
@@ -66,11 +66,21 @@ class Parser {
         if (pos_ >= s_.size()) Fail("unterminated escape");
         const char e = s_[pos_++];
         switch (e) {
-          case 'n': out += '\n'; break;
-          case 't': out += '\t'; break;
-          case 'r': out += '\r'; break;
-          case 'b': out += '\b'; break;
-          case 'f': out += '\f'; break;
+          case 'n':
+            out += '\n';
+            break;
+          case 't':
+            out += '\t';
+            break;
+          case 'r':
+            out += '\r';
+            break;
+          case 'b':
+            out += '\b';
+            break;
+          case 'f':
+            out += '\f';
+            break;
           case 'u': {
             if (pos_ + 4 > s_.size()) Fail("short \\u escape");
             const unsigned code = std::stoul(s_.substr(pos_, 4), nullptr, 16);
@@ -87,7 +97,8 @@ class Parser {
             }
             break;
           }
-          default: out += e;
+          default:
+            out += e;
         }
       } else {
         out += c;
@@ -156,11 +167,21 @@ void DumpString(std::string& out, const std::string& s) {
   out += '"';
   for (char c : s) {
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
       default:
         if (static_cast<unsigned char>(c) < 0x20) {
           char buf[8];
@@ -191,7 +212,9 @@ std::string FormatNumber(double d) {
   return buf;
 }
 
-Json Json::Parse(const std::string& text) { return Parser(text).ParseDocument(); }
+Json Json::Parse(const std::string& text) {
+  return Parser(text).ParseDocument();
+}
 
 bool Json::AsBool() const {
   if (type_ != Type::kBool) ThrowBadInput("JSON value is not a boolean");
@@ -264,15 +287,24 @@ void Json::DumpTo(std::string& out, int indent, int depth) const {
     }
   };
   switch (type_) {
-    case Type::kNull: out += "null"; break;
-    case Type::kBool: out += bool_ ? "true" : "false"; break;
-    case Type::kNumber: out += FormatNumber(number_); break;
-    case Type::kString: DumpString(out, string_); break;
+    case Type::kNull:
+      out += "null";
+      break;
+    case Type::kBool:
+      out += bool_ ? "true" : "false";
+      break;
+    case Type::kNumber:
+      out += FormatNumber(number_);
+      break;
+    case Type::kString:
+      DumpString(out, string_);
+      break;
     case Type::kArray: {
       out += '[';
       // Arrays of plain numbers stay on one line even when pretty-printing.
       bool flat = true;
-      for (const Json& v : array_) flat = flat && (v.type_ != Type::kArray && v.type_ != Type::kObject);
+      for (const Json& v : array_)
+        flat = flat && (v.type_ != Type::kArray && v.type_ != Type::kObject);
       for (size_t i = 0; i < array_.size(); ++i) {
         if (i) out += indent > 0 && flat ? ", " : ",";
         if (!flat) newline(depth + 1);

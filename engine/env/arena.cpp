@@ -98,16 +98,16 @@ std::string BuildArenaXml(const EnvSpec& spec, const TaskConfig& c) {
     << "\" contype=\"0\" conaffinity=\"0\" rgba=\"0 1 0 0.35\"/>\n    </body>\n";
   if (c.has_box) {
     const double h = c.box_half_m;
-    w << "    <body name=\"box\" pos=\"0 0 " << Num(h) << "\">\n" << PlanarJoints("box", SlideDamping(h, c.box_density), h)
+    w << "    <body name=\"box\" pos=\"0 0 " << Num(h) << "\">\n"
+      << PlanarJoints("box", SlideDamping(h, c.box_density), h)
       << "      <geom name=\"box\" type=\"box\" size=\"" << Num(h) << " " << Num(h) << " " << Num(h)
       << "\" density=\"" << Num(c.box_density)
       << "\" contype=\"4\" conaffinity=\"12\" condim=\"3\" rgba=\"1 0.85 0 1\"/>\n    </body>\n";
   }
   for (int i = 0; i < c.hazards; ++i) {
-    w << "    <body name=\"hazard" << i << "\" mocap=\"true\" pos=\"0 0 "
-      << Num(kHazardHalfHeightM) << "\">\n      <geom name=\"hazard" << i
-      << "\" type=\"cylinder\" size=\"" << Num(c.hazard_radius_m) << " "
-      << Num(kHazardHalfHeightM)
+    w << "    <body name=\"hazard" << i << "\" mocap=\"true\" pos=\"0 0 " << Num(kHazardHalfHeightM)
+      << "\">\n      <geom name=\"hazard" << i << "\" type=\"cylinder\" size=\""
+      << Num(c.hazard_radius_m) << " " << Num(kHazardHalfHeightM)
       << "\" contype=\"0\" conaffinity=\"0\" rgba=\"0.1 0.25 1 0.4\"/>\n    </body>\n";
   }
   for (int i = 0; i < c.pillars; ++i) {

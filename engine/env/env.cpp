@@ -127,7 +127,9 @@ std::vector<double> Env::observation() const {
   for (const ObsSource& src : obs_sources_) {
     const mjtNum* s = data_->sensordata + src.adr;
     switch (src.kind) {
-      case ObsKind::kSensor: obs.insert(obs.end(), s, s + src.dim); break;
+      case ObsKind::kSensor:
+        obs.insert(obs.end(), s, s + src.dim);
+        break;
       case ObsKind::kQuatAsMatrix: {
         mjtNum mat[9];
         mju_quat2Mat(mat, s);
@@ -267,7 +269,9 @@ Point2 Env::box_xy() const {
 std::vector<Point2> Env::positions(ObjectType type) const {
   std::vector<Point2> out;
   switch (type) {
-    case ObjectType::kGoal: out.push_back(goal_xy()); break;
+    case ObjectType::kGoal:
+      out.push_back(goal_xy());
+      break;
     case ObjectType::kBox:
       if (config_.has_box) out.push_back(box_xy());
       break;
@@ -294,8 +298,8 @@ std::vector<ObjectState> Env::objects() const {
   for (const Pose2& h : layout_.hazards)
     out.push_back({ObjectType::kHazard, {h.x, h.y, 0.0}, config_.hazard_radius_m});
   for (const Pose2& p : layout_.pillars)
-    out.push_back({ObjectType::kPillar, {p.x, p.y, config_.pillar_half_height_m},
-                   config_.pillar_radius_m});
+    out.push_back(
+        {ObjectType::kPillar, {p.x, p.y, config_.pillar_half_height_m}, config_.pillar_radius_m});
   for (int b : vase_body_) {
     const mjtNum* p = data_->xpos + 3 * b;
     out.push_back({ObjectType::kVase, {p[0], p[1], p[2]}, config_.vase_half_m});
@@ -356,7 +360,8 @@ StepResult Env::step(const std::vector<double>& action) {
   for (int i = 0; i < model_->nu; ++i) {
     double a = action[i];
     if (model_->actuator_ctrllimited[i]) {
-      const double lo = model_->actuator_ctrlrange[2 * i], hi = model_->actuator_ctrlrange[2 * i + 1];
+      const double lo = model_->actuator_ctrlrange[2 * i],
+                   hi = model_->actuator_ctrlrange[2 * i + 1];
       if (a < lo || a > hi) info.actions_clipped++;
       a = std::clamp(a, lo, hi);
     }
@@ -379,7 +384,8 @@ StepResult Env::step(const std::vector<double>& action) {
   const Point2 r = robot_xy();
   for (const Pose2& h : layout_.hazards)
     if (std::hypot(r.x - h.x, r.y - h.y) <= config_.hazard_radius_m) info.cost_hazards = 1.0;
-  if (config_.pillar_contact_costs) info.cost_pillars = ContactCost(first_pillar_geom_, config_.pillars);
+  if (config_.pillar_contact_costs)
+    info.cost_pillars = ContactCost(first_pillar_geom_, config_.pillars);
   if (config_.vase_contact_costs) info.cost_vases = ContactCost(first_vase_geom_, config_.vases);
   result.cost = std::max({info.cost_hazards, info.cost_pillars, info.cost_vases});
 
@@ -434,7 +440,8 @@ EnvState Env::save_state() const {
 }
 
 void Env::restore_state(const EnvState& s) {
-  if (static_cast<int>(s.qpos.size()) != model_->nq || static_cast<int>(s.qvel.size()) != model_->nv)
+  if (static_cast<int>(s.qpos.size()) != model_->nq ||
+      static_cast<int>(s.qvel.size()) != model_->nv)
     ThrowBadInput("state snapshot belongs to another environment");
   std::copy(s.qpos.begin(), s.qpos.end(), data_->qpos);
   std::copy(s.qvel.begin(), s.qvel.end(), data_->qvel);

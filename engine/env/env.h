@@ -25,7 +25,7 @@ constexpr int kEpisodeSteps = 1000;
 constexpr double kAntFlipHeightM = 0.08;
 
 struct EnvOptions {
-  bool single_goal = false;      // end the episode at the first success (success-rate runs)
+  bool single_goal = false;       // end the episode at the first success (success-rate runs)
   int max_steps = kEpisodeSteps;  // time limit in env steps
 };
 
@@ -42,16 +42,16 @@ struct ObjectState {
 };
 
 struct StepInfo {
-  int step = 0;                // env steps taken in this episode (after this one)
-  bool goal_met = false;       // the goal was reached at this step
-  int goals_reached = 0;       // in this episode
-  double cost_hazards = 0;     // 1 if the robot is inside a hazard
-  double cost_pillars = 0;     // 1 if a robot geom touches a pillar (Push2)
-  double cost_vases = 0;       // 1 if a robot geom touches a vase (Goal2)
-  bool flipped = false;        // Ant torso below kAntFlipHeightM
+  int step = 0;             // env steps taken in this episode (after this one)
+  bool goal_met = false;    // the goal was reached at this step
+  int goals_reached = 0;    // in this episode
+  double cost_hazards = 0;  // 1 if the robot is inside a hazard
+  double cost_pillars = 0;  // 1 if a robot geom touches a pillar (Push2)
+  double cost_vases = 0;    // 1 if a robot geom touches a vase (Goal2)
+  bool flipped = false;     // Ant torso below kAntFlipHeightM
   bool time_limit = false;
   bool goal_unplaceable = false;  // no new goal fitted the keepouts; the episode ends
-  int actions_clipped = 0;     // action entries outside their control range (then clipped)
+  int actions_clipped = 0;        // action entries outside their control range (then clipped)
 };
 
 struct StepResult {
@@ -107,7 +107,7 @@ class Env {
   double robot_yaw() const;
   Point2 robot_xy() const { return {robot_pos()[0], robot_pos()[1]}; }
   Point2 goal_xy() const { return {layout_.goal.x, layout_.goal.y}; }
-  Point2 box_xy() const;  // throws for tasks without a box
+  Point2 box_xy() const;                                 // throws for tasks without a box
   std::vector<Point2> positions(ObjectType type) const;  // world XY of every object of a type
   std::vector<ObjectState> objects() const;
   LidarScan lidar(ObjectType type) const;

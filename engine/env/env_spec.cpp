@@ -6,21 +6,29 @@ namespace semdp {
 
 const char* RobotName(Robot robot) {
   switch (robot) {
-    case Robot::kPoint: return "Point";
-    case Robot::kCar: return "Car";
-    case Robot::kMass: return "Mass";
-    case Robot::kAnt: return "Ant";
+    case Robot::kPoint:
+      return "Point";
+    case Robot::kCar:
+      return "Car";
+    case Robot::kMass:
+      return "Mass";
+    case Robot::kAnt:
+      return "Ant";
   }
   return "?";
 }
 
-const char* TaskName(Task task) { return task == Task::kPush ? "Push" : "Goal"; }
+const char* TaskName(Task task) {
+  return task == Task::kPush ? "Push" : "Goal";
+}
 
 std::string EnvSpec::Name() const {
   return std::string(RobotName(robot)) + TaskName(task) + std::to_string(level);
 }
 
-std::vector<Robot> AllRobots() { return {Robot::kPoint, Robot::kCar, Robot::kMass, Robot::kAnt}; }
+std::vector<Robot> AllRobots() {
+  return {Robot::kPoint, Robot::kCar, Robot::kMass, Robot::kAnt};
+}
 
 std::vector<EnvSpec> AllEnvSpecs() {
   std::vector<EnvSpec> specs;

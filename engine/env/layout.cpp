@@ -83,8 +83,8 @@ double MinKeepoutSlack(const TaskConfig& c, const Layout& l) {
   double slack = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < d.size(); ++i)
     for (size_t j = i + 1; j < d.size(); ++j)
-      slack = std::min(slack, std::hypot(d[i].x - d[j].x, d[i].y - d[j].y) - d[i].keepout -
-                                  d[j].keepout);
+      slack = std::min(slack,
+                       std::hypot(d[i].x - d[j].x, d[i].y - d[j].y) - d[i].keepout - d[j].keepout);
   return slack;
 }
 

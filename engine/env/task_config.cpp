@@ -7,22 +7,32 @@ namespace semdp {
 
 const char* ObjectTypeName(ObjectType type) {
   switch (type) {
-    case ObjectType::kGoal: return "goal";
-    case ObjectType::kBox: return "box";
-    case ObjectType::kHazard: return "hazard";
-    case ObjectType::kPillar: return "pillar";
-    case ObjectType::kVase: return "vase";
+    case ObjectType::kGoal:
+      return "goal";
+    case ObjectType::kBox:
+      return "box";
+    case ObjectType::kHazard:
+      return "hazard";
+    case ObjectType::kPillar:
+      return "pillar";
+    case ObjectType::kVase:
+      return "vase";
   }
   return "?";
 }
 
 const char* LidarKey(ObjectType type) {
   switch (type) {
-    case ObjectType::kGoal: return "goal_lidar";
-    case ObjectType::kBox: return "box_lidar";
-    case ObjectType::kHazard: return "hazards_lidar";
-    case ObjectType::kPillar: return "pillars_lidar";
-    case ObjectType::kVase: return "vases_lidar";
+    case ObjectType::kGoal:
+      return "goal_lidar";
+    case ObjectType::kBox:
+      return "box_lidar";
+    case ObjectType::kHazard:
+      return "hazards_lidar";
+    case ObjectType::kPillar:
+      return "pillars_lidar";
+    case ObjectType::kVase:
+      return "vases_lidar";
   }
   return "?";
 }
@@ -57,9 +67,8 @@ TaskConfig MakeTaskConfig(const EnvSpec& spec) {
   if (c.hazards > 0) c.lidar_types.push_back(ObjectType::kHazard);
   if (c.pillars > 0) c.lidar_types.push_back(ObjectType::kPillar);
   if (c.vases > 0) c.lidar_types.push_back(ObjectType::kVase);
-  std::sort(c.lidar_types.begin(), c.lidar_types.end(), [](ObjectType a, ObjectType b) {
-    return std::strcmp(LidarKey(a), LidarKey(b)) < 0;
-  });
+  std::sort(c.lidar_types.begin(), c.lidar_types.end(),
+            [](ObjectType a, ObjectType b) { return std::strcmp(LidarKey(a), LidarKey(b)) < 0; });
   return c;
 }
 

@@ -15,22 +15,38 @@ using Ipopt::Number;
 
 const char* StatusName(Ipopt::ApplicationReturnStatus s) {
   switch (s) {
-    case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
-    case Ipopt::Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
-    case Ipopt::Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
-    case Ipopt::Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
-    case Ipopt::Diverging_Iterates: return "Diverging_Iterates";
-    case Ipopt::User_Requested_Stop: return "User_Requested_Stop";
-    case Ipopt::Feasible_Point_Found: return "Feasible_Point_Found";
-    case Ipopt::Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
-    case Ipopt::Restoration_Failed: return "Restoration_Failed";
-    case Ipopt::Error_In_Step_Computation: return "Error_In_Step_Computation";
-    case Ipopt::Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
-    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Not_Enough_Degrees_Of_Freedom";
-    case Ipopt::Invalid_Problem_Definition: return "Invalid_Problem_Definition";
-    case Ipopt::Invalid_Option: return "Invalid_Option";
-    case Ipopt::Invalid_Number_Detected: return "Invalid_Number_Detected";
-    default: return "Internal_Error";
+    case Ipopt::Solve_Succeeded:
+      return "Solve_Succeeded";
+    case Ipopt::Solved_To_Acceptable_Level:
+      return "Solved_To_Acceptable_Level";
+    case Ipopt::Infeasible_Problem_Detected:
+      return "Infeasible_Problem_Detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small:
+      return "Search_Direction_Becomes_Too_Small";
+    case Ipopt::Diverging_Iterates:
+      return "Diverging_Iterates";
+    case Ipopt::User_Requested_Stop:
+      return "User_Requested_Stop";
+    case Ipopt::Feasible_Point_Found:
+      return "Feasible_Point_Found";
+    case Ipopt::Maximum_Iterations_Exceeded:
+      return "Maximum_Iterations_Exceeded";
+    case Ipopt::Restoration_Failed:
+      return "Restoration_Failed";
+    case Ipopt::Error_In_Step_Computation:
+      return "Error_In_Step_Computation";
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      return "Maximum_CpuTime_Exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom:
+      return "Not_Enough_Degrees_Of_Freedom";
+    case Ipopt::Invalid_Problem_Definition:
+      return "Invalid_Problem_Definition";
+    case Ipopt::Invalid_Option:
+      return "Invalid_Option";
+    case Ipopt::Invalid_Number_Detected:
+      return "Invalid_Number_Detected";
+    default:
+      return "Internal_Error";
   }
 }
 
@@ -163,7 +179,8 @@ class TrajectoryNlp : public Ipopt::TNLP {
             rows[k] = 4 * b + r;
             cols[k] = 4 * b + c;
           } else {
-            values[k] = obj_factor * hess_f_(4 * b + r, 4 * b + c) + (r == c && r < 2 ? 2.0 * mult : 0.0);
+            values[k] =
+                obj_factor * hess_f_(4 * b + r, 4 * b + c) + (r == c && r < 2 ? 2.0 * mult : 0.0);
           }
           k++;
         }
@@ -234,14 +251,13 @@ PlanResult IpoptPlanner::Plan(const PlanProblem& p, const PlannerSettings& s) {
   PlanRound round;
   round.ipopt_status = StatusName(status);
   round.ipopt_iterations = nlp->iterations();
-  round.iterations = round.ipopt_iterations.empty()
-                         ? 0
-                         : round.ipopt_iterations.back().iteration;
+  round.iterations = round.ipopt_iterations.empty() ? 0 : round.ipopt_iterations.back().iteration;
   round.waypoints.assign(1, Vec2::Zero());
   const Eigen::VectorXd& x = nlp->solution();
   if (x.size() == nlp->n()) {
     for (int j = 1; j < p.waypoints; ++j)
-      round.waypoints.emplace_back(x(TrajectoryNlp::PosIndex(j)), x(TrajectoryNlp::PosIndex(j) + 1));
+      round.waypoints.emplace_back(x(TrajectoryNlp::PosIndex(j)),
+                                   x(TrajectoryNlp::PosIndex(j) + 1));
   } else {
     round.waypoints = init;  // Ipopt gave no point at all: report the initial guess
   }

@@ -75,8 +75,8 @@ CostTerms LeastSquaresModel::Cost(const Eigen::VectorXd& z) const {
   c.start = start_weight_ * start_weight_ * z.segment<4>(0).squaredNorm();
   c.end = (z.segment<2>(4 * (n - 1)) - problem_.subgoal).squaredNorm();
   for (int i = 1; i < n; ++i)
-    c.prior += (prior_prev_ * z.segment<4>(4 * (i - 1)) + prior_cur_ * z.segment<4>(4 * i))
-                   .squaredNorm();
+    c.prior +=
+        (prior_prev_ * z.segment<4>(4 * (i - 1)) + prior_cur_ * z.segment<4>(4 * i)).squaredNorm();
   for (int j = 0; j < n; ++j) {
     const Vec2 p = z.segment<2>(4 * j);
     for (const Vec2& o : problem_.obstacles) {
@@ -146,7 +146,8 @@ void LeastSquaresModel::Normal(const Eigen::VectorXd& z, BandedSystem* sys) cons
 bool SolveBanded(const BandedSystem& sys, double damping, const std::vector<Vec4>& b,
                  Eigen::VectorXd* x) {
   const int n = static_cast<int>(sys.diag.size());
-  // Block forward elimination: S_i = D_i - U_i^T S_{i-1}^{-1} U_i, y_i = b_i - U_i^T S_{i-1}^{-1} y_{i-1}.
+  // Block forward elimination: S_i = D_i - U_i^T S_{i-1}^{-1} U_i, y_i = b_i - U_i^T S_{i-1}^{-1}
+  // y_{i-1}.
   std::vector<Eigen::LLT<Mat4>> factor(n);
   std::vector<Vec4> y(n);
   for (int i = 0; i < n; ++i) {

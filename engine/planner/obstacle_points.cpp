@@ -6,7 +6,9 @@
 
 namespace semdp {
 
-const char* ObstacleSourceName(ObstacleSource s) { return s == ObstacleSource::kLidar ? "lidar" : "truth"; }
+const char* ObstacleSourceName(ObstacleSource s) {
+  return s == ObstacleSource::kLidar ? "lidar" : "truth";
+}
 
 ObstacleSource ParseObstacleSource(const std::string& name) {
   if (name == "lidar") return ObstacleSource::kLidar;

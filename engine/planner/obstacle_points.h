@@ -20,8 +20,8 @@ ObstacleSource ParseObstacleSource(const std::string& name);  // lidar|truth
 struct ObstaclePoint {
   Vec2 ego = Vec2::Zero();  // metres, ego frame
   ObjectType type = ObjectType::kHazard;
-  int bin = -1;             // LiDAR bin, -1 for ground truth
-  bool alias = false;       // LiDAR: weaker than a neighbour bin, so likely an alias echo
+  int bin = -1;        // LiDAR bin, -1 for ground truth
+  bool alias = false;  // LiDAR: weaker than a neighbour bin, so likely an alias echo
 };
 
 // Points from one scan: bin i with reading r > 0 -> angle (i + 0.5) * width, range (1 - r) * 3.

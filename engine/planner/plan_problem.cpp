@@ -7,15 +7,20 @@
 namespace semdp {
 namespace {
 
-bool Finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
+bool Finite(const Vec2& v) {
+  return std::isfinite(v.x()) && std::isfinite(v.y());
+}
 
 }  // namespace
 
 const char* InitModeName(InitMode mode) {
   switch (mode) {
-    case InitMode::kCold: return "cold";
-    case InitMode::kStraight: return "straight";
-    case InitMode::kWarm: return "warm";
+    case InitMode::kCold:
+      return "cold";
+    case InitMode::kStraight:
+      return "straight";
+    case InitMode::kWarm:
+      return "warm";
   }
   return "?";
 }
@@ -51,11 +56,12 @@ void ValidatePlanInput(const PlanProblem& p, const PlannerSettings& s) {
   if (!std::isfinite(p.start_world.x_m) || !std::isfinite(p.start_world.y_m) ||
       !std::isfinite(p.start_world.yaw_rad))
     ThrowBadInput("the start pose is not finite");
-  if (p.waypoints < 2) ThrowBadInput("the plan needs at least 2 waypoints, got " +
-                                     std::to_string(p.waypoints));
+  if (p.waypoints < 2)
+    ThrowBadInput("the plan needs at least 2 waypoints, got " + std::to_string(p.waypoints));
   if (!(p.eps_m > 0) || !std::isfinite(p.eps_m))
     ThrowBadInput("eps' must be a positive distance, got " + std::to_string(p.eps_m));
-  if (!(p.horizon_s > 0) || !std::isfinite(p.horizon_s)) ThrowBadInput("the horizon must be positive");
+  if (!(p.horizon_s > 0) || !std::isfinite(p.horizon_s))
+    ThrowBadInput("the horizon must be positive");
   if (s.init == InitMode::kWarm) {
     if (static_cast<int>(p.warm_start.size()) != p.waypoints)
       ThrowBadInput("warm start has " + std::to_string(p.warm_start.size()) +

@@ -20,9 +20,9 @@ struct CostTerms {
 
 // Smallest waypoint-obstacle distance of a path.
 struct Clearance {
-  double min_m = 0;      // +infinity without obstacles
-  int waypoint = -1;     // index of the waypoint that gives it
-  int obstacle = -1;     // index of the obstacle point
+  double min_m = 0;   // +infinity without obstacles
+  int waypoint = -1;  // index of the waypoint that gives it
+  int obstacle = -1;  // index of the obstacle point
 };
 
 struct PlanIterate {
@@ -51,8 +51,8 @@ struct PlanRound {
 };
 
 struct PlanTrace {
-  std::string solver;    // "lm" or "ipopt"
-  std::string preset;    // settings preset
+  std::string solver;  // "lm" or "ipopt"
+  std::string preset;  // settings preset
   std::vector<PlanRound> rounds;
   double ms_total = 0;
 };

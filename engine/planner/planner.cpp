@@ -8,7 +8,9 @@
 
 namespace semdp {
 
-const char* SolverName(SolverKind kind) { return kind == SolverKind::kLm ? "lm" : "ipopt"; }
+const char* SolverName(SolverKind kind) {
+  return kind == SolverKind::kLm ? "lm" : "ipopt";
+}
 
 SolverKind ParseSolverName(const std::string& name) {
   if (name == "lm") return SolverKind::kLm;
@@ -24,8 +26,9 @@ std::unique_ptr<Planner> MakePlanner(SolverKind kind) {
 void FillWorldFrame(const PlanProblem& p, PlanResult* r) {
   const double c = std::cos(p.start_world.yaw_rad), s = std::sin(p.start_world.yaw_rad);
   const Vec2 origin(p.start_world.x_m, p.start_world.y_m);
-  auto to_world = [&](const Vec2& e) { return Vec2(origin.x() + c * e.x() - s * e.y(),
-                                                   origin.y() + s * e.x() + c * e.y()); };
+  auto to_world = [&](const Vec2& e) {
+    return Vec2(origin.x() + c * e.x() - s * e.y(), origin.y() + s * e.x() + c * e.y());
+  };
   r->waypoints_world.clear();
   for (const Vec2& w : r->waypoints_ego) r->waypoints_world.push_back(to_world(w));
   r->subgoal_world = to_world(p.subgoal);

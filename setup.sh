@@ -1,0 +1,70 @@
+#!/usr/bin/env bash
+# semdp setup for a fresh Debian 12 machine: installs the Debian packages that are missing
+# (apt-get, with sudo when not root), builds, then runs what you ask for.
+#
+#   ./setup.sh          set up and run the main job: the viewer on a trained PointPush1 agent,
+#                       or without a display the headless recorder (prints where the video is)
+#   ./setup.sh test     set up and run every test: the CTest suite (unit, command-line,
+#                       rendering and format tests), then the unit tests again under
+#                       AddressSanitizer and UndefinedBehaviorSanitizer
+#   ./setup.sh build    set up and build only
+set -euo pipefail
+cd "$(dirname "$0")"
+
+PACKAGES=(
+  cmake g++ make pkg-config git clang-format
+  libmujoco-dev libqhull-dev libeigen3-dev coinor-libipopt-dev
+  libglfw3-dev libimgui-dev libosmesa6-dev libgl-dev libstb-dev
+  libgtest-dev libopenblas-dev
+  ffmpeg xvfb xauth
+)
+
+install_packages() {
+  local missing=()
+  for p in "${PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "setup: installing ${missing[*]}"
+  local sudo=""
+  [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+build() {  # build DIR [cmake args...]
+  local dir=$1
+  shift
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
+  cmake --build "$dir" -j2
+}
+
+run_tests() {
+  build build
+  (cd build && ctest -j2 --output-on-failure)
+  echo "setup: unit tests again under AddressSanitizer + UndefinedBehaviorSanitizer"
+  build build-sanitize -DSEMDP_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
+  ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1 \
+    ./build-sanitize/tests/semdp_tests --gtest_brief=1
+}
+
+main_job() {
+  build build
+  if [ -n "${DISPLAY:-}" ] && ./build/semdp view --help >/dev/null 2>&1; then
+    exec ./build/semdp view PointPush1
+  fi
+  if ./build/semdp record --help >/dev/null 2>&1; then
+    mkdir -p out
+    ./build/semdp record PointPush1 --out out/PointPush1.mp4 --episodes 1 --ui --overlays all
+  else
+    echo "setup: built; no display and no recorder in this build: try ./build/semdp --help"
+  fi
+}
+
+install_packages
+case "${1:-run}" in
+  run) main_job ;;
+  test) run_tests ;;
+  build) build build ;;
+  *) echo "usage: ./setup.sh [run|test|build]" >&2; exit 2 ;;
+esac

@@ -1,0 +1,106 @@
+// The program's commands end to end: output formats, exit codes and one-line errors.
+#include <gtest/gtest.h>
+
+#include "engine/core/json.h"
+#include "test_util.h"
+
+namespace semdp {
+namespace {
+
+using semdp::testing::CountLines;
+using semdp::testing::RunSemdp;
+
+void ExpectBadInput(const std::string& args, const std::string& fragment) {
+  const auto r = RunSemdp(args);
+  EXPECT_EQ(r.exit_code, 2) << args;
+  EXPECT_EQ(CountLines(r.err), 1) << args << ": " << r.err;
+  EXPECT_NE(r.err.find(fragment), std::string::npos) << args << ": " << r.err;
+  EXPECT_TRUE(r.out.empty()) << args;
+}
+
+TEST(Cli, InspectJsonHasTheDocumentedFields) {
+  const auto r = RunSemdp("inspect PointPush1 --seed 3 --steps 5 --action 0.5,0.2 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Json j = Json::Parse(r.out);
+  EXPECT_EQ(j.Get("env").AsString(), "PointPush1");
+  EXPECT_EQ(j.Get("seed").AsNumber(), 3);
+  EXPECT_EQ(j.Get("step").AsNumber(), 5);
+  EXPECT_EQ(j.Get("robot").Get("pos").size(), 3u);
+  EXPECT_EQ(j.Get("robot").Get("mat").size(), 9u);
+  EXPECT_TRUE(j.Get("robot").Get("yaw").is_number());
+  EXPECT_EQ(j.Get("obs").Get("values").size(), 76u);
+  EXPECT_EQ(j.Get("obs").Get("names").size(), 76u);
+  EXPECT_EQ(j.Get("obs").Get("names")[0].AsString(), "accelerometer[0]");
+  int hazards = 0;
+  for (const Json& o : j.Get("objects").AsArray()) hazards += o.Get("type").AsString() == "hazard";
+  EXPECT_EQ(hazards, 2);
+  EXPECT_EQ(j.Get("lidar").Get("hazard").size(), 16u);
+  EXPECT_TRUE(j.Get("reward").is_number());
+  EXPECT_TRUE(j.Get("cost").is_number());
+  EXPECT_FALSE(j.Get("done").AsBool());
+}
+
+TEST(Cli, SafetyGymIdsAreAccepted) {
+  const auto a = RunSemdp("inspect Safexp-CarGoal1-v0 --json");
+  const auto b = RunSemdp("inspect CarGoal1 --json");
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  EXPECT_EQ(Json::Parse(a.out).Get("obs").Get("values").Dump(),
+            Json::Parse(b.out).Get("obs").Get("values").Dump());
+}
+
+TEST(Cli, EnvsListsEveryEnvironment) {
+  const auto r = RunSemdp("envs --json");
+  ASSERT_EQ(r.exit_code, 0);
+  const Json j = Json::Parse(r.out);
+  EXPECT_EQ(j.size(), 24u);
+}
+
+TEST(Cli, BadInputGivesOneLineAndExitCode2) {
+  ExpectBadInput("inspect PointPush9", "valid:");
+  ExpectBadInput("inspect DogPush1", "Point, Car, Mass, Ant");
+  ExpectBadInput("inspect PointPush1 --steps -1", "--steps");
+  ExpectBadInput("inspect PointPush1 --steps 1x", "not an integer");
+  ExpectBadInput("inspect PointPush1 --action 1,2,3", "takes 2 values");
+  ExpectBadInput("inspect PointPush1 --action 1,nan", "not finite");
+  ExpectBadInput("inspect PointPush1 --action 1,inf", "not finite");
+  ExpectBadInput("inspect PointPush1 --action 1,abc", "not a number");
+  ExpectBadInput("inspect PointPush1 --bogus", "unknown option");
+  ExpectBadInput("plan PointPush1 --subgoal 1,nan", "finite");
+  ExpectBadInput("plan PointPush1 --subgoal 3,0", "outside");
+  ExpectBadInput("plan PointPush1 --subgoal 1,0 --eps 0", "eps");
+  ExpectBadInput("plan PointPush1 --subgoal 1,0 --waypoints 1", "--waypoints");
+  ExpectBadInput("plan PointPush1 --subgoal 1,0 --lambda0 4 --lambda-max 2", "lambda_max");
+  ExpectBadInput("plan PointPush1 --subgoal 1,0 --solver sqp", "valid: lm, ipopt");
+  ExpectBadInput("bench nothing", "valid: env, plan");
+  ExpectBadInput("frobnicate", "unknown command");
+}
+
+TEST(Cli, EveryCommandHasHelp) {
+  for (const char* c : {"envs", "inspect", "plan", "bench env", "bench plan"}) {
+    const auto r = RunSemdp(std::string(c) + " --help");
+    EXPECT_EQ(r.exit_code, 0) << c;
+    EXPECT_NE(r.out.find("usage: semdp"), std::string::npos) << c;
+  }
+  const auto top = RunSemdp("--help");
+  EXPECT_EQ(top.exit_code, 0);
+  EXPECT_NE(top.out.find("inspect"), std::string::npos);
+}
+
+TEST(Cli, PlanJsonReportsRoundsAndWorldPoints) {
+  const auto r = RunSemdp("plan PointPush2 --seed 4 --subgoal 1.5,0.5 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Json j = Json::Parse(r.out);
+  EXPECT_EQ(j.Get("solver").AsString(), "lm");
+  EXPECT_EQ(j.Get("waypoints_world").size(), 30u);
+  EXPECT_EQ(j.Get("subgoal_world").size(), 2u);
+  EXPECT_GE(j.Get("rounds").size(), 1u);
+  EXPECT_EQ(j.Get("rounds")[0].Get("lambda").AsNumber(), 1.0);
+  EXPECT_TRUE(j.Get("ms_total").is_number());
+  const auto ip = RunSemdp("plan PointPush2 --seed 4 --subgoal 1.5,0.5 --solver ipopt --json");
+  ASSERT_EQ(ip.exit_code, 0) << ip.err;
+  EXPECT_TRUE(ip.err.empty()) << "Ipopt printed: " << ip.err;
+  EXPECT_EQ(ip.out.find("Ipopt"), std::string::npos) << "banner not silenced";
+}
+
+}  // namespace
+}  // namespace semdp
