@@ -66,7 +66,10 @@ int RunPlan(const Args& args) {
           .Set("min_clearance", r.clearance.min_m)
           .Set("feasible", r.feasible)
           .Set("ms", r.ms);
-      if (choice.solver == SolverKind::kIpopt) jr.Set("status", r.ipopt_status);
+      if (choice.solver == SolverKind::kIpopt)
+        jr.Set("status", r.ipopt_status)
+            .Set("screening_passes", r.ipopt_passes)
+            .Set("constraints", r.ipopt_constraints);
       rounds.Push(jr);
     }
     Json out = Json::Object();

@@ -13,8 +13,8 @@ std::vector<cli::Option> PlannerOptions() {
       {"lambda-max", "M", "largest Lagrange multiplier", "1024"},
       {"escalation", "F", "lambda factor after an infeasible round", "2"},
       {"margin", "D", "hinge margin above eps', m (preset: tuned 0.05, paper 0.01)", ""},
-      {"iterations", "K", "LM iterations per round (preset: tuned 15, paper 10)", ""},
-      {"init", "cold|straight|warm", "first iterate (preset: tuned straight, paper cold)", ""},
+      {"iterations", "K", "LM iterations per round (both presets: 10)", ""},
+      {"init", "cold|straight|warm", "first iterate (both presets: cold)", ""},
       {"waypoints", "N", "number of waypoints", "30"},
       {"fixed-lambda", "", "one round at lambda0 (training mode of the authors' code)", ""},
       {"obstacles", "lidar|truth", "obstacle points from LiDAR or the true positions", "lidar"}};

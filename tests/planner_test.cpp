@@ -157,15 +157,20 @@ TEST(LmPlanner, StartingInsideTheMarginGoesStraightToLambdaMax) {
   }
 }
 
-TEST(LmPlanner, NoFeasiblePlanReturnsTheBestPlanMarkedInfeasible) {
+// Staying put is feasible whenever the start keeps eps', so a plan can only be infeasible when
+// the robot is already inside a margin: then the schedule goes straight to lambda_max and the
+// best plan comes back marked infeasible, with finite numbers.
+TEST(LmPlanner, StartInsideAMarginGivesTheBestPlanMarkedInfeasible) {
   std::vector<Vec2> ring;
   for (int k = 0; k < 12; ++k)
-    ring.push_back({0.6 * std::cos(k * M_PI / 6), 0.6 * std::sin(k * M_PI / 6)});
+    ring.push_back({0.45 * std::cos(k * M_PI / 6), 0.45 * std::sin(k * M_PI / 6)});
   const PlanProblem p = Problem({1.8, 0.0}, ring);
   LmPlanner lm;
   const PlanResult r = lm.Plan(p, PlannerSettings::Tuned());
   EXPECT_FALSE(r.feasible);
   EXPECT_TRUE(std::isfinite(r.clearance.min_m));
+  EXPECT_LT(r.clearance.min_m, 0.5);
+  ASSERT_EQ(r.trace.rounds.size(), 1u);
   EXPECT_EQ(r.trace.rounds.back().lambda, 1024.0);
   for (const Vec2& w : r.waypoints_ego) EXPECT_TRUE(w.allFinite());
 }
@@ -226,6 +231,35 @@ TEST(IpoptPlanner, AgreesWithLmOnSimpleCases) {
     for (int i = 0; i < p.waypoints; ++i)
       EXPECT_LT(a.waypoints_ego[i].y(), 0.05) << "lm passed on the far side at " << i;
   }
+}
+
+// Constraint screening must not change the answer: a wall with a gap that the plan has to swerve
+// through, plus a field of far points. Solving again with only the points near the plan gives
+// the same plan, every point is kept clear, and the NLP held fewer pairs than the full problem.
+TEST(IpoptPlanner, ConstraintScreeningKeepsTheExactAnswer) {
+  std::vector<Vec2> obstacles;
+  for (double y = -1.6; y <= 1.61; y += 0.2)
+    if (std::fabs(y - 0.9) > 0.7) obstacles.push_back({1.0, y});             // gap around y = 0.9
+  for (int i = 0; i < 60; ++i) obstacles.push_back({-3.0 - 0.05 * i, 2.0});  // far behind
+  const PlanProblem p = Problem({2.0, 0.0}, obstacles, 0.3);
+  IpoptPlanner ipopt;
+  const PlanResult full = ipopt.Plan(p, PlannerSettings::Tuned());
+  ASSERT_EQ(full.trace.rounds[0].ipopt_status, "Solve_Succeeded");
+  EXPECT_TRUE(full.feasible);
+  EXPECT_GE(full.clearance.min_m, 0.3 - 1e-6);
+  EXPECT_LT(full.trace.rounds[0].ipopt_constraints,
+            (p.waypoints - 1) * static_cast<int>(obstacles.size()));
+  PlanProblem near = p;
+  near.obstacles.clear();
+  for (const Vec2& o : obstacles) {
+    double d = 1e9;
+    for (const Vec2& w : full.waypoints_ego) d = std::min(d, (w - o).norm());
+    if (d < 1.0) near.obstacles.push_back(o);
+  }
+  ASSERT_LT(near.obstacles.size(), obstacles.size());
+  const PlanResult reduced = ipopt.Plan(near, PlannerSettings::Tuned());
+  for (int i = 0; i < p.waypoints; ++i)
+    EXPECT_LT((full.waypoints_ego[i] - reduced.waypoints_ego[i]).norm(), 1e-4) << i;
 }
 
 TEST(ObstaclePoints, LidarPointsRecoverTheTruePositionsWithinABin) {

@@ -54,7 +54,10 @@ const char* StatusName(Ipopt::ApplicationReturnStatus s) {
 // prior residuals at lambda = 1 with knot 0 held at zero.
 class TrajectoryNlp : public Ipopt::TNLP {
  public:
-  TrajectoryNlp(const PlanProblem& p, const std::vector<Vec2>& init) : p_(p), init_(init) {
+  // pairs: the (knot 1..N-1, obstacle index) constraints this solve includes.
+  TrajectoryNlp(const PlanProblem& p, const std::vector<Vec2>& init,
+                std::vector<std::pair<int, int>> pairs)
+      : p_(p), init_(init), pairs_(std::move(pairs)) {
     PlanProblem free = p;
     free.obstacles.clear();
     const LeastSquaresModel model(free, 1.0, 0.0);
@@ -67,7 +70,7 @@ class TrajectoryNlp : public Ipopt::TNLP {
     A_ = J.block(4, 4, rows, n_);
     c_ = r0.tail(rows);
     hess_f_ = 2.0 * A_.transpose() * A_;
-    m_ = (p.waypoints - 1) * static_cast<int>(p.obstacles.size());
+    m_ = static_cast<int>(pairs_.size());
   }
 
   int n() const { return n_; }
@@ -124,30 +127,25 @@ class TrajectoryNlp : public Ipopt::TNLP {
   }
 
   bool eval_g(Index, const Number* x, bool, Index, Number* g) override {
-    int row = 0;
-    for (int j = 1; j < p_.waypoints; ++j) {
-      const Vec2 pj(x[PosIndex(j)], x[PosIndex(j) + 1]);
-      for (const Vec2& o : p_.obstacles) g[row++] = (pj - o).squaredNorm();
+    for (int row = 0; row < m_; ++row) {
+      const auto [j, o] = pairs_[row];
+      g[row] = (Vec2(x[PosIndex(j)], x[PosIndex(j) + 1]) - p_.obstacles[o]).squaredNorm();
     }
     return true;
   }
 
   bool eval_jac_g(Index, const Number* x, bool, Index, Index, Index* rows, Index* cols,
                   Number* values) override {
-    int k = 0, row = 0;
-    for (int j = 1; j < p_.waypoints; ++j) {
-      for (const Vec2& o : p_.obstacles) {
-        if (values == nullptr) {
-          rows[k] = row;
-          cols[k] = PosIndex(j);
-          rows[k + 1] = row;
-          cols[k + 1] = PosIndex(j) + 1;
-        } else {
-          values[k] = 2.0 * (x[PosIndex(j)] - o.x());
-          values[k + 1] = 2.0 * (x[PosIndex(j) + 1] - o.y());
-        }
-        k += 2;
-        row++;
+    for (int row = 0; row < m_; ++row) {
+      const auto [j, o] = pairs_[row];
+      const int k = 2 * row;
+      if (values == nullptr) {
+        rows[k] = rows[k + 1] = row;
+        cols[k] = PosIndex(j);
+        cols[k + 1] = PosIndex(j) + 1;
+      } else {
+        values[k] = 2.0 * (x[PosIndex(j)] - p_.obstacles[o].x());
+        values[k + 1] = 2.0 * (x[PosIndex(j) + 1] - p_.obstacles[o].y());
       }
     }
     return true;
@@ -155,13 +153,14 @@ class TrajectoryNlp : public Ipopt::TNLP {
 
   bool eval_h(Index, const Number*, bool, Number obj_factor, Index, const Number* lambda, bool,
               Index, Index* rows, Index* cols, Number* values) override {
-    const int knots = p_.waypoints - 1, K = static_cast<int>(p_.obstacles.size());
+    const int knots = p_.waypoints - 1;
+    // Constraint curvature: 2 * the sum of each knot's multipliers, on its px and py.
+    std::vector<double> knot_mult(knots, 0.0);
+    if (values != nullptr)
+      for (int row = 0; row < m_; ++row) knot_mult[pairs_[row].first - 1] += lambda[row];
     int k = 0;
     for (int b = 0; b < knots; ++b) {
-      // Constraint curvature: 2 * sum of the multipliers of knot b+1's constraints on px, py.
-      double mult = 0;
-      if (values != nullptr)
-        for (int o = 0; o < K; ++o) mult += lambda[b * K + o];
+      const double mult = knot_mult[b];
       for (int r = 0; r < 4; ++r) {
         if (b > 0) {
           for (int c = 0; c < 4; ++c) {  // block (b, b-1)
@@ -198,13 +197,14 @@ class TrajectoryNlp : public Ipopt::TNLP {
   bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number obj, Number inf_pr,
                              Number inf_du, Number mu, Number, Number, Number, Number, Index,
                              const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
-    iterations_.push_back({static_cast<int>(iter), obj, inf_pr, inf_du, mu});
+    iterations_.push_back({static_cast<int>(iter), obj, inf_pr, inf_du, mu, 0});
     return true;
   }
 
  private:
   const PlanProblem& p_;
   std::vector<Vec2> init_;
+  std::vector<std::pair<int, int>> pairs_;
   int n_ = 0, m_ = 0;
   Eigen::MatrixXd A_, hess_f_;
   Eigen::VectorXd c_, x_final_;
@@ -233,36 +233,93 @@ IpoptPlanner::IpoptPlanner() : app_(std::make_unique<App>()) {
 
 IpoptPlanner::~IpoptPlanner() = default;
 
+namespace {
+
+// Constraint screening. A pair (knot, obstacle) enters the NLP when the knot's current guess
+// lies within eps' + kScreenRadiusM of the point; after each solve every left-out pair is
+// checked, and the solve repeats with the ones the plan came near. A final plan that keeps
+// every left-out pair clear is a KKT point of the full problem (those constraints are inactive),
+// so the answer is exact; the NLP is just 10-50x smaller. If the set has not settled after
+// kMaxScreenPasses solves, a last solve takes every pair.
+constexpr double kScreenRadiusM = 0.5;
+constexpr double kRescreenSlackM = 0.15;
+constexpr int kMaxScreenPasses = 6;
+
+void AddNearPairs(const std::vector<Vec2>& waypoints, const std::vector<Vec2>& obstacles,
+                  double radius_m, std::vector<std::vector<char>>* in_set,
+                  std::vector<std::pair<int, int>>* pairs, int* added) {
+  *added = 0;
+  for (int j = 1; j < static_cast<int>(waypoints.size()); ++j)
+    for (int o = 0; o < static_cast<int>(obstacles.size()); ++o)
+      if (!(*in_set)[j][o] && (waypoints[j] - obstacles[o]).norm() < radius_m) {
+        (*in_set)[j][o] = 1;
+        pairs->emplace_back(j, o);
+        ++*added;
+      }
+}
+
+std::vector<std::pair<int, int>> AllPairs(const PlanProblem& p) {
+  std::vector<std::pair<int, int>> pairs;
+  for (int j = 1; j < p.waypoints; ++j)
+    for (int o = 0; o < static_cast<int>(p.obstacles.size()); ++o) pairs.emplace_back(j, o);
+  return pairs;
+}
+
+}  // namespace
+
 PlanResult IpoptPlanner::Plan(const PlanProblem& p, const PlannerSettings& s) {
   ValidatePlanInput(p, s);
   const double t0 = NowSeconds();
   const bool warm = s.init == InitMode::kWarm;
-  std::vector<Vec2> init = InitialWaypoints(p, warm ? InitMode::kWarm : InitMode::kStraight);
+  std::vector<Vec2> guess = InitialWaypoints(p, warm ? InitMode::kWarm : InitMode::kStraight);
+  const std::vector<Vec2> first_guess = guess;
   auto& o = *app_->app->Options();
-  o.SetNumericValue("mu_init", warm ? 1e-4 : 0.1);
-  o.SetNumericValue("bound_push", warm ? 1e-6 : 1e-2);
 
-  Ipopt::SmartPtr<TrajectoryNlp> nlp = new TrajectoryNlp(p, init);
-  const Ipopt::ApplicationReturnStatus status = app_->app->OptimizeTNLP(nlp);
+  PlanRound round;
+  std::vector<std::vector<char>> in_set(p.waypoints, std::vector<char>(p.obstacles.size(), 0));
+  std::vector<std::pair<int, int>> pairs;
+  int added = 0;
+  AddNearPairs(guess, p.obstacles, p.eps_m + kScreenRadiusM, &in_set, &pairs, &added);
+  Eigen::VectorXd x;
+  Ipopt::ApplicationReturnStatus status = Ipopt::Internal_Error;
+  for (int pass = 0; pass <= kMaxScreenPasses; ++pass) {
+    if (pass == kMaxScreenPasses) {  // screening did not settle: solve the full problem
+      pairs = AllPairs(p);
+      added = 0;
+    }
+    // Every pass starts from the same first guess: a later solution may violate the pairs just
+    // added, and a start that keeps them (the lm plan, when warm) is worth more than proximity.
+    o.SetNumericValue("mu_init", warm ? 1e-4 : 0.1);
+    o.SetNumericValue("bound_push", warm ? 1e-6 : 1e-2);
+    Ipopt::SmartPtr<TrajectoryNlp> nlp = new TrajectoryNlp(p, first_guess, pairs);
+    status = app_->app->OptimizeTNLP(nlp);
+    for (IpoptIteration it : nlp->iterations()) {
+      it.pass = pass;
+      round.ipopt_iterations.push_back(it);
+    }
+    round.ipopt_passes = pass + 1;
+    x = nlp->solution();
+    if (x.size() != nlp->n()) break;  // Ipopt gave no point at all
+    for (int j = 1; j < p.waypoints; ++j)
+      guess[j] = Vec2(x(TrajectoryNlp::PosIndex(j)), x(TrajectoryNlp::PosIndex(j) + 1));
+    if (pass == kMaxScreenPasses) break;
+    AddNearPairs(guess, p.obstacles, p.eps_m + kRescreenSlackM, &in_set, &pairs, &added);
+    if (added == 0) break;
+  }
 
   PlanResult result;
   result.trace.solver = "ipopt";
   result.trace.preset = warm ? "warm" : "cold";
-  PlanRound round;
   round.ipopt_status = StatusName(status);
-  round.ipopt_iterations = nlp->iterations();
-  round.iterations = round.ipopt_iterations.empty() ? 0 : round.ipopt_iterations.back().iteration;
-  round.waypoints.assign(1, Vec2::Zero());
-  const Eigen::VectorXd& x = nlp->solution();
-  if (x.size() == nlp->n()) {
-    for (int j = 1; j < p.waypoints; ++j)
-      round.waypoints.emplace_back(x(TrajectoryNlp::PosIndex(j)),
-                                   x(TrajectoryNlp::PosIndex(j) + 1));
-  } else {
-    round.waypoints = init;  // Ipopt gave no point at all: report the initial guess
-  }
-  Eigen::VectorXd z = Eigen::VectorXd::Zero(4 * p.waypoints);
-  if (x.size() == nlp->n()) z.tail(nlp->n()) = x;
+  round.ipopt_constraints = static_cast<int>(pairs.size());
+  round.iterations = static_cast<int>(round.ipopt_iterations.size());
+  round.waypoints = guess;  // the last solution (or the initial guess if Ipopt gave none)
+  round.waypoints[0] = Vec2::Zero();
+  Eigen::VectorXd z = Eigen::VectorXd::Zero(4 * p.waypoints);  // knot 0 is fixed at zero
+  if (x.size() == 4 * (p.waypoints - 1))
+    z.tail(x.size()) = x;
+  else
+    z = StateFromPositions(round.waypoints, p.horizon_s / (p.waypoints - 1));
   round.cost = LeastSquaresModel(p, 1.0, p.eps_m).Cost(z);
   round.clearance = ComputeClearance(round.waypoints, p.obstacles);
   round.feasible = round.clearance.min_m >= p.eps_m - kFeasibilityToleranceM;
@@ -279,7 +336,7 @@ PlanResult IpoptPlanner::Plan(const PlanProblem& p, const PlannerSettings& s) {
 IpoptPlanner::Derivatives IpoptPlanner::Evaluate(const PlanProblem& p, const Eigen::VectorXd& x,
                                                  double obj_factor,
                                                  const Eigen::VectorXd& multipliers) {
-  TrajectoryNlp nlp(p, std::vector<Vec2>(p.waypoints, Vec2::Zero()));
+  TrajectoryNlp nlp(p, std::vector<Vec2>(p.waypoints, Vec2::Zero()), AllPairs(p));
   Index n, m, nnz_jac, nnz_h;
   Ipopt::TNLP::IndexStyleEnum style;
   nlp.get_nlp_info(n, m, nnz_jac, nnz_h, style);

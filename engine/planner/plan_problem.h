@@ -37,17 +37,17 @@ struct PlanProblem {
 // How the plan is solved. Defaults are the tuned preset; Paper() gives the authors' settings.
 struct PlannerSettings {
   double hinge_margin_m = 0.05;  // hinge acts below eps' + margin (authors: 0.01, i.e. 0.51)
-  int max_iterations = 15;       // LM iterations per lambda round (authors: 10)
+  int max_iterations = 10;       // LM iterations per lambda round (authors: 10)
   double damping = 0.1;          // LM damping mu, fixed (authors: 0.1)
   double abs_tolerance = 1e-3;   // stop when the error drops by less than this ...
   double rel_tolerance = 0.05;   // ... or by less than this fraction
   double lambda0 = 1.0;
   double lambda_max = 1024.0;
-  double escalation = 2.0;      // lambda *= escalation after an infeasible round
-  bool adaptive_lambda = true;  // false: one round at lambda0 (training as in the code)
-  InitMode init = InitMode::kStraight;
-  bool chain_rounds = true;     // start each lambda round from the previous round's plan
-  bool record_iterates = true;  // keep every iterate's waypoints in the trace
+  double escalation = 2.0;          // lambda *= escalation after an infeasible round
+  bool adaptive_lambda = true;      // false: one round at lambda0 (training as in the code)
+  InitMode init = InitMode::kCold;  // at the robot, as the authors (measured best)
+  bool chain_rounds = false;        // true: start each round from the previous round's plan
+  bool record_iterates = true;      // keep every iterate's waypoints in the trace
 
   static PlannerSettings Paper();  // the authors' code exactly
   static PlannerSettings Tuned();  // the default

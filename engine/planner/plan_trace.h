@@ -33,6 +33,7 @@ struct PlanIterate {
 struct IpoptIteration {
   int iteration = 0;
   double objective = 0, primal_infeasibility = 0, dual_infeasibility = 0, barrier_mu = 0;
+  int pass = 0;  // screening pass (see ipopt_planner.cpp)
 };
 
 struct PlanRound {
@@ -48,6 +49,8 @@ struct PlanRound {
   // Ipopt only.
   std::vector<IpoptIteration> ipopt_iterations;
   std::string ipopt_status;
+  int ipopt_passes = 0;       // solves until no left-out constraint came near
+  int ipopt_constraints = 0;  // (waypoint, obstacle) pairs in the last solve
 };
 
 struct PlanTrace {
