@@ -13,7 +13,6 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SEMDP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SEMDP_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(SEMDP_BUILD_UI "Build the rendering layer and the viewer" ON)
 
 add_compile_options(-Wall -Wextra)
 if(SEMDP_SANITIZE)
@@ -25,6 +24,9 @@ find_package(mujoco REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 # Where the program finds assets/ and shaders/ at run time (overridable with SEMDP_ROOT).
 set(SEMDP_SOURCE_ROOT "${CMAKE_SOURCE_DIR}")
@@ -36,10 +38,21 @@ target_include_directories(semdp_engine PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_definitions(semdp_engine PUBLIC SEMDP_SOURCE_ROOT="${SEMDP_SOURCE_ROOT}")
 target_link_libraries(semdp_engine PUBLIC mujoco::mujoco Eigen3::Eigen PkgConfig::IPOPT)
 
-# ---- app: the command-line program ----
+# ---- ui: scene, overlays, heat map and panels. Calls GL but links no GL library: the
+# executable brings the provider (OSMesa headless, libGL in the window), never both. ----
+file(GLOB SEMDP_UI_SOURCES CONFIGURE_DEPENDS ui/render/*.cpp ui/panels/*.cpp)
+add_library(semdp_ui STATIC ${SEMDP_UI_SOURCES})
+target_link_libraries(semdp_ui PUBLIC semdp_engine PkgConfig::IMGUI)
+
+# ---- headless: OSMesa context, PNG and video output ----
+file(GLOB SEMDP_HEADLESS_SOURCES CONFIGURE_DEPENDS ui/headless/*.cpp)
+add_library(semdp_headless STATIC ${SEMDP_HEADLESS_SOURCES})
+target_link_libraries(semdp_headless PUBLIC semdp_ui PkgConfig::OSMESA PkgConfig::STB)
+
+# ---- app: the command-line program (headless rendering on OSMesa) ----
 file(GLOB SEMDP_APP_SOURCES CONFIGURE_DEPENDS app/*.cpp)
 add_executable(semdp ${SEMDP_APP_SOURCES})
-target_link_libraries(semdp PRIVATE semdp_engine)
+target_link_libraries(semdp PRIVATE semdp_headless)
 
 if(SEMDP_BUILD_TESTS)
   enable_testing()

@@ -6,5 +6,6 @@
 namespace semdp::app {
 
 int BenchPlan(const Args& args);
+int BenchRender(const Args& args);
 
 }  // namespace semdp::app

@@ -84,16 +84,18 @@ int BenchEnv(const Args& args) {
 int RunBench(const Args& args) {
   if (args.empty() || args[0] == "--help" || args[0] == "-h") {
     std::printf(
-        "usage: semdp bench env|plan [options]\n\n"
+        "usage: semdp bench env|plan|render [options]\n\n"
         "  env    env steps per second per robot on Push1\n"
-        "  plan   planner time per plan, rounds and feasibility, lm and ipopt\n\n"
+        "  plan   planner time per plan, rounds and feasibility, lm and ipopt\n"
+        "  render headless frames per second with every overlay\n\n"
         "`semdp bench WHAT --help` describes the options.\n");
     return args.empty() ? 2 : 0;
   }
   const Args rest(args.begin() + 1, args.end());
   if (args[0] == "env") return BenchEnv(rest);
   if (args[0] == "plan") return BenchPlan(rest);
-  ThrowBadInput("unknown benchmark '" + args[0] + "' (valid: env, plan)");
+  if (args[0] == "render") return BenchRender(rest);
+  ThrowBadInput("unknown benchmark '" + args[0] + "' (valid: env, plan, render)");
 }
 
 }  // namespace semdp::app

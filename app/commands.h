@@ -13,6 +13,9 @@ int RunEnvs(const Args& args);
 int RunInspect(const Args& args);
 int RunPlan(const Args& args);
 int RunBench(const Args& args);
+int RunEval(const Args& args);
+int RunScreenshot(const Args& args);
+int RunRecord(const Args& args);
 
 struct CommandEntry {
   const char* name;

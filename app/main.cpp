@@ -14,7 +14,10 @@ const std::vector<CommandEntry>& AllCommands() {
       {"envs", "list the environments and their sizes", RunEnvs},
       {"inspect", "reset an environment, step it and print the state", RunInspect},
       {"plan", "plan safe waypoints once from an environment state", RunPlan},
-      {"bench", "measure speed: bench env | bench plan", RunBench},
+      {"eval", "run the SE-MDP loop for episodes: reward, cost, success", RunEval},
+      {"screenshot", "render one frame headless (OSMesa) to a PNG", RunScreenshot},
+      {"record", "record an H.264 video headless, with a per-frame JSON sidecar", RunRecord},
+      {"bench", "measure speed: bench env | plan | render", RunBench},
   };
   return commands;
 }

@@ -88,7 +88,8 @@ std::string BuildArenaXml(const EnvSpec& spec, const TaskConfig& c) {
   w << "    <light name=\"sun\" directional=\"true\" pos=\"0 0 6\" dir=\"0.2 0.3 -1\" "
        "diffuse=\"0.6 0.6 0.6\" castshadow=\"true\"/>\n"
     << "    <geom name=\"floor\" type=\"plane\" size=\"" << Num(f) << " " << Num(f)
-    << " 0.1\" material=\"floor\" contype=\"1\" conaffinity=\"0\" condim=\"3\"/>\n"
+    << " 0.1\" material=\"floor\" rgba=\"0.5 0.5 0.5 1\" contype=\"1\" conaffinity=\"0\" "
+       "condim=\"3\"/>\n"
     << "    <camera name=\"fixednear\" pos=\"0 -3 3\" xyaxes=\"1 0 0 0 0.707 0.707\"/>\n"
     << "    <camera name=\"fixedfar\" pos=\"0 -6 6\" xyaxes=\"1 0 0 0 0.707 0.707\"/>\n"
     << "    <camera name=\"top\" pos=\"0 0 7.5\" xyaxes=\"1 0 0 0 1 0\"/>\n";

@@ -1,0 +1,60 @@
+// The headless rendering pipeline shared by `screenshot`, `record` and `bench render`: an
+// environment run by the SE-MDP loop, an OSMesa context, the scene renderer and (with --ui)
+// the debugger's panels.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/cli.h"
+#include "app/plan_options.h"
+#include "engine/loop/semdp_runner.h"
+#include "ui/headless/osmesa_context.h"
+#include "ui/panels/debug_panels.h"
+#include "ui/panels/imgui_layer.h"
+#include "ui/render/scene_renderer.h"
+
+namespace semdp::app {
+
+struct RenderChoice {
+  int width = 640, height = 360;
+  std::string camera = "follow";
+  bool ui = false;
+  bool quality = false;
+  ui::OverlaySet overlays = ui::OverlaySet::All();
+  std::string policy = "scripted";
+  uint64_t seed = 0;
+};
+
+// --size --camera --ui --quality --overlays --policy --seed, with their help.
+std::vector<cli::Option> RenderOptions(const std::string& default_size);
+RenderChoice ParseRenderOptions(const cli::Command& cmd);
+LoopSettings LoopSettingsFrom(const PlannerChoice& c);  // defined in cmd_eval.cpp
+
+class RenderSession {
+ public:
+  RenderSession(const EnvSpec& spec, const RenderChoice& render, const PlannerChoice& planner);
+  void Reset(uint64_t seed);
+  void Step();  // one env step of the loop; precondition: !done()
+  bool done() const { return env_.done(); }
+  // Renders the current state; rgb rows bottom-up.
+  void RenderFrame(std::vector<uint8_t>* rgb);
+  ui::OverlayData Overlay() const { return ui::OverlayDataFrom(runner_, policy_->name()); }
+  SemdpRunner& runner() { return runner_; }
+  ui::SceneRenderer& renderer() { return renderer_; }
+  const RenderChoice& choice() const { return choice_; }
+
+ private:
+  RenderChoice choice_;
+  Env env_;
+  std::unique_ptr<SubgoalPolicy> policy_;
+  SemdpRunner runner_;
+  ui::OsMesaContext gl_;
+  ui::SceneRenderer renderer_;
+  std::unique_ptr<ui::ImGuiLayer> imgui_;
+  ui::EpisodeHistory history_;
+  int imgui_frames_ = 0;
+};
+
+}  // namespace semdp::app

@@ -1,0 +1,36 @@
+// Followers: turn a tracking target into the robot's action. The Mass follower is the
+// authors' proportional rule; Point and Car get analytic heading-and-speed controllers so
+// they run without a trained policy (the learned followers of the paper plug in behind the
+// same interface).
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/env/env.h"
+#include "engine/loop/tracking_point.h"
+
+namespace semdp {
+
+struct FollowerGains {
+  double mass_far = 8.0;   // Mass: gain on the ego vector to the target
+  double mass_last = 3.0;  // ... when the target is the plan's last waypoint
+  double speed = 4.0;      // Point/Car: forward command per metre of ego x distance
+  double turn = 2.0;       // Point/Car: turn command per radian of heading error
+};
+
+class Follower {
+ public:
+  virtual ~Follower() = default;
+  virtual std::string name() const = 0;
+  // The action for `env`'s current state; entries within the control range.
+  virtual std::vector<double> Act(const Env& env, const TrackingTarget& target) = 0;
+};
+
+// Throws semdp::Error (bad input) for the Ant, which needs a learned follower.
+std::unique_ptr<Follower> MakeAnalyticFollower(Robot robot, const FollowerGains& gains = {});
+
+// The target in the robot's ego frame (yaw only).
+Vec2 TargetEgo(const Env& env, const Vec2& target_world);
+
+}  // namespace semdp

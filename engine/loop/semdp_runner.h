@@ -1,0 +1,92 @@
+// The Safety-Embedded MDP loop (reference section 1), one env step at a time so a viewer or
+// recorder can show every step: on the first of each k env steps the high-level policy picks
+// a subgoal and the planner plans; the follower tracks the plan for k steps. Everything the UI
+// draws is read from here as plain data.
+//
+// Sections: settings | per-step record | SemdpRunner.
+#pragma once
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <vector>
+
+#include "engine/env/env.h"
+#include "engine/loop/follower.h"
+#include "engine/loop/subgoal_policy.h"
+#include "engine/loop/tracking_point.h"
+#include "engine/planner/obstacle_points.h"
+#include "engine/planner/planner.h"
+
+namespace semdp {
+
+constexpr int kEnvStepsPerHighStep = 10;  // k
+constexpr int kPathHistorySteps = 400;    // robot positions kept for the path overlay
+
+struct LoopSettings {
+  SolverKind solver = SolverKind::kLm;
+  PlannerSettings planner = PlannerSettings::Tuned();
+  double eps_m = 0.5;  // eps'
+  int waypoints = 30;
+  ObstacleSource obstacles = ObstacleSource::kLidar;
+  FollowerGains gains;
+  double tracking_min_dist_m = kTrackingMinDistM;
+  int env_steps_per_high_step = kEnvStepsPerHighStep;
+};
+
+// What happened in the last env step.
+struct LoopStep {
+  StepResult env;
+  bool planned = false;  // this step started a high-level step (a new plan)
+  std::vector<double> action;
+  TrackingTarget target;
+};
+
+class SemdpRunner {
+ public:
+  // `env` and `policy` must outlive the runner.
+  SemdpRunner(Env* env, SubgoalPolicy* policy, const LoopSettings& settings = {});
+
+  void Reset(uint64_t seed);  // env and policy
+  // One env step; plans first when a high-level step begins. Precondition: !env().done().
+  const LoopStep& Step();
+  // Replans from the current state with the last subgoal (after a settings change).
+  void Replan();
+
+  Env& env() { return *env_; }
+  const Env& env() const { return *env_; }
+  const LoopSettings& settings() const { return settings_; }
+  void set_settings(const LoopSettings& s);
+  bool has_plan() const { return has_plan_; }
+  const PlanResult& plan() const { return plan_; }
+  const PlanProblem& problem() const { return problem_; }
+  const std::vector<ObstaclePoint>& obstacle_points() const { return points_; }  // ego frame
+  Vec2 subgoal_ego() const { return subgoal_ego_; }
+  const LoopStep& last_step() const { return last_; }
+  const std::deque<Vec2>& path() const { return path_; }
+  double episode_reward() const { return episode_reward_; }
+  double episode_cost() const { return episode_cost_; }
+  int plans() const { return plans_; }
+  const std::vector<double>& plan_ms() const { return plan_ms_; }  // per plan this episode
+
+ private:
+  void PlanFromHere();
+
+  Env* env_;
+  SubgoalPolicy* policy_;
+  LoopSettings settings_;
+  std::unique_ptr<Planner> planner_;
+  std::unique_ptr<Follower> follower_;
+  TrackingPoint tracking_;
+  bool has_plan_ = false;
+  PlanProblem problem_;
+  PlanResult plan_;
+  std::vector<ObstaclePoint> points_;
+  Vec2 subgoal_ego_ = Vec2::Zero();
+  LoopStep last_;
+  std::deque<Vec2> path_;
+  double episode_reward_ = 0, episode_cost_ = 0;
+  int plans_ = 0, steps_in_high_ = 0;
+  std::vector<double> plan_ms_;
+};
+
+}  // namespace semdp

@@ -1,0 +1,58 @@
+// High-level policies: choose a' in [-1, 1]^2 (subgoal = kSubgoalRangeM * a', ego frame).
+// "random" and "scripted" need no training; a trained SAC policy plugs in behind the same
+// interface.
+#pragma once
+#include <array>
+#include <memory>
+#include <string>
+
+#include "engine/core/rng.h"
+#include "engine/env/env.h"
+
+namespace semdp {
+
+using HighAction = std::array<double, 2>;  // a', each in [-1, 1]
+
+class SubgoalPolicy {
+ public:
+  virtual ~SubgoalPolicy() = default;
+  virtual std::string name() const = 0;
+  virtual void Reset(uint64_t /*seed*/) {}
+  virtual HighAction Act(const Env& env) = 0;
+};
+
+// Uniform a' (as the first 10,000 high-level training steps).
+class RandomSubgoalPolicy : public SubgoalPolicy {
+ public:
+  explicit RandomSubgoalPolicy(uint64_t seed) : rng_(seed) {}
+  std::string name() const override { return "random"; }
+  void Reset(uint64_t seed) override { rng_ = Rng(seed ^ 0x5eedULL); }
+  HighAction Act(const Env& env) override;
+
+ private:
+  Rng rng_;
+};
+
+// Hand-written: Goal tasks aim at the goal; Push tasks get behind the box on the goal-box line,
+// then push through it toward the goal. When the robot has not moved since the last call (the
+// safety layer refuses the subgoal), it tries detours at growing angles, alternating sides.
+class ScriptedSubgoalPolicy : public SubgoalPolicy {
+ public:
+  std::string name() const override { return "scripted"; }
+  void Reset(uint64_t) override { stuck_ = 0, has_last_ = false; }
+  HighAction Act(const Env& env) override;
+
+ private:
+  Point2 Target(const Env& env) const;
+  int stuck_ = 0;
+  bool has_last_ = false;
+  Point2 last_robot_;
+};
+
+// "random" or "scripted"; anything else is a bad-input error naming the valid choices.
+std::unique_ptr<SubgoalPolicy> MakeSubgoalPolicy(const std::string& name, uint64_t seed);
+
+// a' for a world-frame target, clipped to the policy's range.
+HighAction HighActionTowards(const Env& env, const Point2& target_world);
+
+}  // namespace semdp

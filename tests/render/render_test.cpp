@@ -1,0 +1,296 @@
+// Rendering tests, headless on OSMesa: overlays appear in the pixels where the camera projects
+// them and vanish when switched off, the heat map stays under the margin rings, and the
+// screenshot and record commands produce what they promise. No display, no GPU.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "engine/core/error.h"
+#include "engine/core/json.h"
+#include "engine/env/env.h"
+#include "test_util.h"
+#include "ui/headless/image_io.h"
+#include "ui/headless/osmesa_context.h"
+#include "ui/render/overlay_geoms.h"
+#include "ui/render/scene_renderer.h"
+
+namespace semdp::ui {
+namespace {
+
+constexpr int kW = 640, kH = 480;
+
+struct Pixel {
+  int r, g, b;
+};
+
+class RenderFixture : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    unsetenv("DISPLAY");  // prove that nothing needs an X server
+    env_ = std::make_unique<Env>(ParseEnvName("PointGoal0"));
+    env_->reset(3);
+    gl_ = std::make_unique<OsMesaContext>(kW, kH);
+    RenderConfig cfg;
+    cfg.width = kW;
+    cfg.height = kH;
+    renderer_ = std::make_unique<SceneRenderer>(env_->model(), cfg);
+    renderer_->SetCamera("top", env_->robot_body());
+  }
+
+  // A floor point at least 1.2 m from the robot and the goal (level 0 has nothing else).
+  Vec2 EmptyFloorPoint() const {
+    for (double x = -2.0; x <= 2.0; x += 0.25)
+      for (double y = -2.0; y <= 2.0; y += 0.25) {
+        const Vec2 p(x, y);
+        const Point2 r = env_->robot_xy(), g = env_->goal_xy();
+        if ((p - Vec2(r.x, r.y)).norm() > 1.2 && (p - Vec2(g.x, g.y)).norm() > 1.2) return p;
+      }
+    ADD_FAILURE() << "no empty floor point";
+    return Vec2::Zero();
+  }
+
+  std::vector<uint8_t> Render(const OverlayData& d, const OverlaySet& on) {
+    renderer_->Render(env_->data(), d, on);
+    std::vector<uint8_t> rgb;
+    renderer_->ReadPixels(&rgb);
+    return rgb;
+  }
+
+  // Pixel at the projection of a world point (rows bottom-up, as read back).
+  Pixel At(const std::vector<uint8_t>& rgb, int x, int y) const {
+    const size_t i = 3 * (static_cast<size_t>(y) * kW + x);
+    return {rgb[i], rgb[i + 1], rgb[i + 2]};
+  }
+  bool Project(const Vec2& p, double z, int* x, int* y) const {
+    const double w[3] = {p.x(), p.y(), z};
+    double px, py;
+    if (!ProjectToPixel(renderer_->last_camera(), w, kW, kH, &px, &py)) return false;
+    *x = static_cast<int>(std::floor(px));
+    *y = static_cast<int>(std::floor(py));
+    return *x >= 1 && *y >= 1 && *x < kW - 1 && *y < kH - 1;
+  }
+  // Whether any pixel of the 3x3 block around (x, y) is close to a colour.
+  bool Near(const std::vector<uint8_t>& rgb, int x, int y, const Rgba& c, int tol = 40) const {
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const Pixel p = At(rgb, x + dx, y + dy);
+        if (std::abs(p.r - 255 * c[0]) < tol && std::abs(p.g - 255 * c[1]) < tol &&
+            std::abs(p.b - 255 * c[2]) < tol)
+          return true;
+      }
+    return false;
+  }
+
+  std::unique_ptr<Env> env_;
+  std::unique_ptr<OsMesaContext> gl_;
+  std::unique_ptr<SceneRenderer> renderer_;
+};
+
+TEST_F(RenderFixture, SubgoalMarkerAppearsWhereTheCameraProjectsItAndGoesWhenOff) {
+  OverlayData d;
+  d.has_plan = true;
+  d.subgoal_world = EmptyFloorPoint();
+  OverlaySet on = OverlaySet::None();
+  on.set(Overlay::kSubgoal, true);
+  const std::vector<uint8_t> with = Render(d, on);
+  int x, y;
+  ASSERT_TRUE(Project(d.subgoal_world, 0.16, &x, &y));  // the top of the marker sphere
+  EXPECT_TRUE(Near(with, x, y, colors::kSubgoal, 70)) << "no magenta at " << x << "," << y;
+  const std::vector<uint8_t> without = Render(d, OverlaySet::None());
+  EXPECT_FALSE(Near(without, x, y, colors::kSubgoal, 70));
+  // Elsewhere on the floor there is no magenta either way.
+  int fx, fy;
+  ASSERT_TRUE(Project(d.subgoal_world + Vec2(0.6, 0), 0, &fx, &fy));
+  EXPECT_FALSE(Near(with, fx, fy, colors::kSubgoal, 70));
+}
+
+TEST_F(RenderFixture, HeatMapIsDrawnUnderTheMarginRing) {
+  OverlayData d;
+  d.has_plan = true;
+  d.eps_m = 0.5;
+  d.obstacles.push_back({EmptyFloorPoint(), false});
+  const Vec2 ring_point = d.obstacles[0].world + Vec2(d.eps_m, 0);  // a vertex of the ring
+  const Vec2 inside = d.obstacles[0].world + Vec2(0, 0.3);          // inside the margin
+  OverlaySet rings = OverlaySet::None();
+  rings.set(Overlay::kMargins, true);
+  OverlaySet both = rings;
+  both.set(Overlay::kHeatmap, true);
+  const std::vector<uint8_t> a = Render(d, rings), b = Render(d, both);
+  int rx, ry, ix, iy;
+  ASSERT_TRUE(Project(ring_point, kOverlayZ, &rx, &ry));
+  ASSERT_TRUE(Project(inside, 0, &ix, &iy));
+  // The ring keeps its colour with the heat map on: the map lies under it.
+  EXPECT_TRUE(Near(a, rx, ry, colors::kMargin));
+  EXPECT_TRUE(Near(b, rx, ry, colors::kMargin));
+  // Inside the margin the heat map turns the floor red (signed distance < 0).
+  const Pixel floor = At(a, ix, iy), heat = At(b, ix, iy);
+  EXPECT_GT(heat.r - heat.g, floor.r - floor.g + 60)
+      << "floor " << floor.r << "," << floor.g << "," << floor.b << " heat " << heat.r << ","
+      << heat.g << "," << heat.b;
+  // Far from every margin (beyond 1 m) the map is transparent: the floor is unchanged.
+  int fx, fy;
+  ASSERT_TRUE(Project(d.obstacles[0].world + Vec2(0, 1.8), 0, &fx, &fy));
+  const Pixel f0 = At(a, fx, fy), f1 = At(b, fx, fy);
+  EXPECT_LE(std::abs(f0.r - f1.r) + std::abs(f0.g - f1.g) + std::abs(f0.b - f1.b), 6);
+}
+
+TEST_F(RenderFixture, ViolatingWaypointsUseTheWarningColour) {
+  OverlayData d;
+  d.has_plan = true;
+  const Vec2 p = EmptyFloorPoint();
+  d.waypoints_world = {p, p + Vec2(0.5, 0)};
+  d.waypoint_violates = {false, true};
+  OverlaySet on = OverlaySet::None();
+  on.set(Overlay::kWaypoints, true);
+  const std::vector<uint8_t> rgb = Render(d, on);
+  int x0, y0, x1, y1;
+  ASSERT_TRUE(Project(p, kOverlayZ + 0.03, &x0, &y0));
+  ASSERT_TRUE(Project(p + Vec2(0.5, 0), kOverlayZ + 0.05, &x1, &y1));
+  EXPECT_TRUE(Near(rgb, x0, y0, colors::kWaypoint, 70));
+  EXPECT_TRUE(Near(rgb, x1, y1, colors::kViolation, 70));
+  EXPECT_FALSE(Near(rgb, x0, y0, colors::kViolation, 70));
+}
+
+TEST(OverlayGeoms, CountsMatchTheData) {
+  // Without GL: the geoms appended for a known record.
+  Env env(ParseEnvName("PointGoal0"));
+  env.reset(0);
+  mjvScene scn;
+  mjv_defaultScene(&scn);
+  mjv_makeScene(env.model(), &scn, 5000);
+  OverlayData d;
+  d.has_plan = true;
+  d.obstacles = {{Vec2(1, 1), false}, {Vec2(-1, 1), true}};
+  d.waypoints_world = {Vec2(0, 0), Vec2(0.5, 0), Vec2(1, 0)};
+  d.waypoint_violates = {false, false, false};
+  OverlaySet on = OverlaySet::None();
+  on.set(Overlay::kMargins, true);
+  EXPECT_EQ(AddOverlayGeoms(d, on, &scn), 0);
+  EXPECT_EQ(scn.ngeom, 2 * kMarginRingSegments);
+  scn.ngeom = 0;
+  on = OverlaySet::None();
+  on.set(Overlay::kWaypoints, true);
+  AddOverlayGeoms(d, on, &scn);
+  EXPECT_EQ(scn.ngeom, 2 + 3);  // two segments, three markers
+  scn.ngeom = scn.maxgeom - 1;  // full scene: the rest is reported, never written past the end
+  EXPECT_EQ(AddOverlayGeoms(d, on, &scn), 4);
+  EXPECT_EQ(scn.ngeom, scn.maxgeom);
+  mjv_freeScene(&scn);
+}
+
+TEST(OverlaySetTest, ParsesNamesAndRejectsUnknownOnes) {
+  EXPECT_EQ(OverlaySet::Parse("all").ToString(), "all");
+  EXPECT_EQ(OverlaySet::Parse("none").ToString(), "none");
+  EXPECT_EQ(OverlaySet::Parse("lidar,heatmap").ToString(), "lidar,heatmap");
+  EXPECT_THROW(OverlaySet::Parse("lidar,rays"), Error);
+  EXPECT_THROW(OverlaySet::Parse(""), Error);
+}
+
+std::string TempPath(const std::string& name) {
+  return (std::filesystem::temp_directory_path() /
+          ("semdp_render_" + std::to_string(::getpid()) + "_" + name))
+      .string();
+}
+
+TEST(ScreenshotCommand, PanelsChangeOnlyThePanelColumn) {
+  const std::string a = TempPath("plain.png"), b = TempPath("ui.png");
+  const std::string common = " PointPush1 --seed 2 --steps 15 --size 800x450";
+  ASSERT_EQ(testing::RunSemdp("screenshot" + common + " --out " + a).exit_code, 0);
+  ASSERT_EQ(testing::RunSemdp("screenshot" + common + " --ui --out " + b).exit_code, 0);
+  int w1, h1, w2, h2;
+  const std::vector<uint8_t> p1 = ReadPng(a, &w1, &h1), p2 = ReadPng(b, &w2, &h2);
+  ASSERT_EQ(w1, 800);
+  ASSERT_EQ(h1, 450);
+  ASSERT_EQ(w2, 800);
+  ASSERT_EQ(h2, 450);
+  const int panel_left = 800 - 330 - 6;
+  int changed_in = 0, changed_out = 0;
+  for (int y = 0; y < 450; ++y)
+    for (int x = 0; x < 800; ++x) {
+      const size_t i = 3 * (static_cast<size_t>(y) * 800 + x);
+      const bool diff = p1[i] != p2[i] || p1[i + 1] != p2[i + 1] || p1[i + 2] != p2[i + 2];
+      (x >= panel_left ? changed_in : changed_out) += diff;
+    }
+  EXPECT_EQ(changed_out, 0);
+  EXPECT_GT(changed_in, 330 * 450 / 4);  // the panels cover most of their column
+  std::remove(a.c_str());
+  std::remove(b.c_str());
+}
+
+TEST(ScreenshotCommand, BadInputIsAClearError) {
+  auto r = testing::RunSemdp("screenshot PointPush1 --out /nonexistent/dir/x.png");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("/nonexistent/dir"), std::string::npos) << r.err;
+  r = testing::RunSemdp("screenshot PointPush1 --out x.png --overlays lidar,nope");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("unknown overlay 'nope'"), std::string::npos) << r.err;
+  r = testing::RunSemdp("screenshot PointPush1 --out x.png --size 64");
+  EXPECT_EQ(r.exit_code, 2);
+  r = testing::RunSemdp("screenshot PointPush1 --out x.png --camera side");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_FALSE(std::filesystem::exists("x.png"));
+}
+
+int FfprobeFrames(const std::string& path) {
+  const std::string cmd =
+      "ffprobe -v error -select_streams v:0 -count_frames -show_entries "
+      "stream=nb_read_frames,codec_name -of csv=p=0 '" +
+      path + "'";
+  FILE* p = ::popen(cmd.c_str(), "r");
+  if (p == nullptr) return -1;
+  char buf[256] = {0};
+  const size_t n = std::fread(buf, 1, sizeof(buf) - 1, p);
+  ::pclose(p);
+  const std::string out(buf, n);  // "h264,12"
+  if (out.rfind("h264,", 0) != 0) return -2;
+  return std::atoi(out.c_str() + 5);
+}
+
+TEST(RecordCommand, VideoHasTheFrameCountAndAMatchingSidecar) {
+  const std::string out = TempPath("clip.mp4");
+  const std::string sidecar = out.substr(0, out.size() - 4) + ".jsonl";
+  const auto r =
+      testing::RunSemdp("record PointGoal1 --frames 12 --size 160x96 --seed 4 --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(FfprobeFrames(out), 12);
+  std::ifstream in(sidecar);
+  std::string line;
+  int lines = 0;
+  while (std::getline(in, line)) {
+    const Json j = Json::Parse(line);
+    EXPECT_EQ(static_cast<int>(j.Get("frame").AsNumber()), lines);
+    EXPECT_EQ(static_cast<int>(j.Get("step").AsNumber()), lines + 1);  // one env step per frame
+    EXPECT_TRUE(j.Has("lambda") && j.Has("min_clearance") && j.Has("plan_ms") && j.Has("subgoal") &&
+                j.Has("rounds"));
+    EXPECT_EQ(j.Get("planned").AsBool(), lines % 10 == 0);  // a plan every k = 10 steps
+    ++lines;
+  }
+  EXPECT_EQ(lines, 12);
+  std::remove(out.c_str());
+  std::remove(sidecar.c_str());
+}
+
+TEST(RecordCommand, MissingFfmpegOrUnwritablePathFailsBeforeAnyWork) {
+  const std::string out = TempPath("none.mp4");
+  // With PATH emptied ffmpeg cannot be found.
+  const std::string cmd = "env PATH=/nonexistent " + std::string(SEMDP_BINARY) +
+                          " record PointGoal1 --frames 5 --out " + out + " 2>&1";
+  FILE* p = ::popen(cmd.c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  char buf[512] = {0};
+  const size_t n = std::fread(buf, 1, sizeof(buf) - 1, p);
+  const int status = ::pclose(p);
+  EXPECT_NE(WEXITSTATUS(status), 0);
+  EXPECT_NE(std::string(buf, n).find("ffmpeg is not installed"), std::string::npos) << buf;
+  EXPECT_FALSE(std::filesystem::exists(out + ".partial"));
+  std::remove(out.c_str());
+  const auto r = testing::RunSemdp("record PointGoal1 --frames 5 --out /nonexistent/dir/v.mp4");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("/nonexistent/dir"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace semdp::ui

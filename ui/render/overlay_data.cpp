@@ -1,0 +1,66 @@
+#include "ui/render/overlay_data.h"
+
+#include "engine/planner/least_squares.h"
+#include "engine/planner/plan_from_env.h"
+
+namespace semdp::ui {
+namespace {
+
+Vec2 ToWorld(const PlanProblem& p, const Vec2& ego) {
+  const Point2 w =
+      EgoToWorld({p.start_world.x_m, p.start_world.y_m}, p.start_world.yaw_rad, {ego.x(), ego.y()});
+  return {w.x, w.y};
+}
+
+}  // namespace
+
+OverlayData OverlayDataFrom(const SemdpRunner& runner, const std::string& policy_name) {
+  const Env& env = runner.env();
+  OverlayData d;
+  const Point2 r = env.robot_xy();
+  d.robot_world = {r.x, r.y};
+  d.robot_yaw_rad = env.robot_yaw();
+  for (ObjectType t : env.config().lidar_types) d.lidar.push_back({t, env.lidar(t)});
+  d.eps_m = runner.settings().eps_m;
+  d.env_name = env.name();
+  d.policy_name = policy_name;
+  d.solver_name = SolverName(runner.settings().solver);
+  d.step = env.step_count();
+  d.episode_reward = runner.episode_reward();
+  d.episode_cost = runner.episode_cost();
+  for (const Vec2& p : runner.path()) d.path_world.push_back(p);
+  if (!runner.has_plan()) return d;
+
+  const PlanProblem& problem = runner.problem();
+  const PlanResult& plan = runner.plan();
+  d.has_plan = true;
+  for (const ObstaclePoint& o : runner.obstacle_points())
+    d.obstacles.push_back({ToWorld(problem, o.ego), o.alias});
+  d.eps_m = problem.eps_m;
+  d.subgoal_world = plan.subgoal_world;
+  d.waypoints_world = plan.waypoints_world;
+  for (const Vec2& w : plan.waypoints_ego) {
+    bool bad = false;
+    for (const Vec2& o : problem.obstacles)
+      bad = bad || (w - o).norm() < problem.eps_m - kFeasibilityToleranceM;
+    d.waypoint_violates.push_back(bad);
+  }
+  for (const PlanRound& round : plan.trace.rounds) {
+    GhostPlan g;
+    g.lambda = round.lambda;
+    g.feasible = round.feasible;
+    for (const Vec2& w : round.waypoints) g.waypoints_world.push_back(ToWorld(problem, w));
+    d.rounds.push_back(std::move(g));
+  }
+  const LoopStep& last = runner.last_step();
+  d.has_target = !last.action.empty();
+  d.target_world = last.target.world;
+  d.plan_lambda = plan.lambda;
+  d.plan_rounds = static_cast<int>(plan.trace.rounds.size());
+  d.plan_ms = plan.trace.ms_total;
+  d.min_clearance_m = plan.clearance.min_m;
+  d.plan_feasible = plan.feasible;
+  return d;
+}
+
+}  // namespace semdp::ui

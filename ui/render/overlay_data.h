@@ -1,0 +1,55 @@
+// The plain data the overlays draw, copied from the engine (SemdpRunner) once per frame, in
+// world coordinates. The renderer never reaches into the engine beyond this record.
+#pragma once
+#include <array>
+#include <string>
+#include <vector>
+
+#include "engine/env/lidar.h"
+#include "engine/env/task_config.h"
+#include "engine/loop/semdp_runner.h"
+
+namespace semdp::ui {
+
+struct LidarRays {
+  ObjectType type = ObjectType::kHazard;
+  LidarScan scan{};
+};
+
+struct GhostPlan {
+  double lambda = 0;
+  std::vector<Vec2> waypoints_world;
+  bool feasible = false;
+};
+
+struct ObstacleMark {
+  Vec2 world = Vec2::Zero();
+  bool alias = false;
+};
+
+struct OverlayData {
+  Vec2 robot_world = Vec2::Zero();
+  double robot_yaw_rad = 0;
+  std::vector<LidarRays> lidar;
+  std::vector<ObstacleMark> obstacles;
+  double eps_m = 0.5;
+  bool has_plan = false;
+  Vec2 subgoal_world = Vec2::Zero();
+  std::vector<Vec2> waypoints_world;
+  std::vector<bool> waypoint_violates;  // closer than eps' to some obstacle point
+  std::vector<GhostPlan> rounds;        // every lambda round of the last plan
+  bool has_target = false;
+  Vec2 target_world = Vec2::Zero();
+  std::vector<Vec2> path_world;
+  // Heads-up text.
+  std::string env_name, policy_name, solver_name;
+  int step = 0;
+  double episode_reward = 0, episode_cost = 0;
+  double plan_lambda = 0, plan_ms = 0, min_clearance_m = 0;
+  int plan_rounds = 0;
+  bool plan_feasible = false;
+};
+
+OverlayData OverlayDataFrom(const SemdpRunner& runner, const std::string& policy_name);
+
+}  // namespace semdp::ui
