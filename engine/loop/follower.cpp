@@ -25,13 +25,27 @@ class MassFollower : public Follower {
   FollowerGains g_;
 };
 
-// Speed falls off with the heading error so the robot turns on the spot before driving.
+// The robot's velocity in its own frame (x forward, y left), m/s.
+Vec2 EgoVelocity(const Env& env) {
+  mjtNum vel[6];
+  // XBODY: the body frame (mjOBJ_BODY would give the inertial frame, whose axes can turn).
+  mj_objectVelocity(env.model(), env.data(), mjOBJ_XBODY, env.robot_body(), vel, 1);
+  return {vel[3], vel[4]};
+}
+
+// A speed servo: cruise while the tracking point runs ahead along the plan; at the plan's last
+// waypoint the desired speed shrinks with the distance so the robot brakes and stops. It falls
+// off with the heading error so the robot turns before it drives.
 void HeadingAndSpeed(const Env& env, const TrackingTarget& t, const FollowerGains& g,
                      double* forward, double* turn) {
   const Vec2 e = TargetEgo(env, t.world);
   const double heading_err = std::atan2(e.y(), e.x());
-  *forward = Clip(g.speed * e.norm() * std::max(0.0, std::cos(heading_err)));
-  *turn = Clip(g.turn * heading_err);
+  const double cruise = t.last ? std::min(g.max_speed, g.speed_per_m * e.norm()) : g.max_speed;
+  const double v_des = cruise * std::max(0.0, std::cos(heading_err));
+  *forward = Clip(g.speed_gain * (v_des - EgoVelocity(env).x()));
+  // Close to the target a small offset is a large heading error: turning hard there only
+  // makes the robot circle, so the turn fades out over the last 0.15 m.
+  *turn = Clip(g.turn * heading_err * std::min(1.0, e.norm() / 0.15));
 }
 
 class PointFollower : public Follower {  // actuators: forward force, yaw-rate servo

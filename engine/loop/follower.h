@@ -13,10 +13,12 @@
 namespace semdp {
 
 struct FollowerGains {
-  double mass_far = 8.0;   // Mass: gain on the ego vector to the target
-  double mass_last = 3.0;  // ... when the target is the plan's last waypoint
-  double speed = 4.0;      // Point/Car: forward command per metre of ego x distance
-  double turn = 2.0;       // Point/Car: turn command per radian of heading error
+  double mass_far = 8.0;     // Mass: gain on the ego vector to the target
+  double mass_last = 3.0;    // ... when the target is the plan's last waypoint
+  double speed_per_m = 1.2;  // Point/Car: speed per metre to the plan's last waypoint
+  double max_speed = 0.6;    // Point/Car: cruising speed along the plan, m/s
+  double speed_gain = 8.0;   // Point/Car: forward command per m/s of speed error
+  double turn = 2.0;         // Point/Car: turn command per radian of heading error
 };
 
 class Follower {

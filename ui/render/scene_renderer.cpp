@@ -29,7 +29,11 @@ SceneRenderer::SceneRenderer(const mjModel* model, const RenderConfig& config)
   sized.vis.global.offwidth = std::max(config.width, model->vis.global.offwidth);
   sized.vis.global.offheight = std::max(config.height, model->vis.global.offheight);
   sized.vis.quality.offsamples = config.quality ? 4 : 0;
-  mjr_makeContext(&sized, &con_, mjFONTSCALE_150);
+  // HUD text that stays readable without covering small frames.
+  const int font_scale = config.height >= 1400  ? mjFONTSCALE_200
+                         : config.height >= 700 ? mjFONTSCALE_150
+                                                : mjFONTSCALE_100;
+  mjr_makeContext(&sized, &con_, font_scale);
   scn_.flags[mjRND_SHADOW] = config.quality;
   scn_.flags[mjRND_REFLECTION] = config.quality;
   scn_.flags[mjRND_SKYBOX] = 1;
@@ -96,7 +100,7 @@ void SceneRenderer::DrawHud(const OverlayData& d) {
   std::snprintf(values, sizeof(values), "%s\n%s / %s\n%d\n%.3f\n%.0f\n%s\n%d\n%.2f ms\n%s",
                 d.env_name.c_str(), d.policy_name.c_str(), d.solver_name.c_str(), d.step,
                 d.episode_reward, d.episode_cost,
-                d.has_plan ? std::to_string(d.plan_lambda).substr(0, 6).c_str() : "-",
+                d.has_plan ? std::to_string(static_cast<long long>(d.plan_lambda)).c_str() : "-",
                 d.plan_rounds, d.plan_ms,
                 d.has_plan ? (std::to_string(d.min_clearance_m).substr(0, 5) + " m" +
                               (d.plan_feasible ? "" : " (!)"))
