@@ -2,8 +2,9 @@
 # semdp setup for a fresh Debian 12 machine: installs the Debian packages that are missing
 # (apt-get, with sudo when not root), builds, then runs what you ask for.
 #
-#   ./setup.sh          set up and run the main job: the viewer on a trained PointPush1 agent,
-#                       or without a display the headless recorder (prints where the video is)
+#   ./setup.sh          set up and run the main job: the viewer when there is one and a display,
+#                       else the headless recorder: one PointPush1 episode with every overlay and
+#                       the debugger's panels, written to out/PointPush1.mp4
 #   ./setup.sh test     set up and run every test: the CTest suite (unit, command-line,
 #                       rendering and format tests), then the unit tests again under
 #                       AddressSanitizer and UndefinedBehaviorSanitizer
@@ -53,12 +54,11 @@ main_job() {
   if [ -n "${DISPLAY:-}" ] && ./build/semdp view --help >/dev/null 2>&1; then
     exec ./build/semdp view PointPush1
   fi
-  if ./build/semdp record --help >/dev/null 2>&1; then
-    mkdir -p out
-    ./build/semdp record PointPush1 --out out/PointPush1.mp4 --episodes 1 --ui --overlays all
-  else
-    echo "setup: built; no display and no recorder in this build: try ./build/semdp --help"
-  fi
+  # No viewer in this build yet, or no display: the headless equivalent.
+  mkdir -p out
+  ./build/semdp record PointPush1 --out out/PointPush1.mp4 --episodes 1 --seed 2 --ui \
+    --overlays all --size 1280x720
+  echo "setup: the video is out/PointPush1.mp4 (per-frame numbers in out/PointPush1.jsonl)"
 }
 
 install_packages

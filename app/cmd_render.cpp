@@ -71,6 +71,7 @@ int RunScreenshot(const Args& args) {
     if (session.done()) ThrowBadInput("the episode ended at step " + std::to_string(i));
     session.Step();
   }
+  if (!session.runner().has_plan()) session.runner().PlanNow();  // show the first plan
   std::vector<uint8_t> rgb;
   session.RenderFrame(&rgb);
   ui::WritePngAtomic(out, rgb, choice.width, choice.height);
@@ -104,7 +105,11 @@ int RunRecord(const Args& args) {
   const int frames_wanted = cmd.Has("frames") ? cmd.GetInt("frames", 1) : -1;
   const int fps = cmd.GetInt("fps", 1);
   const RenderChoice choice = ParseRenderOptions(cmd);
-  // Everything that can fail cheaply fails before any work: ffmpeg, paths, sizes.
+  // Everything that can fail cheaply fails before any work: ffmpeg, paths, sizes, robots.
+  if (spec.robot == Robot::kAnt)
+    ThrowBadInput(spec.Name() +
+                  ": the Ant has no analytic follower; a learned one is not shipped"
+                  " yet (semdp screenshot can show its first plan)");
   if (ui::FindOnPath("ffmpeg").empty())
     ThrowRuntime("ffmpeg is not installed (apt-get install ffmpeg)");
   ui::CheckWritable(out);

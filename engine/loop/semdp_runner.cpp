@@ -14,7 +14,9 @@ void SemdpRunner::set_settings(const LoopSettings& s) {
   if (s.env_steps_per_high_step < 1)
     ThrowBadInput("k (env steps per high-level step) must be >= 1");
   if (!planner_ || planner_->kind() != s.solver) planner_ = MakePlanner(s.solver);
-  follower_ = MakeAnalyticFollower(env_->spec().robot, s.gains);
+  follower_.reset();
+  if (env_->spec().robot != Robot::kAnt)
+    follower_ = MakeAnalyticFollower(env_->spec().robot, s.gains);
   tracking_.set_min_dist_m(s.tracking_min_dist_m);
   settings_ = s;
 }
@@ -27,6 +29,7 @@ void SemdpRunner::Reset(uint64_t seed) {
   path_.clear();
   episode_reward_ = episode_cost_ = 0;
   plans_ = steps_in_high_ = 0;
+  fresh_plan_ = false;
   plan_ms_.clear();
   last_ = LoopStep{};
 }
@@ -59,18 +62,31 @@ void SemdpRunner::Replan() {
   PlanFromHere();
 }
 
+void SemdpRunner::PlanNow() {
+  const HighAction a = policy_->Act(*env_);
+  for (double v : a)
+    if (!std::isfinite(v) || v < -1 || v > 1)
+      ThrowBadInput("the high-level policy gave a' outside [-1, 1]");
+  subgoal_ego_ = Vec2(kSubgoalRangeM * a[0], kSubgoalRangeM * a[1]);
+  PlanFromHere();
+  ++plans_;
+  plan_ms_.push_back(plan_.trace.ms_total);
+  steps_in_high_ = 0;
+  fresh_plan_ = true;
+}
+
 const LoopStep& SemdpRunner::Step() {
   if (env_->done()) ThrowBadInput("the episode has ended: reset first");
+  if (!follower_)
+    ThrowBadInput(env_->spec().Name() +
+                  ": the Ant has no analytic follower; a learned one is not shipped yet");
   LoopStep step;
-  if (!has_plan_ || steps_in_high_ == 0) {
-    const HighAction a = policy_->Act(*env_);
-    for (double v : a)
-      if (!std::isfinite(v) || v < -1 || v > 1)
-        ThrowBadInput("the high-level policy gave a' outside [-1, 1]");
-    subgoal_ego_ = Vec2(kSubgoalRangeM * a[0], kSubgoalRangeM * a[1]);
-    PlanFromHere();
-    ++plans_;
-    plan_ms_.push_back(plan_.trace.ms_total);
+  if (fresh_plan_) {
+    step.planned = true;  // planned by PlanNow() for this step
+    fresh_plan_ = false;
+  } else if (!has_plan_ || steps_in_high_ == 0) {
+    PlanNow();
+    fresh_plan_ = false;
     step.planned = true;
   }
   const Point2 r = env_->robot_xy();

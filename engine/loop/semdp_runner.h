@@ -43,7 +43,8 @@ struct LoopStep {
 
 class SemdpRunner {
  public:
-  // `env` and `policy` must outlive the runner.
+  // `env` and `policy` must outlive the runner. Robots without an analytic follower (Ant)
+  // can be planned for, but Step() throws a clear error for them.
   SemdpRunner(Env* env, SubgoalPolicy* policy, const LoopSettings& settings = {});
 
   void Reset(uint64_t seed);  // env and policy
@@ -51,6 +52,9 @@ class SemdpRunner {
   const LoopStep& Step();
   // Replans from the current state with the last subgoal (after a settings change).
   void Replan();
+  // Starts a high-level step now: asks the policy for a subgoal and plans, without stepping
+  // (the next Step() follows this plan). Used to show the first plan before the robot moves.
+  void PlanNow();
 
   Env& env() { return *env_; }
   const Env& env() const { return *env_; }
@@ -86,6 +90,7 @@ class SemdpRunner {
   std::deque<Vec2> path_;
   double episode_reward_ = 0, episode_cost_ = 0;
   int plans_ = 0, steps_in_high_ = 0;
+  bool fresh_plan_ = false;  // PlanNow() planned; the next Step() uses it
   std::vector<double> plan_ms_;
 };
 

@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Regenerates every image in screenshots/ with `semdp screenshot` (headless, OSMesa).
+# Usage: scripts/make-screenshots.sh [path/to/semdp]   (default: build/semdp)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+semdp=${1:-build/semdp}
+out=screenshots
+shot() { local name=$1; shift; "$semdp" screenshot "$@" --out "$out/$name.png"; }
+
+# The debugger: a PointPush2 plan that needed five lambda rounds (ghosts), with the panels.
+shot pointpush2_debugger PointPush2 --seed 4 --steps 231 --ui
+# Each robot with every overlay.
+shot massgoal1_top MassGoal1 --seed 0 --steps 51 --camera top --size 960x720
+shot carpush2_follow CarPush2 --seed 1 --steps 11
+shot pointgoal2_near PointGoal2 --seed 3 --steps 31 --camera fixednear
+shot antpush1_first_plan AntPush1 --seed 1
+# Overlays one at a time: LiDAR rays and the obstacle points they give, then the margins and the
+# clearance heat map on the same state.
+shot pointpush1_lidar PointPush1 --seed 2 --steps 61 --overlays lidar,obstacles,hud
+shot pointpush1_heatmap PointPush1 --seed 2 --steps 61 --overlays obstacles,margins,heatmap,waypoints,subgoal
