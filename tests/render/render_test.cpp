@@ -197,7 +197,10 @@ std::string TempPath(const std::string& name) {
 
 TEST(ScreenshotCommand, PanelsChangeOnlyThePanelColumn) {
   const std::string a = TempPath("plain.png"), b = TempPath("ui.png");
-  const std::string common = " PointPush1 --seed 2 --steps 15 --size 800x450";
+  // Every overlay but the HUD, whose solve time differs from run to run.
+  const std::string common =
+      " PointPush1 --seed 2 --steps 15 --size 800x450 --overlays "
+      "lidar,obstacles,margins,subgoal,waypoints,rounds,tracking,path,heatmap";
   ASSERT_EQ(testing::RunSemdp("screenshot" + common + " --out " + a).exit_code, 0);
   ASSERT_EQ(testing::RunSemdp("screenshot" + common + " --ui --out " + b).exit_code, 0);
   int w1, h1, w2, h2;
