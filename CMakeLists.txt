@@ -27,6 +27,7 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(OPENBLAS REQUIRED IMPORTED_TARGET openblas)
 
 # Where the program finds assets/ and shaders/ at run time (overridable with SEMDP_ROOT).
 set(SEMDP_SOURCE_ROOT "${CMAKE_SOURCE_DIR}")
@@ -36,7 +37,8 @@ file(GLOB_RECURSE SEMDP_ENGINE_SOURCES CONFIGURE_DEPENDS engine/*.cpp)
 add_library(semdp_engine STATIC ${SEMDP_ENGINE_SOURCES})
 target_include_directories(semdp_engine PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_definitions(semdp_engine PUBLIC SEMDP_SOURCE_ROOT="${SEMDP_SOURCE_ROOT}")
-target_link_libraries(semdp_engine PUBLIC mujoco::mujoco Eigen3::Eigen PkgConfig::IPOPT)
+target_link_libraries(semdp_engine PUBLIC mujoco::mujoco Eigen3::Eigen PkgConfig::IPOPT
+                      PkgConfig::OPENBLAS)
 
 # ---- ui: scene, overlays, heat map and panels. Calls GL but links no GL library: the
 # executable brings the provider (OSMesa headless, libGL in the window), never both. ----

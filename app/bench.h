@@ -7,5 +7,6 @@ namespace semdp::app {
 
 int BenchPlan(const Args& args);
 int BenchRender(const Args& args);
+int BenchSac(const Args& args);
 
 }  // namespace semdp::app

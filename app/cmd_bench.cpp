@@ -84,10 +84,11 @@ int BenchEnv(const Args& args) {
 int RunBench(const Args& args) {
   if (args.empty() || args[0] == "--help" || args[0] == "-h") {
     std::printf(
-        "usage: semdp bench env|plan|render [options]\n\n"
+        "usage: semdp bench env|plan|render|sac [options]\n\n"
         "  env    env steps per second per robot on Push1\n"
         "  plan   planner time per plan, rounds and feasibility, lm and ipopt\n"
-        "  render headless frames per second with every overlay\n\n"
+        "  render headless frames per second with every overlay\n"
+        "  sac    SAC updates per second at batch 256, hidden 256\n\n"
         "`semdp bench WHAT --help` describes the options.\n");
     return args.empty() ? 2 : 0;
   }
@@ -95,7 +96,8 @@ int RunBench(const Args& args) {
   if (args[0] == "env") return BenchEnv(rest);
   if (args[0] == "plan") return BenchPlan(rest);
   if (args[0] == "render") return BenchRender(rest);
-  ThrowBadInput("unknown benchmark '" + args[0] + "' (valid: env, plan, render)");
+  if (args[0] == "sac") return BenchSac(rest);
+  ThrowBadInput("unknown benchmark '" + args[0] + "' (valid: env, plan, render, sac)");
 }
 
 }  // namespace semdp::app

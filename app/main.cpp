@@ -17,7 +17,7 @@ const std::vector<CommandEntry>& AllCommands() {
       {"eval", "run the SE-MDP loop for episodes: reward, cost, success", RunEval},
       {"screenshot", "render one frame headless (OSMesa) to a PNG", RunScreenshot},
       {"record", "record an H.264 video headless, with a per-frame JSON sidecar", RunRecord},
-      {"bench", "measure speed: bench env | plan | render", RunBench},
+      {"bench", "measure speed: bench env | plan | render | sac", RunBench},
   };
   return commands;
 }

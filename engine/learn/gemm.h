@@ -1,0 +1,44 @@
+// C = alpha op(A) op(B) + beta C for the MLPs. Float goes to OpenBLAS (runtime CPU dispatch,
+// 2-3x Eigen's own kernels here: see `semdp bench sac`); double, used by the gradient checks,
+// stays in Eigen. The rest of the engine's Eigen code is untouched.
+#pragma once
+#include <cblas.h>
+
+#include "engine/learn/mlp_types.h"
+
+namespace semdp::learn {
+
+template <typename T>
+void EigenGemm(const Mat<T>& A, bool ta, const Mat<T>& B, bool tb, T alpha, T beta, Mat<T>* C) {
+  Mat<T> p;
+  if (ta && tb)
+    p.noalias() = A.transpose() * B.transpose();
+  else if (ta)
+    p.noalias() = A.transpose() * B;
+  else if (tb)
+    p.noalias() = A * B.transpose();
+  else
+    p.noalias() = A * B;
+  if (beta == T(0))
+    *C = alpha * p;
+  else
+    *C = alpha * p + beta * *C;
+}
+
+inline void Gemm(const Mat<float>& A, bool ta, const Mat<float>& B, bool tb, float alpha,
+                 float beta, Mat<float>* C) {
+  const int m = static_cast<int>(ta ? A.cols() : A.rows());
+  const int k = static_cast<int>(ta ? A.rows() : A.cols());
+  const int n = static_cast<int>(tb ? B.rows() : B.cols());
+  if (beta == 0.0f) C->resize(m, n);
+  cblas_sgemm(CblasColMajor, ta ? CblasTrans : CblasNoTrans, tb ? CblasTrans : CblasNoTrans, m, n,
+              k, alpha, A.data(), static_cast<int>(A.rows()), B.data(), static_cast<int>(B.rows()),
+              beta, C->data(), m);
+}
+
+inline void Gemm(const Mat<double>& A, bool ta, const Mat<double>& B, bool tb, double alpha,
+                 double beta, Mat<double>* C) {
+  EigenGemm(A, ta, B, tb, alpha, beta, C);
+}
+
+}  // namespace semdp::learn

@@ -1,0 +1,76 @@
+// A fixed-capacity replay buffer of (obs, action, reward, next obs, done) transitions; the
+// oldest are overwritten. Sampling is uniform with the caller's Rng (deterministic).
+#pragma once
+#include <vector>
+
+#include "engine/core/error.h"
+#include "engine/core/rng.h"
+#include "engine/learn/mlp.h"
+
+namespace semdp::learn {
+
+struct Batch {
+  Mat<float> obs, action, next_obs;  // columns are transitions
+  Vec<float> reward, done;
+};
+
+class ReplayBuffer {
+ public:
+  ReplayBuffer(int obs_dim, int act_dim, int capacity)
+      : obs_dim_(obs_dim),
+        act_dim_(act_dim),
+        capacity_(capacity),
+        obs_(obs_dim, capacity),
+        next_(obs_dim, capacity),
+        act_(act_dim, capacity),
+        rew_(capacity),
+        done_(capacity) {
+    if (capacity < 1) ThrowBadInput("the replay buffer needs a positive capacity");
+  }
+
+  void Add(const std::vector<double>& obs, const std::vector<double>& action, double reward,
+           const std::vector<double>& next_obs, bool done) {
+    if (static_cast<int>(obs.size()) != obs_dim_ || static_cast<int>(next_obs.size()) != obs_dim_ ||
+        static_cast<int>(action.size()) != act_dim_)
+      ThrowBadInput("replay transition has the wrong size");
+    for (int i = 0; i < obs_dim_; ++i) {
+      obs_(i, next_index_) = static_cast<float>(obs[i]);
+      next_(i, next_index_) = static_cast<float>(next_obs[i]);
+    }
+    for (int i = 0; i < act_dim_; ++i) act_(i, next_index_) = static_cast<float>(action[i]);
+    rew_(next_index_) = static_cast<float>(reward);
+    done_(next_index_) = done ? 1.0f : 0.0f;
+    next_index_ = (next_index_ + 1) % capacity_;
+    size_ = std::min(size_ + 1, capacity_);
+  }
+
+  int size() const { return size_; }
+  int capacity() const { return capacity_; }
+
+  Batch Sample(int batch, Rng* rng) const {
+    if (size_ == 0) ThrowRuntime("sampling from an empty replay buffer");
+    Batch b;
+    b.obs.resize(obs_dim_, batch);
+    b.next_obs.resize(obs_dim_, batch);
+    b.action.resize(act_dim_, batch);
+    b.reward.resize(batch);
+    b.done.resize(batch);
+    for (int k = 0; k < batch; ++k) {
+      const int i = static_cast<int>(rng->Below(static_cast<uint64_t>(size_)));
+      b.obs.col(k) = obs_.col(i);
+      b.next_obs.col(k) = next_.col(i);
+      b.action.col(k) = act_.col(i);
+      b.reward(k) = rew_(i);
+      b.done(k) = done_(i);
+    }
+    return b;
+  }
+
+ private:
+  int obs_dim_, act_dim_, capacity_;
+  Mat<float> obs_, next_, act_;
+  Vec<float> rew_, done_;
+  int next_index_ = 0, size_ = 0;
+};
+
+}  // namespace semdp::learn
