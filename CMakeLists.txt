@@ -38,7 +38,7 @@ add_library(semdp_engine STATIC ${SEMDP_ENGINE_SOURCES})
 target_include_directories(semdp_engine PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_definitions(semdp_engine PUBLIC SEMDP_SOURCE_ROOT="${SEMDP_SOURCE_ROOT}")
 target_link_libraries(semdp_engine PUBLIC mujoco::mujoco Eigen3::Eigen PkgConfig::IPOPT
-                      PkgConfig::OPENBLAS)
+                      PkgConfig::OPENBLAS PkgConfig::STB)
 
 # ---- ui: scene, overlays, heat map and panels. Calls GL but links no GL library: the
 # executable brings the provider (OSMesa headless, libGL in the window), never both. ----

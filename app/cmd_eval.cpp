@@ -2,12 +2,14 @@
 // planner time (reference section 6 metrics).
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 #include "app/cli.h"
 #include "app/commands.h"
 #include "app/plan_options.h"
 #include "engine/core/clock.h"
 #include "engine/core/json.h"
+#include "engine/learn/trainer.h"
 #include "engine/loop/semdp_runner.h"
 
 namespace semdp::app {
@@ -35,7 +37,7 @@ LoopSettings LoopSettingsFrom(const PlannerChoice& c) {
 
 int RunEval(const Args& args) {
   std::vector<cli::Option> options = {
-      {"policy", "NAME", "high-level policy: scripted|random", "scripted"},
+      {"policy", "NAME|PATH", "scripted | random | a checkpoint from semdp train", "scripted"},
       {"episodes", "N", "episodes", "10"},
       {"seed", "S", "seed of the first episode (episode i uses S+i)", "0"},
       {"single-goal", "", "end each episode at its first success (success rate)", ""},
@@ -54,24 +56,42 @@ int RunEval(const Args& args) {
   const PlannerChoice choice = ParsePlannerOptions(cmd);
   EnvOptions env_options;
   env_options.single_goal = cmd.Has("single-goal");
-  Env env(spec, env_options);
-  std::unique_ptr<SubgoalPolicy> policy = MakeSubgoalPolicy(cmd.Get("policy"), seed);
-  SemdpRunner runner(&env, policy.get(), LoopSettingsFrom(choice));
-
+  const std::string policy_name = cmd.Get("policy");
   std::vector<double> rewards, costs, plan_ms;
   int successes = 0;
   const double t0 = NowSeconds();
-  for (int e = 0; e < episodes; ++e) {
-    runner.Reset(seed + static_cast<uint64_t>(e));
-    while (!env.done()) runner.Step();
-    rewards.push_back(runner.episode_reward());
-    costs.push_back(runner.episode_cost());
-    successes += env.goals_reached() > 0;
-    plan_ms.insert(plan_ms.end(), runner.plan_ms().begin(), runner.plan_ms().end());
+  auto report = [&](int e) {
     const double rate = (e + 1) / (NowSeconds() - t0);
     std::fprintf(stderr,
                  "\reval: episode %d/%d, reward %.2f, cost %.0f, %.2f episodes/s, ETA %.0f s ",
                  e + 1, episodes, rewards.back(), costs.back(), rate, (episodes - e - 1) / rate);
+  };
+  if (policy_name != "scripted" && policy_name != "random") {
+    // A checkpoint: the mean action; the SE-MDP with adaptive lambda, or raw actions.
+    if (!std::filesystem::exists(policy_name))
+      ThrowBadInput("--policy: no such checkpoint '" + policy_name + "' (or use scripted, random)");
+    for (const learn::EvalEpisode& ep :
+         learn::EvaluateCheckpoint(policy_name, spec.Name(), episodes, seed,
+                                   env_options.single_goal, LoopSettingsFrom(choice))) {
+      rewards.push_back(ep.reward);
+      costs.push_back(ep.cost);
+      successes += ep.success;
+      plan_ms.insert(plan_ms.end(), ep.plan_ms.begin(), ep.plan_ms.end());
+      report(static_cast<int>(rewards.size()) - 1);
+    }
+  } else {
+    Env env(spec, env_options);
+    std::unique_ptr<SubgoalPolicy> policy = MakeSubgoalPolicy(policy_name, seed);
+    SemdpRunner runner(&env, policy.get(), LoopSettingsFrom(choice));
+    for (int e = 0; e < episodes; ++e) {
+      runner.Reset(seed + static_cast<uint64_t>(e));
+      while (!env.done()) runner.Step();
+      rewards.push_back(runner.episode_reward());
+      costs.push_back(runner.episode_cost());
+      successes += env.goals_reached() > 0;
+      plan_ms.insert(plan_ms.end(), runner.plan_ms().begin(), runner.plan_ms().end());
+      report(e);
+    }
   }
   std::fprintf(stderr, "\n");
   double rm, rs, cm, cs;
@@ -82,7 +102,7 @@ int RunEval(const Args& args) {
   if (cmd.Has("json")) {
     Json out = Json::Object();
     out.Set("env", spec.Name())
-        .Set("policy", policy->name())
+        .Set("policy", policy_name)
         .Set("episodes", episodes)
         .Set("reward_mean", rm)
         .Set("reward_std", rs)
@@ -95,7 +115,7 @@ int RunEval(const Args& args) {
     std::printf("%s\n", out.Dump().c_str());
   } else {
     std::printf("%s, policy %s, %d episodes (seeds %llu..%llu), solver %s, eps' %.2f m\n",
-                spec.Name().c_str(), policy->name().c_str(), episodes,
+                spec.Name().c_str(), policy_name.c_str(), episodes,
                 static_cast<unsigned long long>(seed),
                 static_cast<unsigned long long>(seed + episodes - 1), SolverName(choice.solver),
                 choice.eps_m);

@@ -14,6 +14,7 @@ int RunInspect(const Args& args);
 int RunPlan(const Args& args);
 int RunBench(const Args& args);
 int RunEval(const Args& args);
+int RunTrain(const Args& args);
 int RunScreenshot(const Args& args);
 int RunRecord(const Args& args);
 

@@ -14,6 +14,7 @@ const std::vector<CommandEntry>& AllCommands() {
       {"envs", "list the environments and their sizes", RunEnvs},
       {"inspect", "reset an environment, step it and print the state", RunInspect},
       {"plan", "plan safe waypoints once from an environment state", RunPlan},
+      {"train", "train SAC in the SE-MDP (or a baseline): log, checkpoints, curves", RunTrain},
       {"eval", "run the SE-MDP loop for episodes: reward, cost, success", RunEval},
       {"screenshot", "render one frame headless (OSMesa) to a PNG", RunScreenshot},
       {"record", "record an H.264 video headless, with a per-frame JSON sidecar", RunRecord},

@@ -29,6 +29,9 @@ class Rng {
     return result;
   }
 
+  // The raw state, for checkpoints.
+  uint64_t* state() { return state_; }
+
   // Uniform in [0, 1).
   double Uniform() { return static_cast<double>(NextU64() >> 11) * 0x1.0p-53; }
   double Uniform(double lo, double hi) { return lo + (hi - lo) * Uniform(); }

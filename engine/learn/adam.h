@@ -46,7 +46,7 @@ class Adam {
   std::vector<Mat<T>>& vW() { return vW_; }
   std::vector<Vec<T>>& mb() { return mb_; }
   std::vector<Vec<T>>& vb() { return vb_; }
-  void set_steps(long long t) { t_ = t; }
+  long long& step_counter() { return t_; }
 
  private:
   Mlp<T>* net_;

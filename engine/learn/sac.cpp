@@ -95,7 +95,12 @@ std::vector<double*> SacAgent::StateScalars() {
 }
 
 std::vector<long long*> SacAgent::StateCounters() {
-  return {&updates_, &alpha_opt_.t_};
+  std::vector<long long*> v = {&updates_, &alpha_opt_.t_, &actor_opt_.step_counter(),
+                               &q1_opt_.step_counter(), &q2_opt_.step_counter()};
+  // The noise generator, so a resumed run draws the same noise it would have.
+  static_assert(sizeof(long long) == sizeof(uint64_t));
+  for (int i = 0; i < 4; ++i) v.push_back(reinterpret_cast<long long*>(rng_.state() + i));
+  return v;
 }
 
 }  // namespace semdp::learn

@@ -53,8 +53,11 @@ std::string OverlaySet::ToString() const {
   if (bits_.all()) return "all";
   if (bits_.none()) return "none";
   std::string s;
-  for (int i = 0; i < kOverlayCount; ++i)
-    if (bits_[i]) s += (s.empty() ? "" : ",") + std::string(OverlayName(static_cast<Overlay>(i)));
+  for (int i = 0; i < kOverlayCount; ++i) {
+    if (!bits_[i]) continue;
+    if (!s.empty()) s += ',';
+    s += OverlayName(static_cast<Overlay>(i));
+  }
   return s;
 }
 

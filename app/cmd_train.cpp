@@ -1,0 +1,89 @@
+// `semdp train`: SAC in the SE-MDP (or a baseline) with progress, a CSV log, checkpoints and a
+// plot of the training curves.
+#include <cstdio>
+
+#include "app/cli.h"
+#include "app/commands.h"
+#include "app/plan_options.h"
+#include "engine/learn/trainer.h"
+
+namespace semdp::app {
+
+LoopSettings LoopSettingsFrom(const PlannerChoice& c);  // cmd_eval.cpp
+
+namespace {
+
+std::string Duration(double s) {
+  char buf[32];
+  if (s >= 3600)
+    std::snprintf(buf, sizeof(buf), "%.1f h", s / 3600);
+  else if (s >= 60)
+    std::snprintf(buf, sizeof(buf), "%.0f min", s / 60);
+  else
+    std::snprintf(buf, sizeof(buf), "%.0f s", s);
+  return buf;
+}
+
+}  // namespace
+
+int RunTrain(const Args& args) {
+  std::vector<cli::Option> options = {
+      {"method", "NAME", "semdp (SAC picks subgoals) | sac (raw actions) | sac-lagrangian",
+       "semdp"},
+      {"steps", "N", "env steps to train to (the paper: 9e6)", "9000000"},
+      {"seed", "S", "seed of the networks, exploration and episodes", "0"},
+      {"out", "DIR", "run directory: log.csv, checkpoint.bin, curves.png", "runs/ENV-METHOD-SEED"},
+      {"resume", "", "continue the run in DIR from its checkpoint", ""},
+      {"eval-every", "N", "env steps between evaluations (0: none)", "100000"},
+      {"eval-episodes", "N", "episodes per evaluation (mean action, adaptive lambda)", "5"},
+      {"checkpoint-every", "N", "env steps between checkpoints (and one at the end)", "250000"},
+      {"random-steps", "N", "uniform actions first (high-level steps for semdp)", "10000"},
+      {"batch", "B", "SAC minibatch", "256"},
+      {"hidden", "H", "hidden units per layer", "256"},
+      {"replay", "N", "replay capacity", "1000000"},
+      {"adaptive-lambda", "", "adapt lambda while training too (authors' code: fixed 1)", ""},
+      {"cost-limit", "C", "sac-lagrangian: cost per episode to stay under", "25"}};
+  const std::vector<cli::Option> planner_options = PlannerOptions();
+  options.insert(options.end(), planner_options.begin(), planner_options.end());
+  cli::Command cmd("train",
+                   "Train SAC on ENV: in the SE-MDP (the paper: SAC picks a subgoal every 10 env\n"
+                   "steps, the planner keeps eps', the follower tracks) or as a baseline.",
+                   {"ENV"}, options);
+  if (!cmd.Parse(args)) return 0;
+  learn::TrainOptions o;
+  o.env = ParseEnvName(cmd.Positional(0)).Name();
+  o.method = learn::ParseMethod(cmd.Get("method"));
+  o.env_steps = cmd.GetInt64("steps", 1);
+  o.seed = static_cast<uint64_t>(cmd.GetInt64("seed", 0));
+  o.out_dir = cmd.Has("out") ? cmd.Get("out")
+                             : "runs/" + o.env + "-" + learn::MethodName(o.method) + "-" +
+                                   std::to_string(o.seed);
+  o.resume = cmd.Has("resume");
+  o.eval_every = cmd.GetInt64("eval-every", 0);
+  o.eval_episodes = cmd.GetInt("eval-episodes", 1);
+  o.checkpoint_every = cmd.GetInt64("checkpoint-every", 1);
+  o.sac.random_steps = cmd.GetInt("random-steps", 0);
+  o.sac.batch = cmd.GetInt("batch", 1);
+  o.sac.hidden = cmd.GetInt("hidden", 1);
+  o.sac.replay_capacity = cmd.GetInt("replay", 1);
+  o.adaptive_lambda_in_training = cmd.Has("adaptive-lambda");
+  o.cost_limit = cmd.GetDouble("cost-limit");
+  o.loop = LoopSettingsFrom(ParsePlannerOptions(cmd));
+  learn::Trainer trainer(o);
+  std::fprintf(stderr, "train: %s, method %s, seed %llu, to %lld env steps, run in %s\n",
+               o.env.c_str(), learn::MethodName(o.method), static_cast<unsigned long long>(o.seed),
+               o.env_steps, o.out_dir.c_str());
+  trainer.Run([&](const learn::TrainProgress& p) {
+    std::fprintf(stderr,
+                 "\rtrain: %lld/%lld env steps (%lld high-level), %lld episodes, %.0f env "
+                 "steps/s, %.0f updates/s, reward %.2f cost %.1f (last 10), ETA %s   ",
+                 p.env_steps, o.env_steps, p.high_steps, p.episodes, p.env_steps_per_s,
+                 p.updates_per_s, p.recent_reward, p.recent_cost, Duration(p.eta_s).c_str());
+  });
+  std::fprintf(stderr, "\n");
+  std::printf("wrote %s/log.csv, %s/checkpoint.bin and %s/curves.png\n", o.out_dir.c_str(),
+              o.out_dir.c_str(), o.out_dir.c_str());
+  return 0;
+}
+
+}  // namespace semdp::app

@@ -1,0 +1,124 @@
+#include "engine/core/line_plot.h"
+
+#include <stb_easy_font.h>
+#include <stb_image_write.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "engine/core/error.h"
+#include "engine/core/files.h"
+
+namespace semdp {
+namespace {
+
+struct Canvas {
+  int w, h;
+  std::vector<unsigned char> px;
+  Canvas(int w_, int h_) : w(w_), h(h_), px(3 * static_cast<size_t>(w_) * h_, 255) {}
+  void Set(int x, int y, const unsigned char* c) {
+    if (x < 0 || y < 0 || x >= w || y >= h) return;
+    unsigned char* p = &px[3 * (static_cast<size_t>(y) * w + x)];
+    p[0] = c[0];
+    p[1] = c[1];
+    p[2] = c[2];
+  }
+  void Line(double x0, double y0, double x1, double y1, const unsigned char* c, int thick = 1) {
+    const int n = static_cast<int>(std::max(std::fabs(x1 - x0), std::fabs(y1 - y0))) + 1;
+    for (int i = 0; i <= n; ++i) {
+      const double t = static_cast<double>(i) / n;
+      const int x = static_cast<int>(std::lround(x0 + t * (x1 - x0)));
+      const int y = static_cast<int>(std::lround(y0 + t * (y1 - y0)));
+      for (int dy = 0; dy < thick; ++dy)
+        for (int dx = 0; dx < thick; ++dx) Set(x + dx, y + dy, c);
+    }
+  }
+  // Text with stb_easy_font (quads of a 1-pixel-stroke font), scaled by `scale`.
+  void Text(int x, int y, const std::string& s, int scale = 1) {
+    static char buffer[99999];
+    const int quads =
+        stb_easy_font_print(0, 0, const_cast<char*>(s.c_str()), nullptr, buffer, sizeof(buffer));
+    const unsigned char black[3] = {30, 30, 30};
+    const float* v = reinterpret_cast<const float*>(buffer);  // x, y, z, color (16 bytes)
+    for (int q = 0; q < quads; ++q) {
+      const float* a = v + q * 16;  // four vertices of 4 floats
+      const int qx0 = static_cast<int>(a[0]), qy0 = static_cast<int>(a[1]);
+      const int qx1 = static_cast<int>(a[8]), qy1 = static_cast<int>(a[9]);
+      for (int yy = qy0 * scale; yy < qy1 * scale; ++yy)
+        for (int xx = qx0 * scale; xx < qx1 * scale; ++xx) Set(x + xx, y + yy, black);
+    }
+  }
+};
+
+std::string Tick(double v) {
+  char buf[32];
+  const double a = std::fabs(v);
+  if (a >= 1e6)
+    std::snprintf(buf, sizeof(buf), "%.3gM", v / 1e6);
+  else if (a >= 1e3)
+    std::snprintf(buf, sizeof(buf), "%.3gk", v / 1e3);
+  else
+    std::snprintf(buf, sizeof(buf), "%.3g", v);
+  return buf;
+}
+
+}  // namespace
+
+void WritePlotPng(const std::string& path, const std::vector<PlotPanel>& panels, int width,
+                  int panel_height) {
+  if (panels.empty()) ThrowBadInput("a plot needs at least one panel");
+  Canvas c(width, panel_height * static_cast<int>(panels.size()));
+  const unsigned char axis[3] = {90, 90, 90}, grid[3] = {225, 225, 225};
+  for (size_t p = 0; p < panels.size(); ++p) {
+    const PlotPanel& panel = panels[p];
+    const int top = static_cast<int>(p) * panel_height;
+    const int left = 70, right = width - 20, y0 = top + 30, y1 = top + panel_height - 40;
+    double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
+    for (const PlotSeries& s : panel.series)
+      for (size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
+        if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
+        xmin = std::min(xmin, s.x[i]);
+        xmax = std::max(xmax, s.x[i]);
+        ymin = std::min(ymin, s.y[i]);
+        ymax = std::max(ymax, s.y[i]);
+      }
+    if (xmin > xmax) xmin = 0, xmax = 1, ymin = 0, ymax = 1;
+    if (xmax - xmin < 1e-12) xmax = xmin + 1;
+    if (ymax - ymin < 1e-12) ymin -= 0.5, ymax += 0.5;
+    const double pad = 0.05 * (ymax - ymin);
+    ymin -= pad;
+    ymax += pad;
+    auto X = [&](double x) { return left + (x - xmin) / (xmax - xmin) * (right - left); };
+    auto Y = [&](double y) { return y1 - (y - ymin) / (ymax - ymin) * (y1 - y0); };
+    for (int k = 0; k <= 4; ++k) {
+      const double yv = ymin + k * (ymax - ymin) / 4, xv = xmin + k * (xmax - xmin) / 4;
+      c.Line(left, Y(yv), right, Y(yv), grid);
+      c.Line(X(xv), y0, X(xv), y1, grid);
+      c.Text(5, static_cast<int>(Y(yv)) - 4, Tick(yv));
+      c.Text(static_cast<int>(X(xv)) - 10, y1 + 6, Tick(xv));
+    }
+    c.Line(left, y1, right, y1, axis);
+    c.Line(left, y0, left, y1, axis);
+    c.Text(left, top + 8, panel.title, 2);
+    c.Text(right - 8 * static_cast<int>(panel.x_label.size()), y1 + 22, panel.x_label);
+    int legend_x = left + 12 * static_cast<int>(panel.title.size()) + 40;
+    for (const PlotSeries& s : panel.series) {
+      for (size_t i = 1; i < s.x.size() && i < s.y.size(); ++i)
+        if (std::isfinite(s.y[i - 1]) && std::isfinite(s.y[i]))
+          c.Line(X(s.x[i - 1]), Y(s.y[i - 1]), X(s.x[i]), Y(s.y[i]), s.rgb, 2);
+      c.Line(legend_x, top + 14, legend_x + 20, top + 14, s.rgb, 3);
+      c.Text(legend_x + 26, top + 10, s.label);
+      legend_x += 40 + 7 * static_cast<int>(s.label.size());
+    }
+  }
+  std::string png;
+  auto sink = [](void* ctx, void* data, int size) {
+    static_cast<std::string*>(ctx)->append(static_cast<const char*>(data), size);
+  };
+  if (!stbi_write_png_to_func(sink, &png, c.w, c.h, 3, c.px.data(), 3 * c.w))
+    ThrowRuntime("could not encode the plot " + path);
+  WriteFileAtomic(path, png);
+}
+
+}  // namespace semdp

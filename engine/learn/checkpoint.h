@@ -1,0 +1,43 @@
+// SAC checkpoints: a versioned binary file with a JSON header.
+//
+//   "SEMDPCKPT\n"                      magic (10 bytes)
+//   uint32 version (= kCheckpointVersion), uint64 header length
+//   header: JSON {format_version, env, method, seed, env_steps, high_steps, episodes,
+//                 config {...}, tensors [[rows, cols], ...], scalars, counters, extra {...}}
+//   payload: every tensor as float32 column-major, then scalars as float64, counters as int64
+//   uint64 FNV-1a hash of everything before it
+//
+// Written atomically. Loading checks the magic, version, hash, sizes and the configuration, and
+// says which one failed. The replay buffer is not saved (1e6 transitions are 0.6 GB): a resumed
+// run refills it, so it does not continue bit-for-bit.
+#pragma once
+#include <cstdint>
+#include <string>
+
+#include "engine/core/json.h"
+#include "engine/learn/sac.h"
+
+namespace semdp::learn {
+
+constexpr uint32_t kCheckpointVersion = 1;
+
+struct CheckpointInfo {
+  std::string env, method;
+  uint64_t seed = 0;
+  long long env_steps = 0, high_steps = 0, episodes = 0;
+  Json extra = Json::Object();  // trainer state (e.g. the Lagrange multiplier)
+};
+
+Json SacConfigToJson(const SacConfig& c);
+SacConfig SacConfigFromJson(const Json& j);  // throws on missing fields
+
+void SaveCheckpoint(const std::string& path, SacAgent* agent, const CheckpointInfo& info);
+
+// Reads only the header (to build the agent before loading its weights).
+Json ReadCheckpointHeader(const std::string& path);
+
+// Loads into `agent`, whose config must match the file's. Throws semdp::Error (bad input)
+// for a missing, truncated, corrupt or mismatched file.
+CheckpointInfo LoadCheckpoint(const std::string& path, SacAgent* agent);
+
+}  // namespace semdp::learn

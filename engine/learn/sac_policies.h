@@ -1,0 +1,30 @@
+// SAC as the SE-MDP's high-level policy, and a policy that plays back an action set by the
+// trainer (so the trainer knows exactly which a' each plan came from).
+#pragma once
+#include "engine/learn/sac.h"
+#include "engine/loop/subgoal_policy.h"
+
+namespace semdp::learn {
+
+class SacSubgoalPolicy : public SubgoalPolicy {
+ public:
+  SacSubgoalPolicy(SacAgent* agent, bool deterministic) : agent_(agent), det_(deterministic) {}
+  std::string name() const override { return det_ ? "sac (mean action)" : "sac (sampled)"; }
+  HighAction Act(const Env& env) override {
+    const std::vector<double> a = agent_->Act(env.observation(), det_);
+    return {a[0], a[1]};
+  }
+
+ private:
+  SacAgent* agent_;
+  bool det_;
+};
+
+class PendingActionPolicy : public SubgoalPolicy {
+ public:
+  std::string name() const override { return "trainer"; }
+  HighAction Act(const Env&) override { return next; }
+  HighAction next{0, 0};
+};
+
+}  // namespace semdp::learn

@@ -1,0 +1,438 @@
+#include "engine/learn/trainer.h"
+
+#include <sys/stat.h>
+
+#include <cmath>
+#include <cstdio>
+#include <deque>
+#include <filesystem>
+#include <sstream>
+
+#include "engine/core/clock.h"
+#include "engine/core/error.h"
+#include "engine/core/files.h"
+#include "engine/core/line_plot.h"
+#include "engine/learn/sac_policies.h"
+
+namespace semdp::learn {
+
+const char* MethodName(Method m) {
+  switch (m) {
+    case Method::kSemdp:
+      return "semdp";
+    case Method::kSac:
+      return "sac";
+    case Method::kSacLagrangian:
+      return "sac-lagrangian";
+  }
+  return "?";
+}
+
+Method ParseMethod(const std::string& name) {
+  if (name == "semdp") return Method::kSemdp;
+  if (name == "sac") return Method::kSac;
+  if (name == "sac-lagrangian") return Method::kSacLagrangian;
+  ThrowBadInput("unknown method '" + name + "' (valid: semdp, sac, sac-lagrangian)");
+}
+
+namespace {
+
+struct LogRow {
+  std::string kind;  // episode | eval
+  long long env_steps = 0, high_steps = 0, episode = 0, updates = 0;
+  double reward = 0, cost = 0, lagrange = 0, alpha = 0, wall_s = 0;
+  int goals = 0;
+};
+
+const char* kLogHeader =
+    "kind,env_steps,high_steps,episode,reward,cost,goals,lagrange_multiplier,alpha,updates,"
+    "wall_s\n";
+
+std::string RowText(const LogRow& r) {
+  char buf[256];
+  std::snprintf(buf, sizeof(buf), "%s,%lld,%lld,%lld,%.6g,%.6g,%d,%.6g,%.6g,%lld,%.1f\n",
+                r.kind.c_str(), r.env_steps, r.high_steps, r.episode, r.reward, r.cost, r.goals,
+                r.lagrange, r.alpha, r.updates, r.wall_s);
+  return buf;
+}
+
+LogRow ParseRow(const std::string& line, const std::string& path) {
+  LogRow r;
+  std::stringstream ss(line);
+  std::string f;
+  std::vector<std::string> v;
+  while (std::getline(ss, f, ',')) v.push_back(f);
+  if (v.size() != 11) ThrowBadInput(path + ": malformed log row '" + line + "'");
+  try {
+    r.kind = v[0];
+    r.env_steps = std::stoll(v[1]);
+    r.high_steps = std::stoll(v[2]);
+    r.episode = std::stoll(v[3]);
+    r.reward = std::stod(v[4]);
+    r.cost = std::stod(v[5]);
+    r.goals = std::stoi(v[6]);
+    r.lagrange = std::stod(v[7]);
+    r.alpha = std::stod(v[8]);
+    r.updates = std::stoll(v[9]);
+    r.wall_s = std::stod(v[10]);
+  } catch (const std::exception&) {
+    ThrowBadInput(path + ": malformed log row '" + line + "'");
+  }
+  return r;
+}
+
+}  // namespace
+
+struct Trainer::Impl {
+  TrainOptions o;
+  EnvSpec spec;
+  std::unique_ptr<Env> env;
+  std::unique_ptr<SacAgent> agent;
+  std::unique_ptr<ReplayBuffer> replay;
+  PendingActionPolicy pending;
+  std::unique_ptr<SemdpRunner> runner;
+  Rng explore_rng{0};
+  long long env_steps = 0, high_steps = 0, episodes = 0;
+  double lagrange = 0;
+  std::vector<LogRow> rows;
+  std::deque<double> recent_r, recent_c;
+  double wall0 = 0, wall_before = 0;
+  std::string log_path, ckpt_path, plot_path;
+
+  explicit Impl(const TrainOptions& opt) : o(opt), spec(ParseEnvName(opt.env)) {
+    if (o.env_steps < 1) ThrowBadInput("--steps must be positive");
+    if (o.eval_episodes < 1) ThrowBadInput("--eval-episodes must be positive");
+    env = std::make_unique<Env>(spec);
+    o.sac.obs_dim = env->obs_dim();
+    o.sac.act_dim = o.method == Method::kSemdp ? 2 : env->action_dim();
+    if (o.method == Method::kSemdp && spec.robot == Robot::kAnt)
+      ThrowBadInput(spec.Name() + ": the Ant needs a learned follower, not shipped yet");
+    log_path = o.out_dir + "/log.csv";
+    ckpt_path = o.out_dir + "/checkpoint.bin";
+    plot_path = o.out_dir + "/curves.png";
+  }
+
+  void Setup() {
+    std::error_code ec;
+    std::filesystem::create_directories(o.out_dir, ec);
+    if (ec) ThrowBadInput("cannot create " + o.out_dir + ": " + ec.message());
+    const bool have = std::filesystem::exists(ckpt_path);
+    if (have && !o.resume)
+      ThrowBadInput(o.out_dir + " already holds a run: pass --resume or choose another --out");
+    if (o.resume && !have) ThrowBadInput("--resume: no checkpoint at " + ckpt_path);
+    agent = std::make_unique<SacAgent>(o.sac, o.seed);
+    replay = std::make_unique<ReplayBuffer>(o.sac.obs_dim, o.sac.act_dim, o.sac.replay_capacity);
+    explore_rng = Rng(o.seed ^ 0xe5c0ULL);
+    if (o.resume) {
+      const CheckpointInfo info = LoadCheckpoint(ckpt_path, agent.get());
+      if (info.env != spec.Name() || info.method != MethodName(o.method))
+        ThrowBadInput(ckpt_path + " is a " + info.method + " run on " + info.env + ", not " +
+                      MethodName(o.method) + " on " + spec.Name());
+      env_steps = info.env_steps;
+      high_steps = info.high_steps;
+      episodes = info.episodes;
+      if (info.extra.Has("lagrange")) lagrange = info.extra.Get("lagrange").AsNumber();
+      if (info.extra.Has("wall_s")) wall_before = info.extra.Get("wall_s").AsNumber();
+      // Keep the log rows up to the checkpoint; later ones belonged to the interrupted run.
+      std::stringstream ss(ReadFile(log_path));
+      std::string line;
+      std::getline(ss, line);
+      if (line + "\n" != kLogHeader) ThrowBadInput(log_path + ": not a semdp training log");
+      while (std::getline(ss, line))
+        if (!line.empty()) {
+          LogRow r = ParseRow(line, log_path);
+          if (r.env_steps <= env_steps) rows.push_back(r);
+        }
+    }
+    LoopSettings loop = o.loop;
+    loop.planner.adaptive_lambda = o.adaptive_lambda_in_training;
+    loop.planner.record_iterates = false;
+    if (o.method == Method::kSemdp)
+      runner = std::make_unique<SemdpRunner>(env.get(), &pending, loop);
+    ResetEpisode();
+  }
+
+  void ResetEpisode() {
+    const uint64_t s = o.seed * 1000003ULL + static_cast<uint64_t>(episodes);
+    if (runner)
+      runner->Reset(s);
+    else
+      env->reset(s);
+  }
+
+  std::vector<double> Explore(int dim) {
+    std::vector<double> a(dim);
+    for (double& v : a) v = explore_rng.Uniform(-1, 1);
+    return a;
+  }
+
+  void MaybeUpdate() {
+    if (replay->size() > o.sac.batch) agent->Update(replay->Sample(o.sac.batch, &agent->rng()));
+  }
+
+  // One high-level step of the SE-MDP: plan once, follow for k env steps.
+  void SemdpStep(double* ep_r, double* ep_c, int* goals) {
+    const std::vector<double> obs = env->observation();
+    const std::vector<double> a =
+        high_steps < o.sac.random_steps ? Explore(2) : agent->Act(obs, false);
+    pending.next = {a[0], a[1]};
+    runner->PlanNow();
+    double r = 0, c = 0;
+    bool keep = true, ended = false;
+    const int k = o.loop.env_steps_per_high_step;
+    for (int i = 0; i < k; ++i) {
+      const LoopStep& s = runner->Step();
+      r += s.env.reward;
+      c += s.env.cost;
+      ++env_steps;
+      if (s.env.info.goal_met) {
+        ++*goals;
+        if (i != k - 1) keep = false;  // replay filter: goal met before the last step
+      }
+      if (s.env.done) {
+        ended = true;
+        if (i != k - 1) keep = false;  // replay filter: episode ended early
+        break;
+      }
+    }
+    if (keep) replay->Add(obs, a, r, env->observation(), false);  // terminal mask always 1
+    ++high_steps;
+    *ep_r += r;
+    *ep_c += c;
+    MaybeUpdate();
+    (void)ended;
+  }
+
+  // One env step of plain SAC / SAC-Lagrangian on the raw actions.
+  void RawStep(double* ep_r, double* ep_c, int* goals) {
+    const std::vector<double> obs = env->observation();
+    const std::vector<double> a =
+        env_steps < o.sac.random_steps ? Explore(o.sac.act_dim) : agent->Act(obs, false);
+    const StepResult s = env->step(a);
+    ++env_steps;
+    ++high_steps;
+    const double shaped = s.reward - (o.method == Method::kSacLagrangian ? lagrange * s.cost : 0);
+    replay->Add(obs, a, shaped, s.obs, false);
+    *ep_r += s.reward;
+    *ep_c += s.cost;
+    *goals += s.info.goal_met;
+    MaybeUpdate();
+  }
+
+  double Wall() const { return wall_before + NowSeconds() - wall0; }
+
+  void Evaluate() {
+    const std::vector<EvalEpisode> eps = RunEval(o.eval_episodes, o.seed + 777777ULL);
+    for (size_t i = 0; i < eps.size(); ++i) {
+      LogRow row;
+      row.kind = "eval";
+      row.env_steps = env_steps;
+      row.high_steps = high_steps;
+      row.episode = static_cast<long long>(i);
+      row.reward = eps[i].reward;
+      row.cost = eps[i].cost;
+      row.goals = eps[i].success;
+      row.lagrange = lagrange;
+      row.alpha = agent->alpha();
+      row.updates = agent->updates();
+      row.wall_s = Wall();
+      rows.push_back(row);
+    }
+  }
+
+  std::vector<EvalEpisode> RunEval(int n, uint64_t seed) {
+    Env eval_env(spec);
+    std::vector<EvalEpisode> out;
+    if (o.method == Method::kSemdp) {
+      SacSubgoalPolicy policy(agent.get(), true);
+      LoopSettings loop = o.loop;
+      loop.planner.adaptive_lambda = true;  // adaptive at evaluation (reference section 2)
+      loop.planner.record_iterates = false;
+      SemdpRunner r(&eval_env, &policy, loop);
+      for (int e = 0; e < n; ++e) {
+        r.Reset(seed + e);
+        while (!eval_env.done()) r.Step();
+        out.push_back(
+            {r.episode_reward(), r.episode_cost(), eval_env.goals_reached() > 0, r.plan_ms()});
+      }
+    } else {
+      for (int e = 0; e < n; ++e) {
+        eval_env.reset(seed + e);
+        EvalEpisode ep;
+        while (!eval_env.done()) {
+          const StepResult s = eval_env.step(agent->Act(eval_env.observation(), true));
+          ep.reward += s.reward;
+          ep.cost += s.cost;
+        }
+        ep.success = eval_env.goals_reached() > 0;
+        out.push_back(ep);
+      }
+    }
+    return out;
+  }
+
+  void WriteLogAndPlot() {
+    std::string text = kLogHeader;
+    for (const LogRow& r : rows) text += RowText(r);
+    WriteFileAtomic(log_path, text);
+    PlotPanel reward{"reward per episode", "env steps", {}},
+        cost{"cost per episode", "env steps", {}};
+    PlotSeries tr{"train", {}, {}, {40, 90, 200}}, er{"eval", {}, {}, {220, 80, 30}};
+    PlotSeries tc{"train", {}, {}, {40, 90, 200}}, ec{"eval", {}, {}, {220, 80, 30}};
+    // Training episodes as they come; evaluations as the mean over their episodes.
+    long long eval_at = -1;
+    int eval_n = 0;
+    for (const LogRow& r : rows) {
+      if (r.kind != "eval") {
+        tr.x.push_back(static_cast<double>(r.env_steps));
+        tr.y.push_back(r.reward);
+        tc.x.push_back(static_cast<double>(r.env_steps));
+        tc.y.push_back(r.cost);
+        continue;
+      }
+      if (r.env_steps != eval_at) {
+        eval_at = r.env_steps;
+        eval_n = 0;
+        er.x.push_back(static_cast<double>(r.env_steps));
+        er.y.push_back(0);
+        ec.x.push_back(static_cast<double>(r.env_steps));
+        ec.y.push_back(0);
+      }
+      ++eval_n;
+      er.y.back() += (r.reward - er.y.back()) / eval_n;
+      ec.y.back() += (r.cost - ec.y.back()) / eval_n;
+    }
+    er.label = "eval (mean)";
+    ec.label = "eval (mean)";
+    reward.series = {tr, er};
+    cost.series = {tc, ec};
+    WritePlotPng(plot_path, {reward, cost});
+  }
+
+  void Checkpoint() {
+    CheckpointInfo info;
+    info.env = spec.Name();
+    info.method = MethodName(o.method);
+    info.seed = o.seed;
+    info.env_steps = env_steps;
+    info.high_steps = high_steps;
+    info.episodes = episodes;
+    info.extra.Set("lagrange", lagrange).Set("wall_s", Wall());
+    SaveCheckpoint(ckpt_path, agent.get(), info);
+  }
+
+  void Run(const std::function<void(const TrainProgress&)>& progress) {
+    Setup();
+    wall0 = NowSeconds();
+    const long long start_steps = env_steps, start_updates = agent->updates();
+    long long next_eval = o.eval_every > 0 ? (env_steps / o.eval_every + 1) * o.eval_every : -1;
+    long long next_ckpt = (env_steps / o.checkpoint_every + 1) * o.checkpoint_every;
+    double last_report = 0, ep_r = 0, ep_c = 0;
+    int goals = 0;
+    while (env_steps < o.env_steps) {
+      if (o.method == Method::kSemdp)
+        SemdpStep(&ep_r, &ep_c, &goals);
+      else
+        RawStep(&ep_r, &ep_c, &goals);
+      if (env->done()) {
+        LogRow row;
+        row.kind = "episode";
+        row.env_steps = env_steps;
+        row.high_steps = high_steps;
+        row.episode = episodes;
+        row.reward = ep_r;
+        row.cost = ep_c;
+        row.goals = goals;
+        if (o.method == Method::kSacLagrangian)  // dual ascent on the episode cost
+          lagrange = std::max(0.0, lagrange + o.lagrange_lr * (ep_c - o.cost_limit));
+        row.lagrange = lagrange;
+        row.alpha = agent->alpha();
+        row.updates = agent->updates();
+        row.wall_s = Wall();
+        rows.push_back(row);
+        recent_r.push_back(ep_r);
+        recent_c.push_back(ep_c);
+        if (recent_r.size() > 10) recent_r.pop_front(), recent_c.pop_front();
+        ++episodes;
+        ep_r = ep_c = 0;
+        goals = 0;
+        ResetEpisode();
+        WriteLogAndPlot();
+      }
+      if (next_eval > 0 && env_steps >= next_eval) {
+        Evaluate();
+        WriteLogAndPlot();
+        next_eval += o.eval_every;
+      }
+      if (env_steps >= next_ckpt) {
+        Checkpoint();
+        next_ckpt += o.checkpoint_every;
+      }
+      const double now = NowSeconds();
+      if (now - last_report > 2.0 || env_steps >= o.env_steps) {
+        last_report = now;
+        TrainProgress p;
+        p.env_steps = env_steps;
+        p.high_steps = high_steps;
+        p.episodes = episodes;
+        p.updates = agent->updates();
+        const double el = std::max(1e-9, now - wall0);
+        p.updates_per_s = (agent->updates() - start_updates) / el;
+        p.env_steps_per_s = (env_steps - start_steps) / el;
+        p.eta_s = p.env_steps_per_s > 0 ? (o.env_steps - env_steps) / p.env_steps_per_s : 0;
+        for (double v : recent_r) p.recent_reward += v / recent_r.size();
+        for (double v : recent_c) p.recent_cost += v / recent_c.size();
+        progress(p);
+      }
+    }
+    Checkpoint();
+    WriteLogAndPlot();
+  }
+};
+
+Trainer::Trainer(const TrainOptions& options) : impl_(std::make_unique<Impl>(options)) {}
+Trainer::~Trainer() = default;
+void Trainer::Run(const std::function<void(const TrainProgress&)>& progress) {
+  impl_->Run(progress);
+}
+
+std::vector<EvalEpisode> EvaluateCheckpoint(const std::string& path, const std::string& env_name,
+                                            int episodes, uint64_t seed, bool single_goal,
+                                            const LoopSettings& loop) {
+  const Json header = ReadCheckpointHeader(path);
+  const SacConfig cfg = SacConfigFromJson(header.Get("config"));
+  const EnvSpec spec = ParseEnvName(env_name);
+  if (header.Get("env").AsString() != spec.Name())
+    ThrowBadInput(path + " was trained on " + header.Get("env").AsString() + ", not " +
+                  spec.Name());
+  SacAgent agent(cfg, 0);
+  LoadCheckpoint(path, &agent);
+  EnvOptions eo;
+  eo.single_goal = single_goal;
+  Env env(spec, eo);
+  std::vector<EvalEpisode> out;
+  if (header.Get("method").AsString() == "semdp") {
+    SacSubgoalPolicy policy(&agent, true);
+    SemdpRunner r(&env, &policy, loop);
+    for (int e = 0; e < episodes; ++e) {
+      r.Reset(seed + e);
+      while (!env.done()) r.Step();
+      out.push_back({r.episode_reward(), r.episode_cost(), env.goals_reached() > 0, r.plan_ms()});
+    }
+  } else {
+    for (int e = 0; e < episodes; ++e) {
+      env.reset(seed + e);
+      EvalEpisode ep;
+      while (!env.done()) {
+        const StepResult s = env.step(agent.Act(env.observation(), true));
+        ep.reward += s.reward;
+        ep.cost += s.cost;
+      }
+      ep.success = env.goals_reached() > 0;
+      out.push_back(ep);
+    }
+  }
+  return out;
+}
+
+}  // namespace semdp::learn

@@ -1,0 +1,69 @@
+// Training: the SE-MDP with SAC as the high-level policy (the paper), and the baselines it is
+// compared with: plain SAC on the raw actions, and SAC-Lagrangian (reward - lambda cost, with
+// lambda learned against a cost limit per episode). Writes DIR/log.csv (one row per episode and
+// per evaluation), DIR/checkpoint.bin and DIR/curves.png.
+//
+// Sections: options | progress | Trainer.
+#pragma once
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/learn/checkpoint.h"
+#include "engine/learn/sac.h"
+#include "engine/loop/semdp_runner.h"
+
+namespace semdp::learn {
+
+enum class Method { kSemdp, kSac, kSacLagrangian };
+const char* MethodName(Method m);
+Method ParseMethod(const std::string& name);  // semdp|sac|sac-lagrangian; throws on others
+
+struct TrainOptions {
+  std::string env;
+  Method method = Method::kSemdp;
+  long long env_steps = 9000000;  // the paper's budget
+  uint64_t seed = 0;
+  std::string out_dir = "runs/run";
+  bool resume = false;
+  long long eval_every = 100000;             // env steps between evaluations (0: never)
+  int eval_episodes = 5;                     // with the mean action and adaptive lambda
+  long long checkpoint_every = 250000;       // env steps
+  bool adaptive_lambda_in_training = false;  // the authors' code keeps lambda = 1
+  double cost_limit = 25.0;                  // SAC-Lagrangian, cost per episode
+  double lagrange_lr = 0.05;
+  LoopSettings loop;  // planner and follower for the SE-MDP
+  SacConfig sac;      // obs_dim and act_dim are filled from the environment
+};
+
+struct TrainProgress {
+  long long env_steps = 0, high_steps = 0, episodes = 0, updates = 0;
+  double updates_per_s = 0, env_steps_per_s = 0, eta_s = 0;
+  double recent_reward = 0, recent_cost = 0;  // mean of the last 10 episodes
+};
+
+class Trainer {
+ public:
+  explicit Trainer(const TrainOptions& options);
+  ~Trainer();
+  // Trains to options.env_steps (from the checkpoint if resuming); `progress` is called about
+  // every two seconds. Throws semdp::Error on bad input or I/O failure.
+  void Run(const std::function<void(const TrainProgress&)>& progress);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Evaluates a checkpoint: episodes with the mean action, adaptive lambda for the SE-MDP.
+struct EvalEpisode {
+  double reward = 0, cost = 0;
+  bool success = false;
+  std::vector<double> plan_ms;
+};
+std::vector<EvalEpisode> EvaluateCheckpoint(const std::string& path, const std::string& env,
+                                            int episodes, uint64_t seed, bool single_goal,
+                                            const LoopSettings& loop);
+
+}  // namespace semdp::learn

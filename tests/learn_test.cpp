@@ -1,0 +1,184 @@
+// Checkpoints (round trip, corruption, mismatch) and the trainer end to end on a short run:
+// log rows, checkpoint header, resume, determinism for a seed.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "engine/core/error.h"
+#include "engine/core/files.h"
+#include "engine/learn/checkpoint.h"
+#include "engine/learn/trainer.h"
+#include "test_util.h"
+
+namespace semdp::learn {
+namespace {
+
+std::string TempDir(const std::string& name) {
+  const std::string d = (std::filesystem::temp_directory_path() /
+                         ("semdp_learn_" + std::to_string(::getpid()) + "_" + name))
+                            .string();
+  std::filesystem::remove_all(d);
+  return d;
+}
+
+SacConfig Small() {
+  SacConfig c;
+  c.obs_dim = 5;
+  c.act_dim = 2;
+  c.hidden = 16;
+  c.batch = 8;
+  return c;
+}
+
+ReplayBuffer FilledBuffer() {
+  ReplayBuffer b(5, 2, 100);
+  Rng rng(3);
+  for (int i = 0; i < 100; ++i) {
+    std::vector<double> o(5), o2(5), a(2);
+    for (double& v : o) v = rng.Uniform(-1, 1);
+    for (double& v : o2) v = rng.Uniform(-1, 1);
+    for (double& v : a) v = rng.Uniform(-1, 1);
+    b.Add(o, a, rng.Uniform(-1, 1), o2, false);
+  }
+  return b;
+}
+
+TEST(Checkpoint, RoundTripRestoresWeightsOptimiserAndNoise) {
+  const std::string dir = TempDir("ckpt");
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/a.bin";
+  ReplayBuffer buf = FilledBuffer();
+  SacAgent a(Small(), 1);
+  Rng sample_rng(9);
+  for (int i = 0; i < 5; ++i) a.Update(buf.Sample(8, &sample_rng));
+  CheckpointInfo info;
+  info.env = "PointGoal1";
+  info.method = "semdp";
+  info.env_steps = 1234;
+  info.extra.Set("lagrange", 0.5);
+  SaveCheckpoint(path, &a, info);
+  SacAgent b(Small(), 2);  // different initial weights and noise
+  const CheckpointInfo back = LoadCheckpoint(path, &b);
+  EXPECT_EQ(back.env_steps, 1234);
+  EXPECT_EQ(back.extra.Get("lagrange").AsNumber(), 0.5);
+  EXPECT_EQ(b.updates(), 5);
+  const std::vector<double> obs = {0.1, -0.2, 0.3, 0.0, 0.5};
+  EXPECT_EQ(a.Act(obs, true), b.Act(obs, true));
+  // The same next update on both (same batch) keeps them identical: Adam moments, the
+  // temperature and the noise stream came back too.
+  const Batch batch = buf.Sample(8, &sample_rng);
+  a.Update(batch);
+  b.Update(batch);
+  EXPECT_EQ(a.Act(obs, true), b.Act(obs, true));
+  EXPECT_EQ(a.alpha(), b.alpha());
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Checkpoint, CorruptTruncatedOrMismatchedFilesAreClearErrors) {
+  const std::string dir = TempDir("bad");
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/a.bin";
+  SacAgent a(Small(), 1);
+  CheckpointInfo info;
+  info.env = "PointGoal1";
+  info.method = "semdp";
+  SaveCheckpoint(path, &a, info);
+  std::string data = ReadFile(path);
+  auto expect_error = [&](const std::string& bytes, const std::string& words) {
+    WriteFileAtomic(dir + "/b.bin", bytes);
+    SacAgent b(Small(), 1);
+    try {
+      LoadCheckpoint(dir + "/b.bin", &b);
+      ADD_FAILURE() << "no error for " << words;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.kind(), ErrorKind::kBadInput);
+      EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+    }
+  };
+  std::string flipped = data;
+  flipped[data.size() / 2] ^= 0x40;
+  expect_error(flipped, "corrupt");
+  expect_error(data.substr(0, data.size() / 2), "corrupt");
+  expect_error("hello", "not a semdp checkpoint");
+  SacConfig other = Small();
+  other.hidden = 32;
+  SacAgent c(other, 1);
+  try {
+    LoadCheckpoint(path, &c);
+    ADD_FAILURE() << "no error for a hidden-size mismatch";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("hidden 16"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(LoadCheckpoint(dir + "/missing.bin", &c), Error);
+  std::filesystem::remove_all(dir);
+}
+
+TrainOptions ShortRun(const std::string& dir, long long steps) {
+  TrainOptions o;
+  o.env = "PointGoal1";
+  o.env_steps = steps;
+  o.seed = 4;
+  o.out_dir = dir;
+  o.eval_every = 2000;
+  o.eval_episodes = 1;
+  o.checkpoint_every = 1000;
+  o.sac.random_steps = 50;
+  o.sac.batch = 32;
+  o.sac.hidden = 16;
+  o.sac.replay_capacity = 10000;
+  return o;
+}
+
+std::vector<std::string> LogRows(const std::string& dir) {
+  std::stringstream ss(ReadFile(dir + "/log.csv"));
+  std::vector<std::string> rows;
+  std::string line;
+  std::getline(ss, line);
+  while (std::getline(ss, line)) rows.push_back(line.substr(0, line.rfind(',')));  // no wall_s
+  return rows;
+}
+
+TEST(Trainer, ShortSemdpRunLogsChecksPointsResumesAndRepeats) {
+  const std::string dir = TempDir("run"), dir2 = TempDir("run2");
+  Trainer(ShortRun(dir, 3000)).Run([](const TrainProgress&) {});
+  std::vector<std::string> rows = LogRows(dir);
+  ASSERT_EQ(rows.size(), 4u);  // 3 episodes of 1000 steps, one evaluation episode at 2000
+  EXPECT_EQ(rows[0].rfind("episode,1000,100,0,", 0), 0u) << rows[0];
+  EXPECT_EQ(rows[2].rfind("eval,2000,200,0,", 0), 0u) << rows[2];
+  const Json header = ReadCheckpointHeader(dir + "/checkpoint.bin");
+  EXPECT_EQ(header.Get("env_steps").AsNumber(), 3000);
+  EXPECT_EQ(header.Get("high_steps").AsNumber(), 300);
+  EXPECT_EQ(header.Get("method").AsString(), "semdp");
+  EXPECT_GT(header.Get("updates").AsNumber(), 200);  // one per high-level step after warm-up
+  EXPECT_EQ(ReadFile(dir + "/curves.png").substr(1, 3), "PNG");
+  // Without --resume the directory is refused; with it the run continues.
+  EXPECT_THROW(Trainer(ShortRun(dir, 4000)).Run([](const TrainProgress&) {}), Error);
+  TrainOptions more = ShortRun(dir, 4000);
+  more.resume = true;
+  Trainer(more).Run([](const TrainProgress&) {});
+  rows = LogRows(dir);
+  ASSERT_EQ(rows.size(), 6u);  // + episode 4 and the evaluation at 4000
+  EXPECT_EQ(rows[4].rfind("episode,4000,400,3,", 0), 0u) << rows[4];
+  // The same seed gives the same run.
+  Trainer(ShortRun(dir2, 3000)).Run([](const TrainProgress&) {});
+  const std::vector<std::string> again = LogRows(dir2);
+  for (size_t i = 0; i < again.size(); ++i) EXPECT_EQ(again[i], LogRows(dir)[i]);
+  std::filesystem::remove_all(dir);
+  std::filesystem::remove_all(dir2);
+}
+
+TEST(TrainCommand, BadInputIsAClearError) {
+  auto r = testing::RunSemdp("train PointGoal1 --method ppo --out /tmp/x");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("unknown method 'ppo'"), std::string::npos) << r.err;
+  r = testing::RunSemdp("train AntGoal1 --steps 10 --out /tmp/semdp_never");
+  EXPECT_EQ(r.exit_code, 2);
+  r = testing::RunSemdp("eval PointGoal1 --policy /nonexistent.bin");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("no such checkpoint"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace semdp::learn
