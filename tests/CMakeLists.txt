@@ -19,5 +19,5 @@ gtest_discover_tests(semdp_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 
 
 # The code follows .clang-format: checked by the same test command.
 add_test(NAME clang_format
-         COMMAND ${CMAKE_SOURCE_DIR}/scripts/check-format.sh
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/check-format.sh
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})

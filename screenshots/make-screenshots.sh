@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Regenerates every image in screenshots/ with `semdp screenshot` (headless, OSMesa).
-# Usage: scripts/make-screenshots.sh [path/to/semdp]   (default: build/semdp)
+# Usage: screenshots/make-screenshots.sh [path/to/semdp]   (default: build/semdp)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 semdp=${1:-build/semdp}
