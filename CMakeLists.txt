@@ -42,19 +42,27 @@ target_link_libraries(semdp_engine PUBLIC mujoco::mujoco Eigen3::Eigen PkgConfig
 
 # ---- ui: scene, overlays, heat map and panels. Calls GL but links no GL library: the
 # executable brings the provider (OSMesa headless, libGL in the window), never both. ----
-file(GLOB SEMDP_UI_SOURCES CONFIGURE_DEPENDS ui/render/*.cpp ui/panels/*.cpp)
+file(GLOB SEMDP_UI_SOURCES CONFIGURE_DEPENDS ui/render/*.cpp ui/panels/*.cpp ui/io/*.cpp)
 add_library(semdp_ui STATIC ${SEMDP_UI_SOURCES})
-target_link_libraries(semdp_ui PUBLIC semdp_engine PkgConfig::IMGUI)
+target_link_libraries(semdp_ui PUBLIC semdp_engine PkgConfig::IMGUI PkgConfig::STB)
 
 # ---- headless: OSMesa context, PNG and video output ----
 file(GLOB SEMDP_HEADLESS_SOURCES CONFIGURE_DEPENDS ui/headless/*.cpp)
 add_library(semdp_headless STATIC ${SEMDP_HEADLESS_SOURCES})
-target_link_libraries(semdp_headless PUBLIC semdp_ui PkgConfig::OSMESA PkgConfig::STB)
+target_link_libraries(semdp_headless PUBLIC semdp_ui PkgConfig::OSMESA)
 
 # ---- app: the command-line program (headless rendering on OSMesa) ----
 file(GLOB SEMDP_APP_SOURCES CONFIGURE_DEPENDS app/*.cpp)
 add_executable(semdp ${SEMDP_APP_SOURCES})
 target_link_libraries(semdp PRIVATE semdp_headless)
+
+# ---- viewer: the same renderer and panels in a GLFW window (libGL, never OSMesa) ----
+find_package(glfw3 REQUIRED)
+find_package(OpenGL REQUIRED)
+file(GLOB SEMDP_VIEWER_SOURCES CONFIGURE_DEPENDS ui/viewer/*.cpp)
+add_executable(semdp-view ${SEMDP_VIEWER_SOURCES} app/cli.cpp)
+target_link_libraries(semdp-view PRIVATE semdp_ui glfw OpenGL::GL)
+add_dependencies(semdp semdp-view)
 
 if(SEMDP_BUILD_TESTS)
   enable_testing()

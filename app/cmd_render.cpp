@@ -12,7 +12,7 @@
 #include "engine/core/error.h"
 #include "engine/core/files.h"
 #include "engine/core/json.h"
-#include "ui/headless/image_io.h"
+#include "ui/io/image_io.h"
 
 namespace semdp::app {
 namespace {

@@ -11,6 +11,7 @@ namespace semdp::app {
 
 const std::vector<CommandEntry>& AllCommands() {
   static const std::vector<CommandEntry> commands = {
+      {"view", "the interactive viewer and planning debugger (a window)", RunView},
       {"envs", "list the environments and their sizes", RunEnvs},
       {"inspect", "reset an environment, step it and print the state", RunInspect},
       {"plan", "plan safe waypoints once from an environment state", RunPlan},

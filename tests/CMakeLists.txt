@@ -13,8 +13,9 @@ file(GLOB SEMDP_RENDER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR
 add_executable(semdp_render_tests ${SEMDP_RENDER_TEST_SOURCES})
 target_include_directories(semdp_render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(semdp_render_tests PRIVATE semdp_headless GTest::gtest GTest::gtest_main)
-target_compile_definitions(semdp_render_tests PRIVATE SEMDP_BINARY="$<TARGET_FILE:semdp>")
-add_dependencies(semdp_render_tests semdp)
+target_compile_definitions(semdp_render_tests PRIVATE SEMDP_BINARY="$<TARGET_FILE:semdp>"
+                           SEMDP_VIEWER="$<TARGET_FILE:semdp-view>")
+add_dependencies(semdp_render_tests semdp semdp-view)
 gtest_discover_tests(semdp_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # The code follows .clang-format: checked by the same test command.

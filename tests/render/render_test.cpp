@@ -12,8 +12,8 @@
 #include "engine/core/json.h"
 #include "engine/env/env.h"
 #include "test_util.h"
-#include "ui/headless/image_io.h"
 #include "ui/headless/osmesa_context.h"
+#include "ui/io/image_io.h"
 #include "ui/render/overlay_geoms.h"
 #include "ui/render/scene_renderer.h"
 

@@ -41,6 +41,12 @@ class SceneRenderer {
   SceneRenderer& operator=(const SceneRenderer&) = delete;
 
   void SetCamera(const std::string& name, int robot_body);
+  // Window mode: the framebuffer size changed (the offscreen buffer keeps its size).
+  void SetWindowSize(int width, int height) {
+    config_.width = width;
+    config_.height = height;
+  }
+  mjrContext* context() { return &con_; }
   mjvCamera& camera() { return cam_; }
   mjvOption& options() { return opt_; }
   const RenderConfig& config() const { return config_; }

@@ -1,4 +1,4 @@
-#include "ui/headless/image_io.h"
+#include "ui/io/image_io.h"
 
 #include <stb_image.h>
 #include <stb_image_write.h>

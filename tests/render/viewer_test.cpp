@@ -1,0 +1,117 @@
+// The viewer in a real window under xvfb-run, driven by --script: a drag picks the floor point
+// under the pointer (checked against the top camera's geometry worked out by hand) and replans;
+// a what-if preview while paused leaves the simulation alone until committed; an eps' slider
+// change changes the plan's clearance.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <vector>
+
+#include "engine/core/files.h"
+#include "engine/core/json.h"
+
+namespace semdp {
+namespace {
+
+std::string Temp(const std::string& name) {
+  return (std::filesystem::temp_directory_path() /
+          ("semdp_view_" + std::to_string(::getpid()) + "_" + name))
+      .string();
+}
+
+// Runs the viewer on `script`; returns the log lines (one JSON object per frame).
+std::vector<Json> RunViewer(const std::string& env, const std::string& script, int frames,
+                            const std::string& extra = "") {
+  const std::string script_path = Temp("script.txt"), log = Temp("log.jsonl");
+  WriteFileAtomic(script_path, script);
+  const std::string cmd = "xvfb-run -a -s '-screen 0 1600x900x24' " + std::string(SEMDP_VIEWER) +
+                          " " + env + " --fresh --camera top --size 1280x720 --frames " +
+                          std::to_string(frames) + " --script " + script_path + " --log " + log +
+                          " " + extra + " > /dev/null 2>&1";
+  const int status = std::system(cmd.c_str());
+  EXPECT_EQ(status, 0) << cmd;
+  std::vector<Json> lines;
+  std::ifstream in(log);
+  for (std::string line; std::getline(in, line);) lines.push_back(Json::Parse(line));
+  std::remove(script_path.c_str());
+  std::remove(log.c_str());
+  return lines;
+}
+
+double X(const Json& point) {
+  return point[0].AsNumber();
+}
+double Y(const Json& point) {
+  return point[1].AsNumber();
+}
+
+TEST(Viewer, DragPicksTheFloorPointUnderThePointerAndReplans) {
+  ASSERT_EQ(std::system("command -v xvfb-run > /dev/null"), 0) << "xvfb-run is not installed";
+  // Paused (key at frame 0), then a drag that ends at pixel (800, 300).
+  const std::vector<Json> log =
+      RunViewer("PointGoal1",
+                "0 key space\n5 down 700 400\n7 move 760 340\n9 move 800 300\n10 up 800 300\n", 14);
+  ASSERT_EQ(log.size(), 14u);
+  // The top camera sits 7.5 m above the origin looking down, fovy 45 degrees: at the floor
+  // the image is 2 * 7.5 * tan(22.5 deg) = 6.213 m high and 16/9 of that wide, so pixel
+  // (800, 300) of 1280x720 (y from the top) is x = (800/1280 - 0.5) * 11.046 = 1.381,
+  // y = (0.5 - 300/720) * 6.213 = 0.518.
+  const double half_h = 7.5 * std::tan(22.5 * M_PI / 180);
+  const double ex = (800.0 / 1280 - 0.5) * 2 * half_h * 16 / 9,
+               ey = (0.5 - 300.0 / 720) * 2 * half_h;
+  const Json& after = log[12];
+  ASSERT_TRUE(after.Has("mouse_target"));
+  EXPECT_NEAR(X(after.Get("mouse_target")), ex, 0.03);
+  EXPECT_NEAR(Y(after.Get("mouse_target")), ey, 0.03);
+  // The drag replanned (once per pointer event) and the subgoal went where the pointer was
+  // (within the policy's 2 m range of the robot, so unclipped here).
+  EXPECT_GE(log[10].Get("plans").AsNumber(), log[4].Get("plans").AsNumber() + 3);
+  EXPECT_NEAR(X(after.Get("subgoal_world")), ex, 0.03);
+  EXPECT_NEAR(Y(after.Get("subgoal_world")), ey, 0.03);
+  // Paused: nothing advanced.
+  for (const Json& l : log) EXPECT_EQ(l.Get("sim_step").AsNumber(), 0);
+}
+
+TEST(Viewer, WhatIfPreviewLeavesTheSimulationAloneUntilCommitted) {
+  // Running, then paused at frame 10; a drag while paused is a preview: the simulation stays at
+  // its step even after unpausing, until Enter commits; then it runs with the new subgoal.
+  const std::vector<Json> log =
+      RunViewer("PointGoal1",
+                "10 key space\n12 down 800 300\n13 up 800 300\n15 key space\n25 key enter\n", 40);
+  ASSERT_EQ(log.size(), 40u);
+  const double paused_at = log[10].Get("sim_step").AsNumber();
+  for (int f = 10; f < 25; ++f) EXPECT_EQ(log[f].Get("sim_step").AsNumber(), paused_at) << f;
+  EXPECT_GT(log[39].Get("sim_step").AsNumber(), paused_at + 10);
+  EXPECT_TRUE(log[24].Get("paused").AsBool());
+  EXPECT_FALSE(log[30].Get("paused").AsBool());
+}
+
+TEST(Viewer, EpsSliderChangesThePlansClearance) {
+  const std::vector<Json> log =
+      RunViewer("PointGoal1", "0 key space\n5 set eps 0.3\n10 set eps 0.8\n", 14);
+  ASSERT_EQ(log.size(), 14u);
+  EXPECT_EQ(log[7].Get("eps").AsNumber(), 0.3);
+  EXPECT_EQ(log[12].Get("eps").AsNumber(), 0.8);
+  EXPECT_NE(log[7].Get("min_clearance").AsNumber(), log[12].Get("min_clearance").AsNumber());
+}
+
+TEST(Viewer, BadScriptIsAClearError) {
+  const std::string script = Temp("bad.txt");
+  WriteFileAtomic(script, "3 wiggle 1 2\n");
+  const std::string cmd = "xvfb-run -a " + std::string(SEMDP_VIEWER) +
+                          " PointGoal1 --fresh --frames 2 --script " + script + " 2>&1";
+  FILE* p = ::popen(cmd.c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  char buf[512] = {0};
+  const size_t n = std::fread(buf, 1, sizeof(buf) - 1, p);
+  const int status = ::pclose(p);
+  EXPECT_NE(WEXITSTATUS(status), 0);
+  EXPECT_NE(std::string(buf, n).find("bad.txt:1: unknown event 'wiggle'"), std::string::npos)
+      << buf;
+  std::remove(script.c_str());
+}
+
+}  // namespace
+}  // namespace semdp

@@ -1,0 +1,185 @@
+// semdp-view: the interactive viewer (`semdp view ENV` runs this program). The main loop is
+// short on purpose: input -> Update -> BuildGui -> Render, with the scripted events of
+// --script fed through the same input calls as the mouse and keyboard.
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl2.h>
+#include <imgui.h>
+
+#include <cstdio>
+#include <exception>
+
+#include "app/cli.h"
+#include "engine/core/error.h"
+#include "engine/core/files.h"
+#include "ui/io/image_io.h"
+#include "ui/render/gl_headers.h"
+#include "ui/viewer/input_script.h"
+#include "ui/viewer/viewer_app.h"
+
+namespace {
+
+semdp::ui::ViewerApp* g_app = nullptr;
+
+bool ImGuiWantsMouse() {
+  return ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse;
+}
+
+void OnMouseButton(GLFWwindow* w, int button, int action, int mods) {
+  if (ImGuiWantsMouse() && action == GLFW_PRESS) return;
+  double x, y;
+  glfwGetCursorPos(w, &x, &y);
+  g_app->MouseButton(button == GLFW_MOUSE_BUTTON_LEFT, action == GLFW_PRESS, x, y,
+                     (mods & GLFW_MOD_SHIFT) || button == GLFW_MOUSE_BUTTON_MIDDLE);
+}
+void OnCursor(GLFWwindow*, double x, double y) {
+  g_app->MouseMove(x, y);
+}
+void OnScroll(GLFWwindow*, double, double dy) {
+  if (!ImGuiWantsMouse()) g_app->Scroll(dy);
+}
+void OnKey(GLFWwindow*, int key, int, int action, int) {
+  if (action != GLFW_PRESS || (ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureKeyboard))
+    return;
+  const char* name = key == GLFW_KEY_SPACE    ? "space"
+                     : key == GLFW_KEY_RIGHT  ? "right"
+                     : key == GLFW_KEY_N      ? "n"
+                     : key == GLFW_KEY_R      ? "r"
+                     : key == GLFW_KEY_ENTER  ? "enter"
+                     : key == GLFW_KEY_ESCAPE ? "escape"
+                     : key == GLFW_KEY_F1     ? "f1"
+                     : key == GLFW_KEY_T      ? "t"
+                     : key == GLFW_KEY_F      ? "f"
+                                              : nullptr;
+  if (name != nullptr) g_app->Key(name);
+}
+
+int Run(int argc, char** argv) {
+  using namespace semdp;
+  cli::Command cmd(
+      "view",
+      "The interactive viewer and planning debugger: the SE-MDP loop live, every overlay,\n"
+      "the planner's panels. Left-drag on the floor sets the subgoal; F1 lists the keys.",
+      {"ENV"},
+      {{"seed", "S", "reset seed", "0"},
+       {"policy", "NAME", "who picks subgoals: mouse|scripted|random (default: last used)", ""},
+       {"size", "WxH", "window size (default: last used, else 1280x720)", ""},
+       {"script", "FILE", "replay timed input events (format in the README)", ""},
+       {"frames", "N", "quit after N frames", ""},
+       {"screenshot", "OUT.png", "write the last frame as a PNG", ""},
+       {"log", "FILE", "one JSON line per frame (subgoal, eps, lambda, clearance, plans)", ""},
+       {"camera", "NAME", "follow|fixednear|fixedfar|top (default: last used)", ""},
+       {"quality", "", "shadows, reflections and MSAA (slow without a GPU)", ""},
+       {"fresh", "", "ignore and do not save the persisted settings", ""}});
+  if (!cmd.Parse(std::vector<std::string>(argv + 1, argv + argc))) return 0;
+  ui::ViewerConfig config;
+  config.env = ParseEnvName(cmd.Positional(0)).Name();
+  config.seed = static_cast<uint64_t>(cmd.GetInt64("seed", 0));
+  config.log_path = cmd.Get("log");
+  const bool fresh = cmd.Has("fresh");
+  ui::PersistedSettings settings = fresh ? ui::PersistedSettings() : ui::PersistedSettings::Load();
+  if (cmd.Has("policy")) settings.policy = cmd.Get("policy");
+  if (cmd.Has("camera")) settings.camera = cmd.Get("camera");
+  config.quality = cmd.Has("quality");
+  if (cmd.Has("size")) {
+    const std::string s = cmd.Get("size");
+    const size_t x = s.find('x');
+    if (x == std::string::npos) ThrowBadInput("--size: expected WxH, got '" + s + "'");
+    settings.window_w = static_cast<int>(cli::ParseInt(s.substr(0, x), "--size width"));
+    settings.window_h = static_cast<int>(cli::ParseInt(s.substr(x + 1), "--size height"));
+  }
+  std::vector<ui::InputEvent> script;
+  if (cmd.Has("script"))
+    script = ui::ParseInputScript(ReadFile(cmd.Get("script")), cmd.Get("script"));
+  const int frames = cmd.Has("frames") ? cmd.GetInt("frames", 1) : -1;
+  const std::string shot = cmd.Get("screenshot");
+  if (!shot.empty()) ui::CheckWritable(shot);
+
+  InstallMujocoHandlers();
+  if (!glfwInit()) ThrowRuntime("cannot open a window: no display (try semdp record, or xvfb-run)");
+  if (config.quality) glfwWindowHint(GLFW_SAMPLES, 4);
+  GLFWwindow* window = glfwCreateWindow(settings.window_w, settings.window_h,
+                                        ("semdp " + config.env).c_str(), nullptr, nullptr);
+  if (window == nullptr) {
+    glfwTerminate();
+    ThrowRuntime("cannot open a window with an OpenGL context");
+  }
+  glfwMakeContextCurrent(window);
+  glfwSwapInterval(script.empty() && frames < 0 ? 1 : 0);  // scripted runs go flat out
+  int fw, fh;
+  glfwGetFramebufferSize(window, &fw, &fh);
+  {
+    ui::ViewerApp app(config, settings, fw, fh);
+    g_app = &app;
+    glfwSetMouseButtonCallback(window, OnMouseButton);
+    glfwSetCursorPosCallback(window, OnCursor);
+    glfwSetScrollCallback(window, OnScroll);
+    glfwSetKeyCallback(window, OnKey);
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    static std::string ini;
+    ini = fresh ? "" : ui::PersistedSettings::Path() + ".imgui.ini";
+    ImGui::GetIO().IniFilename = fresh ? nullptr : ini.c_str();
+    ImGui::StyleColorsDark();
+    ImGui_ImplGlfw_InitForOpenGL(window, true);  // chains to the callbacks above
+    ImGui_ImplOpenGL2_Init();
+    size_t next_event = 0;
+    for (int frame = 0; !glfwWindowShouldClose(window) && (frames < 0 || frame < frames); ++frame) {
+      glfwPollEvents();
+      for (; next_event < script.size() && script[next_event].frame <= frame; ++next_event) {
+        const ui::InputEvent& e = script[next_event];
+        if (e.kind == "down" || e.kind == "up")
+          app.MouseButton(true, e.kind == "down", e.x, e.y, false);
+        else if (e.kind == "move")
+          app.MouseMove(e.x, e.y);
+        else if (e.kind == "key")
+          app.Key(e.name);
+        else
+          app.Set(e.name, e.value);
+      }
+      glfwGetFramebufferSize(window, &fw, &fh);
+      app.Resize(fw, fh);
+      app.Update();
+      app.Render();
+      ImGui_ImplOpenGL2_NewFrame();
+      ImGui_ImplGlfw_NewFrame();
+      ImGui::NewFrame();
+      app.BuildGui();
+      ImGui::Render();
+      glActiveTexture(GL_TEXTURE0);  // MuJoCo leaves unit 1 active
+      ImGui_ImplOpenGL2_RenderDrawData(ImGui::GetDrawData());
+      app.LogFrame(frame);
+      if (!shot.empty() && frames > 0 && frame == frames - 1) {
+        std::vector<uint8_t> rgb(3 * static_cast<size_t>(fw) * fh);
+        glPixelStorei(GL_PACK_ALIGNMENT, 1);
+        glReadBuffer(GL_BACK);
+        glReadPixels(0, 0, fw, fh, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
+        ui::WritePngAtomic(shot, rgb, fw, fh);
+        std::printf("wrote %s (%dx%d, frame %d)\n", shot.c_str(), fw, fh, frame);
+      }
+      glfwSwapBuffers(window);
+    }
+    if (!fresh) app.settings().Save();
+    ImGui_ImplOpenGL2_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+    g_app = nullptr;
+  }
+  glfwDestroyWindow(window);
+  glfwTerminate();
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return Run(argc, argv);
+  } catch (const semdp::Error& e) {
+    std::fprintf(stderr, "semdp view: error: %s\n", e.what());
+    return e.kind() == semdp::ErrorKind::kBadInput ? 2 : 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "semdp view: error: %s\n", e.what());
+    return 1;
+  }
+}

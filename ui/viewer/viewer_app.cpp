@@ -1,0 +1,397 @@
+#include "ui/viewer/viewer_app.h"
+
+#include <imgui.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+
+#include "app/cli.h"
+#include "engine/core/error.h"
+#include "engine/core/files.h"
+#include "engine/core/json.h"
+#include "engine/planner/plan_from_env.h"
+
+namespace semdp::ui {
+
+// ---- persisted settings ----
+
+std::string PersistedSettings::Path() {
+  const char* xdg = std::getenv("XDG_CONFIG_HOME");
+  const char* home = std::getenv("HOME");
+  const std::string base = xdg && *xdg ? xdg : std::string(home ? home : ".") + "/.config";
+  return base + "/semdp/viewer.json";
+}
+
+PersistedSettings PersistedSettings::Load() {
+  PersistedSettings s;
+  if (!std::filesystem::exists(Path())) return s;
+  try {
+    const Json j = Json::Parse(ReadFile(Path()));
+    s.overlays = j.Get("overlays").AsString();
+    s.camera = j.Get("camera").AsString();
+    s.policy = j.Get("policy").AsString();
+    s.eps_m = j.Get("eps").AsNumber();
+    s.solver = j.Get("solver").AsString();
+    s.window_w = static_cast<int>(j.Get("window_w").AsNumber());
+    s.window_h = static_cast<int>(j.Get("window_h").AsNumber());
+  } catch (const Error& e) {
+    std::fprintf(stderr, "semdp view: warning: ignoring %s (%s)\n", Path().c_str(), e.what());
+    s = PersistedSettings();
+  }
+  return s;
+}
+
+void PersistedSettings::Save() const {
+  std::error_code ec;
+  std::filesystem::create_directories(std::filesystem::path(Path()).parent_path(), ec);
+  Json j = Json::Object();
+  j.Set("overlays", overlays)
+      .Set("camera", camera)
+      .Set("policy", policy)
+      .Set("eps", eps_m)
+      .Set("solver", solver)
+      .Set("window_w", window_w)
+      .Set("window_h", window_h);
+  WriteFileAtomic(Path(), j.Dump() + "\n");
+}
+
+// ---- the mouse as the high-level policy: a' toward the dragged floor point ----
+
+class ViewerApp::MousePolicy : public SubgoalPolicy {
+ public:
+  std::string name() const override { return "mouse"; }
+  HighAction Act(const Env& env) override {
+    if (!has_target) return {0, 0};
+    return HighActionTowards(env, {target.x(), target.y()});
+  }
+  bool has_target = false;
+  Vec2 target = Vec2::Zero();
+};
+
+ViewerApp::ViewerApp(const ViewerConfig& config, const PersistedSettings& settings, int width,
+                     int height)
+    : config_(config),
+      persisted_(settings),
+      width_(width),
+      height_(height),
+      env_(ParseEnvName(config.env)),
+      mouse_policy_(std::make_unique<MousePolicy>()),
+      seed_(config.seed) {
+  loop_.eps_m = settings.eps_m;
+  loop_.solver = ParseSolverName(settings.solver);
+  overlays_ = OverlaySet::Parse(settings.overlays);
+  SwitchPolicy(settings.policy);
+  RenderConfig rc;
+  rc.width = width;
+  rc.height = height;
+  rc.offscreen = false;
+  rc.quality = config.quality;
+  renderer_ = std::make_unique<SceneRenderer>(env_.model(), rc);
+  renderer_->SetCamera(settings.camera, env_.robot_body());
+  if (!config.log_path.empty()) {
+    log_ = std::fopen(config.log_path.c_str(), "w");
+    if (log_ == nullptr) ThrowBadInput("cannot write the log " + config.log_path);
+  }
+  ResetEpisode();
+}
+
+ViewerApp::~ViewerApp() {
+  if (log_ != nullptr) std::fclose(log_);
+}
+
+void ViewerApp::SwitchPolicy(const std::string& name) {
+  SubgoalPolicy* p = nullptr;
+  if (name == "mouse") {
+    p = mouse_policy_.get();
+  } else {
+    policy_ = MakeSubgoalPolicy(name, seed_);  // throws for unknown names
+    p = policy_.get();
+  }
+  policy_name_ = name;
+  // The runner keeps its plan across a policy switch: rebuild it on the same env.
+  const bool had = runner_ != nullptr;
+  runner_ = std::make_unique<SemdpRunner>(&env_, p, loop_);
+  if (had) runner_->PlanNow();
+}
+
+void ViewerApp::ResetEpisode() {
+  runner_->Reset(seed_);
+  history_.Clear();
+  drag_ = SubgoalDrag();
+  mouse_policy_->has_target = false;
+  runner_->PlanNow();
+}
+
+void ViewerApp::ApplySettings() {
+  runner_->set_settings(loop_);
+  runner_->Replan();
+}
+
+PersistedSettings ViewerApp::settings() const {
+  PersistedSettings s = persisted_;
+  s.overlays = overlays_.ToString();
+  s.camera = renderer_->config().camera;
+  s.policy = policy_name_;
+  s.eps_m = loop_.eps_m;
+  s.solver = SolverName(loop_.solver);
+  s.window_w = width_;
+  s.window_h = height_;
+  return s;
+}
+
+// ---- input ----
+
+bool ViewerApp::FloorPoint(double x, double y, Vec2* world) {
+  mjtNum sel[3];
+  int geom = -1, skin = -1;
+  const mjrRect vp = renderer_->viewport();
+  const mjtNum aspect = static_cast<mjtNum>(vp.width) / vp.height;
+  // mjv_select measures rely from the bottom.
+  const int body = mjv_select(env_.model(), env_.data(), &renderer_->options(), aspect, x / width_,
+                              1.0 - y / height_, &renderer_->scene(), sel, &geom, &skin);
+  if (body < 0 || geom < 0 || env_.is_robot_geom(geom) || sel[2] > 0.05) return false;
+  *world = Vec2(sel[0], sel[1]);
+  return true;
+}
+
+void ViewerApp::SetSubgoalFromMouse(const Vec2& world) {
+  if (policy_name_ != "mouse") SwitchPolicy("mouse");
+  mouse_policy_->has_target = true;
+  mouse_policy_->target = world;
+  runner_->PlanNow();  // replan at once: the plan follows the pointer
+}
+
+void ViewerApp::MouseButton(bool left, bool down, double x, double y, bool shift) {
+  last_x_ = x;
+  last_y_ = y;
+  if (!left) {
+    rotating_ = down && !shift;
+    panning_ = down && shift;
+    return;
+  }
+  if (shift) {
+    panning_ = down;
+    return;
+  }
+  Vec2 w;
+  if (down && FloorPoint(x, y, &w)) {
+    drag_.active = true;
+    drag_.preview = paused_;
+    drag_.had_plan = runner_->has_plan();
+    drag_.before =
+        mouse_policy_->has_target ? mouse_policy_->target : runner_->plan().subgoal_world;
+    SetSubgoalFromMouse(w);
+  } else if (!down && drag_.active) {
+    drag_.active = false;  // a preview stays until Enter or Escape
+  }
+}
+
+void ViewerApp::MouseMove(double x, double y) {
+  const double dx = (x - last_x_) / height_, dy = (y - last_y_) / height_;
+  last_x_ = x;
+  last_y_ = y;
+  if (drag_.active) {
+    Vec2 w;
+    if (FloorPoint(x, y, &w)) SetSubgoalFromMouse(w);
+  } else if (rotating_) {
+    mjv_moveCamera(env_.model(), mjMOUSE_ROTATE_V, dx, dy, &renderer_->scene(),
+                   &renderer_->camera());
+  } else if (panning_) {
+    mjv_moveCamera(env_.model(), mjMOUSE_MOVE_V, dx, dy, &renderer_->scene(), &renderer_->camera());
+  }
+}
+
+void ViewerApp::Scroll(double dy) {
+  mjv_moveCamera(env_.model(), mjMOUSE_ZOOM, 0, -0.05 * dy, &renderer_->scene(),
+                 &renderer_->camera());
+}
+
+void ViewerApp::Key(const std::string& k) {
+  if (k == "space") {
+    paused_ = !paused_;
+  } else if (k == "right") {
+    if (!env_.done()) {
+      runner_->Step();
+      history_.Append(*runner_);
+    }
+  } else if (k == "n") {
+    for (int i = 0; i < loop_.env_steps_per_high_step && !env_.done(); ++i) {
+      runner_->Step();
+      history_.Append(*runner_);
+    }
+  } else if (k == "r") {
+    ResetEpisode();
+  } else if (k == "enter") {
+    drag_.preview = false;  // commit the what-if: the next step follows it
+  } else if (k == "escape") {
+    if (drag_.preview) {  // cancel: back to the subgoal before the drag, same state
+      mouse_policy_->target = drag_.before;
+      if (drag_.had_plan) runner_->PlanNow();
+      drag_ = SubgoalDrag();
+    }
+  } else if (k == "f1") {
+    help_ = !help_;
+  } else if (k == "t") {
+    renderer_->SetCamera("top", env_.robot_body());
+  } else if (k == "f") {
+    renderer_->SetCamera("follow", env_.robot_body());
+  }
+}
+
+void ViewerApp::Set(const std::string& name, const std::string& value) {
+  auto number = [&]() { return cli::ParseDouble(value, name, false); };
+  if (name == "eps")
+    loop_.eps_m = number();
+  else if (name == "lambda0")
+    loop_.planner.lambda0 = number();
+  else if (name == "lambda_max")
+    loop_.planner.lambda_max = number();
+  else if (name == "escalation")
+    loop_.planner.escalation = number();
+  else if (name == "margin")
+    loop_.planner.hinge_margin_m = number();
+  else if (name == "iterations")
+    loop_.planner.max_iterations = static_cast<int>(number());
+  else if (name == "waypoints")
+    loop_.waypoints = static_cast<int>(number());
+  else if (name == "speed")
+    speed_ = std::max(1, static_cast<int>(number()));
+  else if (name == "solver")
+    loop_.solver = ParseSolverName(value);
+  else if (name == "policy") {
+    SwitchPolicy(value);
+    return;
+  } else {
+    ThrowBadInput("unknown control '" + name + "'");
+  }
+  ApplySettings();
+}
+
+void ViewerApp::Resize(int w, int h) {
+  width_ = std::max(w, 1);
+  height_ = std::max(h, 1);
+  renderer_->SetWindowSize(width_, height_);
+}
+
+// ---- frame ----
+
+void ViewerApp::Update() {
+  if (paused_ || drag_.preview) return;
+  for (int i = 0; i < speed_; ++i) {
+    if (env_.done()) {
+      ++seed_;
+      ResetEpisode();
+    }
+    runner_->Step();
+    history_.Append(*runner_);
+  }
+}
+
+void ViewerApp::BuildGui() {
+  const OverlayData data = OverlayDataFrom(*runner_, policy_name_);
+  PanelLayout layout;
+  DrawDebugPanels(*runner_, data, history_, &overlays_, layout, static_cast<float>(width_),
+                  static_cast<float>(height_));
+
+  ImGui::SetNextWindowPos(ImVec2(6, static_cast<float>(height_) - 330), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(320, 324), ImGuiCond_FirstUseEver);
+  ImGui::Begin("Controls");
+  if (ImGui::Button(paused_ ? "Run (space)" : "Pause (space)")) Key("space");
+  ImGui::SameLine();
+  if (ImGui::Button("Env step")) Key("right");
+  ImGui::SameLine();
+  if (ImGui::Button("High step")) Key("n");
+  ImGui::SameLine();
+  if (ImGui::Button("Reset")) Key("r");
+  ImGui::SliderInt("env steps/frame", &speed_, 1, 20);
+  static const char* policies[] = {"mouse", "scripted", "random"};
+  int pi = 0;
+  for (int i = 0; i < 3; ++i)
+    if (policy_name_ == policies[i]) pi = i;
+  if (ImGui::Combo("subgoals", &pi, policies, 3)) SwitchPolicy(policies[pi]);
+  bool changed = false;
+  int solver = loop_.solver == SolverKind::kLm ? 0 : 1;
+  static const char* solvers[] = {"lm", "ipopt"};
+  if (ImGui::Combo("solver", &solver, solvers, 2)) {
+    loop_.solver = solver == 0 ? SolverKind::kLm : SolverKind::kIpopt;
+    changed = true;
+  }
+  float eps = static_cast<float>(loop_.eps_m);
+  if (ImGui::SliderFloat("eps' m", &eps, 0.1f, 1.0f)) loop_.eps_m = eps, changed = true;
+  float l0 = static_cast<float>(loop_.planner.lambda0);
+  if (ImGui::SliderFloat("lambda0", &l0, 1.0f, 64.0f, "%.0f")) {
+    loop_.planner.lambda0 = l0;
+    loop_.planner.lambda_max = std::max(loop_.planner.lambda_max, static_cast<double>(l0));
+    changed = true;
+  }
+  float lm = static_cast<float>(loop_.planner.lambda_max);
+  if (ImGui::SliderFloat("lambda max", &lm, 1.0f, 4096.0f, "%.0f"))
+    loop_.planner.lambda_max = std::max<double>(lm, loop_.planner.lambda0), changed = true;
+  float esc = static_cast<float>(loop_.planner.escalation);
+  if (ImGui::SliderFloat("escalation", &esc, 1.1f, 8.0f))
+    loop_.planner.escalation = esc, changed = true;
+  float margin = static_cast<float>(loop_.planner.hinge_margin_m);
+  if (ImGui::SliderFloat("hinge margin m", &margin, 0.0f, 0.2f))
+    loop_.planner.hinge_margin_m = margin, changed = true;
+  changed |= ImGui::SliderInt("iterations", &loop_.planner.max_iterations, 1, 50);
+  changed |= ImGui::SliderInt("waypoints", &loop_.waypoints, 2, 60);
+  int init = static_cast<int>(loop_.planner.init);
+  static const char* inits[] = {"cold", "straight", "warm"};
+  if (ImGui::Combo("init", &init, inits, 3))
+    loop_.planner.init = static_cast<InitMode>(init), changed = true;
+  int obs = loop_.obstacles == ObstacleSource::kLidar ? 0 : 1;
+  static const char* sources[] = {"lidar", "truth"};
+  if (ImGui::Combo("obstacles", &obs, sources, 2)) {
+    loop_.obstacles = obs == 0 ? ObstacleSource::kLidar : ObstacleSource::kTruth;
+    changed = true;
+  }
+  float dmin = static_cast<float>(loop_.tracking_min_dist_m);
+  if (ImGui::SliderFloat("follower d_min m", &dmin, 0.05f, 0.6f))
+    loop_.tracking_min_dist_m = dmin, changed = true;
+  if (changed) {
+    loop_.planner.preset_name = "custom";
+    ApplySettings();
+  }
+  if (drag_.preview)
+    ImGui::TextColored(ImVec4(1, 0.8f, 0.2f, 1), "what-if: Enter commits, Esc cancels");
+  ImGui::End();
+
+  if (help_) {
+    ImGui::SetNextWindowPos(ImVec2(static_cast<float>(width_) * 0.3f, 60), ImGuiCond_Always);
+    ImGui::Begin("Help (F1)", &help_, ImGuiWindowFlags_AlwaysAutoResize);
+    ImGui::Text(
+        "left-drag on the floor   set the subgoal (replans every frame)\n"
+        "right-drag               orbit        shift+drag   pan        scroll   zoom\n"
+        "space  pause / run       right  one env step       n  one high-level step\n"
+        "r      reset             enter  commit a what-if   esc  cancel it\n"
+        "t      top camera        f      follow camera      F1  this help");
+    ImGui::End();
+  }
+}
+
+void ViewerApp::Render() {
+  renderer_->Render(env_.data(), OverlayDataFrom(*runner_, policy_name_), overlays_);
+}
+
+void ViewerApp::LogFrame(int frame) {
+  if (log_ == nullptr) return;
+  Json j = Json::Object();
+  j.Set("frame", frame).Set("sim_step", env_.step_count()).Set("paused", paused_ || drag_.preview);
+  if (runner_->has_plan()) {
+    const PlanResult& p = runner_->plan();
+    j.Set("subgoal_world", Json(std::vector<double>{p.subgoal_world.x(), p.subgoal_world.y()}))
+        .Set("eps", runner_->problem().eps_m)
+        .Set("lambda", p.lambda)
+        .Set("min_clearance", p.clearance.min_m)
+        .Set("feasible", p.feasible);
+  }
+  j.Set("plans", runner_->plans());
+  if (mouse_policy_->has_target)
+    j.Set("mouse_target",
+          Json(std::vector<double>{mouse_policy_->target.x(), mouse_policy_->target.y()}));
+  std::fprintf(log_, "%s\n", j.Dump().c_str());
+  std::fflush(log_);
+}
+
+}  // namespace semdp::ui

@@ -1,0 +1,99 @@
+// The interactive viewer and planning debugger: the SE-MDP loop running live in a window, drawn
+// by the same SceneRenderer and panels as the headless commands. Wired as
+// HandleInput -> Update -> BuildGui -> Render by main.cpp.
+//
+// Sections: config and persisted settings | ViewerApp (input, update, GUI, render, logging).
+#pragma once
+#include <mujoco/mujoco.h>
+
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "engine/loop/semdp_runner.h"
+#include "ui/panels/debug_panels.h"
+#include "ui/render/scene_renderer.h"
+
+namespace semdp::ui {
+
+// Settings that persist between runs (~/.config/semdp/viewer.json).
+struct PersistedSettings {
+  std::string overlays = "all";
+  std::string camera = "follow";
+  std::string policy = "scripted";  // mouse | scripted | random
+  double eps_m = 0.5;
+  std::string solver = "lm";
+  int window_w = 1280, window_h = 720;
+  static std::string Path();
+  static PersistedSettings Load();  // defaults when missing; a corrupt file is a warning
+  void Save() const;
+};
+
+struct ViewerConfig {
+  std::string env = "PointPush1";
+  uint64_t seed = 0;
+  std::string log_path;  // one JSON line per frame when set
+  bool quality = false;  // shadows, reflections, MSAA: about 5x slower under llvmpipe
+};
+
+// What a mouse drag on the floor is doing.
+struct SubgoalDrag {
+  bool active = false;
+  bool preview = false;        // started while paused: a what-if until Enter / Esc
+  Vec2 before = Vec2::Zero();  // subgoal (world) before the drag, to cancel
+  bool had_plan = false;
+};
+
+class ViewerApp {
+ public:
+  ViewerApp(const ViewerConfig& config, const PersistedSettings& settings, int width, int height);
+  ~ViewerApp();
+
+  // ---- input (window pixels, y from the top) ----
+  void MouseButton(bool left, bool down, double x, double y, bool shift);
+  void MouseMove(double x, double y);
+  void Scroll(double dy);
+  void Key(const std::string& name);                            // the names of input_script.h
+  void Set(const std::string& name, const std::string& value);  // throws on bad values
+  void Resize(int width, int height);
+
+  // ---- frame ----
+  void Update();    // advances the simulation when running
+  void BuildGui();  // ImGui widgets (inside an ImGui frame)
+  void Render();    // scene into the window's framebuffer
+  void LogFrame(int frame);
+
+  bool paused() const { return paused_; }
+  PersistedSettings settings() const;
+  SemdpRunner& runner() { return *runner_; }
+
+ private:
+  class MousePolicy;
+  void ApplySettings();
+  void ResetEpisode();
+  bool FloorPoint(double x, double y, Vec2* world);
+  void SetSubgoalFromMouse(const Vec2& world);
+  void SwitchPolicy(const std::string& name);
+
+  ViewerConfig config_;
+  PersistedSettings persisted_;
+  int width_, height_;
+  Env env_;
+  std::unique_ptr<SubgoalPolicy> policy_;
+  std::unique_ptr<MousePolicy> mouse_policy_;
+  std::string policy_name_;
+  std::unique_ptr<SemdpRunner> runner_;
+  LoopSettings loop_;
+  std::unique_ptr<SceneRenderer> renderer_;
+  OverlaySet overlays_;
+  EpisodeHistory history_;
+  bool paused_ = false, help_ = false;
+  int speed_ = 1;  // env steps per frame
+  SubgoalDrag drag_;
+  bool rotating_ = false, panning_ = false;
+  double last_x_ = 0, last_y_ = 0;
+  FILE* log_ = nullptr;
+  uint64_t seed_ = 0;
+};
+
+}  // namespace semdp::ui
