@@ -51,10 +51,11 @@ run_tests() {
 
 main_job() {
   build build
-  if [ -n "${DISPLAY:-}" ] && ./build/semdp view --help >/dev/null 2>&1; then
-    exec ./build/semdp view PointPush1
+  if [ -n "${DISPLAY:-}" ]; then
+    echo "setup: opening the viewer (F1 lists the keys; left-drag on the floor sets the subgoal)"
+    exec ./build/semdp view PointPush1 --policy scripted
   fi
-  # No viewer in this build yet, or no display: the headless equivalent.
+  # No display: the headless equivalent.
   mkdir -p out
   ./build/semdp record PointPush1 --out out/PointPush1.mp4 --episodes 1 --seed 2 --ui \
     --overlays all --size 1280x720

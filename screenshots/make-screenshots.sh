@@ -18,3 +18,12 @@ shot antpush1_first_plan AntPush1 --seed 1
 # clearance heat map on the same state.
 shot pointpush1_lidar PointPush1 --seed 2 --steps 61 --overlays lidar,obstacles,hud
 shot pointpush1_heatmap PointPush1 --seed 2 --steps 61 --overlays obstacles,margins,heatmap,waypoints,subgoal
+
+# The viewer in a window (under xvfb-run when there is no display): a subgoal dragged on the
+# floor from the top camera, then the panels with the loop running.
+viewer=$(dirname "$semdp")/semdp-view
+script=$(mktemp)
+printf '0 key space\n5 down 700 420\n7 move 760 360\n9 move 820 320\n10 up 820 320\n' > "$script"
+xvfb-run -a -s "-screen 0 1600x900x24" "$viewer" PointPush2 --seed 4 --fresh --camera top \
+  --size 1280x720 --frames 14 --script "$script" --screenshot "$out/viewer_drag.png"
+rm -f "$script"

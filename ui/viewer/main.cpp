@@ -6,6 +6,7 @@
 #include <backends/imgui_impl_opengl2.h>
 #include <imgui.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 
@@ -124,7 +125,9 @@ int Run(int argc, char** argv) {
     ImGui_ImplGlfw_InitForOpenGL(window, true);  // chains to the callbacks above
     ImGui_ImplOpenGL2_Init();
     size_t next_event = 0;
-    for (int frame = 0; !glfwWindowShouldClose(window) && (frames < 0 || frame < frames); ++frame) {
+    const double t0 = glfwGetTime();
+    int frame = 0;
+    for (frame = 0; !glfwWindowShouldClose(window) && (frames < 0 || frame < frames); ++frame) {
       glfwPollEvents();
       for (; next_event < script.size() && script[next_event].frame <= frame; ++next_event) {
         const ui::InputEvent& e = script[next_event];
@@ -159,6 +162,9 @@ int Run(int argc, char** argv) {
       }
       glfwSwapBuffers(window);
     }
+    const double secs = glfwGetTime() - t0;
+    std::fprintf(stderr, "semdp view: %d frames in %.1f s, %.1f frames/s at %dx%d\n", frame, secs,
+                 frame / std::max(secs, 1e-9), fw, fh);
     if (!fresh) app.settings().Save();
     ImGui_ImplOpenGL2_Shutdown();
     ImGui_ImplGlfw_Shutdown();

@@ -305,6 +305,8 @@ void ViewerApp::BuildGui() {
   ImGui::SameLine();
   if (ImGui::Button("Reset")) Key("r");
   ImGui::SliderInt("env steps/frame", &speed_, 1, 20);
+  ImGui::Text("%.1f frames/s   step %d   seed %llu", ImGui::GetIO().Framerate, env_.step_count(),
+              static_cast<unsigned long long>(seed_));
   static const char* policies[] = {"mouse", "scripted", "random"};
   int pi = 0;
   for (int i = 0; i < 3; ++i)
