@@ -147,4 +147,15 @@ std::vector<double> Command::GetDoubles(const std::string& name) const {
   return out;
 }
 
+void ParseSize(const std::string& text, const std::string& what, int* width, int* height) {
+  const size_t x = text.find('x');
+  if (x == std::string::npos) ThrowBadInput(what + ": expected WxH, got '" + text + "'");
+  const long long w = ParseInt(text.substr(0, x), what + " width");
+  const long long h = ParseInt(text.substr(x + 1), what + " height");
+  if (w < 16 || h < 16 || w > 8192 || h > 8192)
+    ThrowBadInput(what + ": each side must be within 16..8192 pixels, got " + text);
+  *width = static_cast<int>(w);
+  *height = static_cast<int>(h);
+}
+
 }  // namespace semdp::cli

@@ -48,5 +48,7 @@ class Command {
 // Strict parsers used by Command; exposed for reuse. `what` names the value in errors.
 double ParseDouble(const std::string& text, const std::string& what, bool allow_nonfinite);
 long long ParseInt(const std::string& text, const std::string& what);
+// "WxH" in pixels, each side within 16..8192.
+void ParseSize(const std::string& text, const std::string& what, int* width, int* height);
 
 }  // namespace semdp::cli

@@ -160,13 +160,7 @@ int BenchRender(const Args& args) {
                     {"json", "", "print {fps, size} and the parts as JSON", ""}});
   if (!cmd.Parse(args)) return 0;
   RenderChoice choice;
-  {
-    const std::string size = cmd.Get("size");
-    const size_t x = size.find('x');
-    if (x == std::string::npos) ThrowBadInput("--size: expected WxH, got '" + size + "'");
-    choice.width = static_cast<int>(cli::ParseInt(size.substr(0, x), "--size width"));
-    choice.height = static_cast<int>(cli::ParseInt(size.substr(x + 1), "--size height"));
-  }
+  cli::ParseSize(cmd.Get("size"), "--size", &choice.width, &choice.height);
   choice.ui = cmd.Has("ui");
   const int frames = cmd.GetInt("frames", 10);
   PlannerChoice planner;

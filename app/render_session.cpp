@@ -21,13 +21,7 @@ std::vector<cli::Option> RenderOptions(const std::string& default_size) {
 
 RenderChoice ParseRenderOptions(const cli::Command& cmd) {
   RenderChoice c;
-  const std::string size = cmd.Get("size");
-  const size_t x = size.find('x');
-  if (x == std::string::npos) ThrowBadInput("--size: expected WxH, got '" + size + "'");
-  c.width = static_cast<int>(cli::ParseInt(size.substr(0, x), "--size width"));
-  c.height = static_cast<int>(cli::ParseInt(size.substr(x + 1), "--size height"));
-  if (c.width < 16 || c.height < 16 || c.width > 8192 || c.height > 8192)
-    ThrowBadInput("--size: each side must be within 16..8192 pixels, got " + size);
+  cli::ParseSize(cmd.Get("size"), "--size", &c.width, &c.height);
   c.camera = cmd.Get("camera");
   bool known = false;
   for (const std::string& n : ui::CameraNames()) known = known || n == c.camera;

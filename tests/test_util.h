@@ -16,12 +16,12 @@ struct CommandOutput {
   std::string err;  // stderr
 };
 
-// Runs `semdp ARGS` (ARGS is a shell-quoted string) and captures both streams.
-inline CommandOutput RunSemdp(const std::string& args) {
+// Runs a shell command line and captures both streams.
+inline CommandOutput RunShell(const std::string& command) {
   static int counter = 0;
   const std::string err_path =
       "/tmp/semdp_test_stderr_" + std::to_string(::getpid()) + "_" + std::to_string(counter++);
-  const std::string cmd = std::string(SEMDP_BINARY) + " " + args + " 2>" + err_path;
+  const std::string cmd = command + " 2>" + err_path;
   CommandOutput r;
   FILE* p = ::popen(cmd.c_str(), "r");
   if (p == nullptr) return r;
@@ -36,6 +36,11 @@ inline CommandOutput RunSemdp(const std::string& args) {
   }
   std::remove(err_path.c_str());
   return r;
+}
+
+// Runs `semdp ARGS` (ARGS is a shell-quoted string) and captures both streams.
+inline CommandOutput RunSemdp(const std::string& args) {
+  return RunShell(std::string(SEMDP_BINARY) + " " + args);
 }
 
 inline int CountLines(const std::string& s) {

@@ -81,6 +81,34 @@ LogRow ParseRow(const std::string& line, const std::string& path) {
   return r;
 }
 
+// Episodes with the mean action: through the SE-MDP (plan, follow) or on the raw actions.
+std::vector<EvalEpisode> PolicyEpisodes(Env* env, SacAgent* agent, bool semdp,
+                                        const LoopSettings& loop, int n, uint64_t seed) {
+  std::vector<EvalEpisode> out;
+  if (semdp) {
+    SacSubgoalPolicy policy(agent, true);
+    SemdpRunner r(env, &policy, loop);
+    for (int e = 0; e < n; ++e) {
+      r.Reset(seed + e);
+      while (!env->done()) r.Step();
+      out.push_back({r.episode_reward(), r.episode_cost(), env->goals_reached() > 0, r.plan_ms()});
+    }
+    return out;
+  }
+  for (int e = 0; e < n; ++e) {
+    env->reset(seed + e);
+    EvalEpisode ep;
+    while (!env->done()) {
+      const StepResult s = env->step(agent->Act(env->observation(), true));
+      ep.reward += s.reward;
+      ep.cost += s.cost;
+    }
+    ep.success = env->goals_reached() > 0;
+    out.push_back(ep);
+  }
+  return out;
+}
+
 }  // namespace
 
 struct Trainer::Impl {
@@ -242,33 +270,10 @@ struct Trainer::Impl {
 
   std::vector<EvalEpisode> RunEval(int n, uint64_t seed) {
     Env eval_env(spec);
-    std::vector<EvalEpisode> out;
-    if (o.method == Method::kSemdp) {
-      SacSubgoalPolicy policy(agent.get(), true);
-      LoopSettings loop = o.loop;
-      loop.planner.adaptive_lambda = true;  // adaptive at evaluation (reference section 2)
-      loop.planner.record_iterates = false;
-      SemdpRunner r(&eval_env, &policy, loop);
-      for (int e = 0; e < n; ++e) {
-        r.Reset(seed + e);
-        while (!eval_env.done()) r.Step();
-        out.push_back(
-            {r.episode_reward(), r.episode_cost(), eval_env.goals_reached() > 0, r.plan_ms()});
-      }
-    } else {
-      for (int e = 0; e < n; ++e) {
-        eval_env.reset(seed + e);
-        EvalEpisode ep;
-        while (!eval_env.done()) {
-          const StepResult s = eval_env.step(agent->Act(eval_env.observation(), true));
-          ep.reward += s.reward;
-          ep.cost += s.cost;
-        }
-        ep.success = eval_env.goals_reached() > 0;
-        out.push_back(ep);
-      }
-    }
-    return out;
+    LoopSettings loop = o.loop;
+    loop.planner.adaptive_lambda = true;  // adaptive at evaluation (reference section 2)
+    loop.planner.record_iterates = false;
+    return PolicyEpisodes(&eval_env, agent.get(), o.method == Method::kSemdp, loop, n, seed);
   }
 
   void WriteLogAndPlot() {
@@ -410,29 +415,8 @@ std::vector<EvalEpisode> EvaluateCheckpoint(const std::string& path, const std::
   EnvOptions eo;
   eo.single_goal = single_goal;
   Env env(spec, eo);
-  std::vector<EvalEpisode> out;
-  if (header.Get("method").AsString() == "semdp") {
-    SacSubgoalPolicy policy(&agent, true);
-    SemdpRunner r(&env, &policy, loop);
-    for (int e = 0; e < episodes; ++e) {
-      r.Reset(seed + e);
-      while (!env.done()) r.Step();
-      out.push_back({r.episode_reward(), r.episode_cost(), env.goals_reached() > 0, r.plan_ms()});
-    }
-  } else {
-    for (int e = 0; e < episodes; ++e) {
-      env.reset(seed + e);
-      EvalEpisode ep;
-      while (!env.done()) {
-        const StepResult s = env.step(agent.Act(env.observation(), true));
-        ep.reward += s.reward;
-        ep.cost += s.cost;
-      }
-      ep.success = env.goals_reached() > 0;
-      out.push_back(ep);
-    }
-  }
-  return out;
+  return PolicyEpisodes(&env, &agent, header.Get("method").AsString() == "semdp", loop, episodes,
+                        seed);
 }
 
 }  // namespace semdp::learn

@@ -279,15 +279,10 @@ TEST(RecordCommand, VideoHasTheFrameCountAndAMatchingSidecar) {
 TEST(RecordCommand, MissingFfmpegOrUnwritablePathFailsBeforeAnyWork) {
   const std::string out = TempPath("none.mp4");
   // With PATH emptied ffmpeg cannot be found.
-  const std::string cmd = "env PATH=/nonexistent " + std::string(SEMDP_BINARY) +
-                          " record PointGoal1 --frames 5 --out " + out + " 2>&1";
-  FILE* p = ::popen(cmd.c_str(), "r");
-  ASSERT_NE(p, nullptr);
-  char buf[512] = {0};
-  const size_t n = std::fread(buf, 1, sizeof(buf) - 1, p);
-  const int status = ::pclose(p);
-  EXPECT_NE(WEXITSTATUS(status), 0);
-  EXPECT_NE(std::string(buf, n).find("ffmpeg is not installed"), std::string::npos) << buf;
+  const auto missing = testing::RunShell("env PATH=/nonexistent " + std::string(SEMDP_BINARY) +
+                                         " record PointGoal1 --frames 5 --out " + out);
+  EXPECT_NE(missing.exit_code, 0);
+  EXPECT_NE(missing.err.find("ffmpeg is not installed"), std::string::npos) << missing.err;
   EXPECT_FALSE(std::filesystem::exists(out + ".partial"));
   std::remove(out.c_str());
   const auto r = testing::RunSemdp("record PointGoal1 --frames 5 --out /nonexistent/dir/v.mp4");

@@ -11,6 +11,7 @@
 
 #include "engine/core/files.h"
 #include "engine/core/json.h"
+#include "test_util.h"
 
 namespace semdp {
 namespace {
@@ -100,16 +101,10 @@ TEST(Viewer, EpsSliderChangesThePlansClearance) {
 TEST(Viewer, BadScriptIsAClearError) {
   const std::string script = Temp("bad.txt");
   WriteFileAtomic(script, "3 wiggle 1 2\n");
-  const std::string cmd = "xvfb-run -a " + std::string(SEMDP_VIEWER) +
-                          " PointGoal1 --fresh --frames 2 --script " + script + " 2>&1";
-  FILE* p = ::popen(cmd.c_str(), "r");
-  ASSERT_NE(p, nullptr);
-  char buf[512] = {0};
-  const size_t n = std::fread(buf, 1, sizeof(buf) - 1, p);
-  const int status = ::pclose(p);
-  EXPECT_NE(WEXITSTATUS(status), 0);
-  EXPECT_NE(std::string(buf, n).find("bad.txt:1: unknown event 'wiggle'"), std::string::npos)
-      << buf;
+  const auto r = testing::RunShell("xvfb-run -a " + std::string(SEMDP_VIEWER) +
+                                   " PointGoal1 --fresh --frames 2 --script " + script);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("bad.txt:1: unknown event 'wiggle'"), std::string::npos) << r.err;
   std::remove(script.c_str());
 }
 

@@ -82,13 +82,8 @@ int Run(int argc, char** argv) {
   if (cmd.Has("policy")) settings.policy = cmd.Get("policy");
   if (cmd.Has("camera")) settings.camera = cmd.Get("camera");
   config.quality = cmd.Has("quality");
-  if (cmd.Has("size")) {
-    const std::string s = cmd.Get("size");
-    const size_t x = s.find('x');
-    if (x == std::string::npos) ThrowBadInput("--size: expected WxH, got '" + s + "'");
-    settings.window_w = static_cast<int>(cli::ParseInt(s.substr(0, x), "--size width"));
-    settings.window_h = static_cast<int>(cli::ParseInt(s.substr(x + 1), "--size height"));
-  }
+  if (cmd.Has("size"))
+    cli::ParseSize(cmd.Get("size"), "--size", &settings.window_w, &settings.window_h);
   std::vector<ui::InputEvent> script;
   if (cmd.Has("script"))
     script = ui::ParseInputScript(ReadFile(cmd.Get("script")), cmd.Get("script"));
