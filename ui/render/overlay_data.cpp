@@ -14,6 +14,12 @@ Vec2 ToWorld(const PlanProblem& p, const Vec2& ego) {
 
 }  // namespace
 
+std::vector<Vec2> EgoPathToWorld(const PlanProblem& problem, const std::vector<Vec2>& ego) {
+  std::vector<Vec2> out;
+  for (const Vec2& e : ego) out.push_back(ToWorld(problem, e));
+  return out;
+}
+
 OverlayData OverlayDataFrom(const SemdpRunner& runner, const std::string& policy_name) {
   const Env& env = runner.env();
   OverlayData d;

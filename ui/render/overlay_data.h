@@ -48,7 +48,15 @@ struct OverlayData {
   double plan_lambda = 0, plan_ms = 0, min_clearance_m = 0;
   int plan_rounds = 0;
   bool plan_feasible = false;
+  // Debugger selections (the viewer fills these; drawn whenever present).
+  std::vector<Vec2> selected_iterate_world;  // an iterate picked in the lambda timeline
+  bool has_pair = false;                     // a (waypoint, obstacle) pair hovered in the
+  Vec2 pair_waypoint = Vec2::Zero(), pair_obstacle = Vec2::Zero();  // constraint matrix
+  std::vector<GhostPlan> comparison;  // solver comparison: two plans of the frozen state
 };
+
+// Ego waypoints of a plan problem in world coordinates.
+std::vector<Vec2> EgoPathToWorld(const PlanProblem& problem, const std::vector<Vec2>& ego);
 
 OverlayData OverlayDataFrom(const SemdpRunner& runner, const std::string& policy_name);
 

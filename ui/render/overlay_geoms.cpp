@@ -124,6 +124,19 @@ int AddOverlayGeoms(const OverlayData& d, const OverlaySet& on, mjvScene* scn) {
     w.Line(d.robot_world, z + 0.006, d.target_world, z + 0.006, 2, colors::kTracking);
     w.Sphere(d.target_world, z + 0.006, 0.04, colors::kTracking);
   }
+  // Debugger selections.
+  for (size_t i = 0; i < d.comparison.size(); ++i)
+    w.Polyline(d.comparison[i].waypoints_world, z + 0.008, 3,
+               i == 0 ? colors::kCompareA : colors::kCompareB);
+  if (!d.selected_iterate_world.empty()) {
+    w.Polyline(d.selected_iterate_world, z + 0.01, 3, colors::kSelection);
+    for (const Vec2& p : d.selected_iterate_world) w.Sphere(p, z + 0.01, 0.03, colors::kSelection);
+  }
+  if (d.has_pair) {
+    w.Line(d.pair_waypoint, z + 0.012, d.pair_obstacle, z + 0.012, 4, colors::kSelection);
+    w.Sphere(d.pair_waypoint, z + 0.012, 0.06, colors::kSelection);
+    w.Sphere(d.pair_obstacle, z + 0.012, 0.06, colors::kSelection);
+  }
   if (on.on(Overlay::kSubgoal) && d.has_plan) {
     w.Sphere(d.subgoal_world, 0.08, 0.08, colors::kSubgoal);
     w.Line(d.subgoal_world, 0.0, d.subgoal_world, 0.4, 3, colors::kSubgoal);

@@ -22,6 +22,9 @@ constexpr Rgba kAlias = {0.75f, 0.75f, 0.75f, 1.0f};
 constexpr Rgba kMargin = {1.0f, 0.85f, 0.1f, 1.0f};
 constexpr Rgba kTracking = {1.0f, 1.0f, 0.0f, 1.0f};
 constexpr Rgba kPath = {0.95f, 0.95f, 0.95f, 0.8f};
+constexpr Rgba kSelection = {0.2f, 1.0f, 1.0f, 1.0f};  // picked iterate, hovered pair
+constexpr Rgba kCompareA = {1.0f, 0.6f, 0.1f, 0.9f};   // solver comparison, first plan
+constexpr Rgba kCompareB = {0.6f, 0.3f, 1.0f, 0.9f};   // second plan
 Rgba Lidar(ObjectType type, double reading);
 Rgba Lambda(double lambda, float alpha);  // cyan at lambda 1 to red at 1024
 }  // namespace colors

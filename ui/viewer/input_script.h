@@ -7,7 +7,8 @@
 //   <frame> key <name>           space | right | n | r | enter | escape | f1 | t | f
 //   <frame> set <name> <value>   a control: eps, lambda0, lambda_max, escalation, margin,
 //                                iterations, waypoints, speed, solver (lm|ipopt),
-//                                policy (mouse|scripted|random)
+//                                policy (mouse|scripted|random), env (a name), round and
+//                                iterate (select in the lambda timeline), compare (any value)
 //
 // Frames count from 0; events of one frame run in file order before that frame is drawn.
 #pragma once

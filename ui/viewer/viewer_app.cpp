@@ -2,6 +2,7 @@
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include "engine/core/error.h"
 #include "engine/core/files.h"
 #include "engine/core/json.h"
+#include "engine/planner/least_squares.h"
 #include "engine/planner/plan_from_env.h"
 
 namespace semdp::ui {
@@ -75,7 +77,7 @@ ViewerApp::ViewerApp(const ViewerConfig& config, const PersistedSettings& settin
       persisted_(settings),
       width_(width),
       height_(height),
-      env_(ParseEnvName(config.env)),
+      env_(std::make_unique<Env>(ParseEnvName(config.env))),
       mouse_policy_(std::make_unique<MousePolicy>()),
       seed_(config.seed) {
   loop_.eps_m = settings.eps_m;
@@ -87,8 +89,8 @@ ViewerApp::ViewerApp(const ViewerConfig& config, const PersistedSettings& settin
   rc.height = height;
   rc.offscreen = false;
   rc.quality = config.quality;
-  renderer_ = std::make_unique<SceneRenderer>(env_.model(), rc);
-  renderer_->SetCamera(settings.camera, env_.robot_body());
+  renderer_ = std::make_unique<SceneRenderer>(env_->model(), rc);
+  renderer_->SetCamera(settings.camera, env_->robot_body());
   if (!config.log_path.empty()) {
     log_ = std::fopen(config.log_path.c_str(), "w");
     if (log_ == nullptr) ThrowBadInput("cannot write the log " + config.log_path);
@@ -111,7 +113,7 @@ void ViewerApp::SwitchPolicy(const std::string& name) {
   policy_name_ = name;
   // The runner keeps its plan across a policy switch: rebuild it on the same env.
   const bool had = runner_ != nullptr;
-  runner_ = std::make_unique<SemdpRunner>(&env_, p, loop_);
+  runner_ = std::make_unique<SemdpRunner>(env_.get(), p, loop_);
   if (had) runner_->PlanNow();
 }
 
@@ -148,9 +150,10 @@ bool ViewerApp::FloorPoint(double x, double y, Vec2* world) {
   const mjrRect vp = renderer_->viewport();
   const mjtNum aspect = static_cast<mjtNum>(vp.width) / vp.height;
   // mjv_select measures rely from the bottom.
-  const int body = mjv_select(env_.model(), env_.data(), &renderer_->options(), aspect, x / width_,
-                              1.0 - y / height_, &renderer_->scene(), sel, &geom, &skin);
-  if (body < 0 || geom < 0 || env_.is_robot_geom(geom) || sel[2] > 0.05) return false;
+  const int body =
+      mjv_select(env_->model(), env_->data(), &renderer_->options(), aspect, x / width_,
+                 1.0 - y / height_, &renderer_->scene(), sel, &geom, &skin);
+  if (body < 0 || geom < 0 || env_->is_robot_geom(geom) || sel[2] > 0.05) return false;
   *world = Vec2(sel[0], sel[1]);
   return true;
 }
@@ -195,15 +198,16 @@ void ViewerApp::MouseMove(double x, double y) {
     Vec2 w;
     if (FloorPoint(x, y, &w)) SetSubgoalFromMouse(w);
   } else if (rotating_) {
-    mjv_moveCamera(env_.model(), mjMOUSE_ROTATE_V, dx, dy, &renderer_->scene(),
+    mjv_moveCamera(env_->model(), mjMOUSE_ROTATE_V, dx, dy, &renderer_->scene(),
                    &renderer_->camera());
   } else if (panning_) {
-    mjv_moveCamera(env_.model(), mjMOUSE_MOVE_V, dx, dy, &renderer_->scene(), &renderer_->camera());
+    mjv_moveCamera(env_->model(), mjMOUSE_MOVE_V, dx, dy, &renderer_->scene(),
+                   &renderer_->camera());
   }
 }
 
 void ViewerApp::Scroll(double dy) {
-  mjv_moveCamera(env_.model(), mjMOUSE_ZOOM, 0, -0.05 * dy, &renderer_->scene(),
+  mjv_moveCamera(env_->model(), mjMOUSE_ZOOM, 0, -0.05 * dy, &renderer_->scene(),
                  &renderer_->camera());
 }
 
@@ -211,12 +215,12 @@ void ViewerApp::Key(const std::string& k) {
   if (k == "space") {
     paused_ = !paused_;
   } else if (k == "right") {
-    if (!env_.done()) {
+    if (!env_->done()) {
       runner_->Step();
       history_.Append(*runner_);
     }
   } else if (k == "n") {
-    for (int i = 0; i < loop_.env_steps_per_high_step && !env_.done(); ++i) {
+    for (int i = 0; i < loop_.env_steps_per_high_step && !env_->done(); ++i) {
       runner_->Step();
       history_.Append(*runner_);
     }
@@ -233,9 +237,9 @@ void ViewerApp::Key(const std::string& k) {
   } else if (k == "f1") {
     help_ = !help_;
   } else if (k == "t") {
-    renderer_->SetCamera("top", env_.robot_body());
+    renderer_->SetCamera("top", env_->robot_body());
   } else if (k == "f") {
-    renderer_->SetCamera("follow", env_.robot_body());
+    renderer_->SetCamera("follow", env_->robot_body());
   }
 }
 
@@ -262,6 +266,15 @@ void ViewerApp::Set(const std::string& name, const std::string& value) {
   else if (name == "policy") {
     SwitchPolicy(value);
     return;
+  } else if (name == "env") {
+    SwitchEnv(value);
+    return;
+  } else if (name == "round" || name == "iterate") {
+    (name == "round" ? sel_round_ : sel_iter_) = static_cast<int>(number());
+    return;
+  } else if (name == "compare") {
+    CompareSolvers();
+    return;
   } else {
     ThrowBadInput("unknown control '" + name + "'");
   }
@@ -279,7 +292,7 @@ void ViewerApp::Resize(int w, int h) {
 void ViewerApp::Update() {
   if (paused_ || drag_.preview) return;
   for (int i = 0; i < speed_; ++i) {
-    if (env_.done()) {
+    if (env_->done()) {
       ++seed_;
       ResetEpisode();
     }
@@ -305,8 +318,29 @@ void ViewerApp::BuildGui() {
   ImGui::SameLine();
   if (ImGui::Button("Reset")) Key("r");
   ImGui::SliderInt("env steps/frame", &speed_, 1, 20);
-  ImGui::Text("%.1f frames/s   step %d   seed %llu", ImGui::GetIO().Framerate, env_.step_count(),
+  ImGui::Text("%.1f frames/s   step %d   seed %llu", ImGui::GetIO().Framerate, env_->step_count(),
               static_cast<unsigned long long>(seed_));
+  static char env_name[32] = "";
+  if (env_name[0] == 0) std::snprintf(env_name, sizeof(env_name), "%s", config_.env.c_str());
+  ImGui::SetNextItemWidth(110);
+  ImGui::InputText("##env", env_name, sizeof(env_name));
+  ImGui::SameLine();
+  if (ImGui::Button("switch env")) {
+    try {
+      SwitchEnv(env_name);
+      env_error_.clear();
+    } catch (const Error& e) {
+      env_error_ = e.what();
+    }
+  }
+  ImGui::SameLine();
+  int seed = static_cast<int>(seed_);
+  ImGui::SetNextItemWidth(70);
+  if (ImGui::InputInt("seed", &seed)) {
+    seed_ = static_cast<uint64_t>(std::max(0, seed));
+    ResetEpisode();
+  }
+  if (!env_error_.empty()) ImGui::TextColored(ImVec4(1, 0.3f, 0.3f, 1), "%s", env_error_.c_str());
   static const char* policies[] = {"mouse", "scripted", "random"};
   int pi = 0;
   for (int i = 0; i < 3; ++i)
@@ -359,6 +393,8 @@ void ViewerApp::BuildGui() {
     ImGui::TextColored(ImVec4(1, 0.8f, 0.2f, 1), "what-if: Enter commits, Esc cancels");
   ImGui::End();
 
+  DebuggerPanels();
+
   if (help_) {
     ImGui::SetNextWindowPos(ImVec2(static_cast<float>(width_) * 0.3f, 60), ImGuiCond_Always);
     ImGui::Begin("Help (F1)", &help_, ImGuiWindowFlags_AlwaysAutoResize);
@@ -373,13 +409,197 @@ void ViewerApp::BuildGui() {
 }
 
 void ViewerApp::Render() {
-  renderer_->Render(env_.data(), OverlayDataFrom(*runner_, policy_name_), overlays_);
+  OverlayData d = OverlayDataFrom(*runner_, policy_name_);
+  if (runner_->has_plan()) {
+    const PlanResult& plan = runner_->plan();
+    const PlanProblem& problem = runner_->problem();
+    if (sel_round_ >= 0 && sel_round_ < static_cast<int>(plan.trace.rounds.size())) {
+      const PlanRound& r = plan.trace.rounds[sel_round_];
+      if (sel_iter_ >= 0 && sel_iter_ < static_cast<int>(r.iterates.size()))
+        d.selected_iterate_world = EgoPathToWorld(problem, r.iterates[sel_iter_].waypoints);
+      else
+        d.selected_iterate_world = EgoPathToWorld(problem, r.waypoints);
+    }
+    if (hover_wp_ >= 0 && hover_wp_ < static_cast<int>(plan.waypoints_world.size()) &&
+        hover_ob_ >= 0 && hover_ob_ < static_cast<int>(d.obstacles.size())) {
+      d.has_pair = true;
+      d.pair_waypoint = plan.waypoints_world[hover_wp_];
+      d.pair_obstacle = d.obstacles[hover_ob_].world;
+    }
+  }
+  if (compare_.valid) {
+    for (const PlanResult* r : {&compare_.a, &compare_.b}) {
+      GhostPlan g;
+      g.waypoints_world = r->waypoints_world;
+      d.comparison.push_back(g);
+    }
+  }
+  renderer_->Render(env_->data(), d, overlays_);
+  hover_wp_ = hover_ob_ = -1;  // hovering is re-detected every frame
+}
+
+void ViewerApp::SwitchEnv(const std::string& name) {
+  const EnvSpec spec = ParseEnvName(name);
+  if (spec.robot == Robot::kAnt) ThrowBadInput("the Ant needs a learned follower, not shipped yet");
+  runner_.reset();
+  RenderConfig rc = renderer_->config();
+  const std::string camera = rc.camera;
+  renderer_.reset();
+  env_ = std::make_unique<Env>(spec);
+  config_.env = spec.Name();
+  renderer_ = std::make_unique<SceneRenderer>(env_->model(), rc);
+  renderer_->SetCamera(camera, env_->robot_body());
+  SwitchPolicy(policy_name_);
+  compare_ = {};
+  ResetEpisode();
+}
+
+void ViewerApp::CompareSolvers() {
+  if (!runner_->has_plan()) return;
+  // The frozen current state, both backends, the same problem.
+  const PlanProblem& p = runner_->problem();
+  LoopSettings s = loop_;
+  PlannerSettings ps = s.planner;
+  ps.init = InitMode::kCold;
+  compare_.a = MakePlanner(SolverKind::kLm)->Plan(p, ps);
+  compare_.b = MakePlanner(SolverKind::kIpopt)->Plan(p, ps);
+  compare_.valid = true;
+  compare_.just_made = true;
+}
+
+void ViewerApp::DebuggerPanels() {
+  if (!runner_->has_plan()) return;
+  const PlanResult& plan = runner_->plan();
+  const PlanProblem& problem = runner_->problem();
+  const float w = static_cast<float>(width_);
+  (void)w;
+
+  // ---- lambda escalation: rounds, then iterates ----
+  // A strip along the bottom between the Controls and the right-hand column keeps the middle
+  // of the scene free.
+  const float h = static_cast<float>(height_);
+  ImGui::SetNextWindowPos(ImVec2(332, h - 196), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(300, 190), ImGuiCond_FirstUseEver);
+  ImGui::Begin("Lambda rounds");
+  ImGui::TextDisabled("click a round, pick an iterate: cyan in the scene");
+  for (int i = 0; i < static_cast<int>(plan.trace.rounds.size()); ++i) {
+    const PlanRound& r = plan.trace.rounds[i];
+    char label[160];
+    std::snprintf(label, sizeof(label),
+                  "round %d  lambda %-5.0f  %2d iters  clear %.3f  %s  %.3f ms", i, r.lambda,
+                  r.iterations, r.clearance.min_m, r.feasible ? "ok " : "BAD", r.ms);
+    if (ImGui::Selectable(label, sel_round_ == i)) {
+      sel_round_ = sel_round_ == i ? -1 : i;
+      sel_iter_ = -1;
+    }
+  }
+  if (sel_round_ >= static_cast<int>(plan.trace.rounds.size())) sel_round_ = -1;
+  if (sel_round_ >= 0) {
+    const PlanRound& r = plan.trace.rounds[sel_round_];
+    const int n = static_cast<int>(r.iterates.size());
+    if (n > 0) {
+      if (sel_iter_ < 0) sel_iter_ = r.best_iterate;
+      ImGui::SliderInt("iterate", &sel_iter_, 0, n - 1);
+      sel_iter_ = std::clamp(sel_iter_, 0, n - 1);
+      const CostTerms& c = r.iterates[sel_iter_].cost;
+      ImGui::Text("cost %.4g = start %.3g + end %.3g + prior %.3g + hinge %.3g%s", c.total(),
+                  c.start, c.end, c.prior, c.hinge, sel_iter_ == r.best_iterate ? "  (best)" : "");
+    } else {
+      ImGui::TextDisabled("%s: per-iteration data not recorded",
+                          r.ipopt_status.empty() ? "lm" : "ipopt");
+    }
+  }
+  ImGui::End();
+
+  // ---- constraints: waypoints x obstacle points, clearance - eps' ----
+  const int nw = static_cast<int>(plan.waypoints_ego.size());
+  const int no = static_cast<int>(problem.obstacles.size());
+  ImGui::SetNextWindowPos(ImVec2(636, h - 196), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(302, 190), ImGuiCond_FirstUseEver);
+  ImGui::Begin("Constraints");
+  ImGui::TextDisabled("waypoint rows x obstacle columns");
+  ImGui::TextDisabled("red: violated, orange: within 5 cm");
+  if (no > 0) {
+    const ImVec2 room = ImGui::GetContentRegionAvail();
+    const float cell =
+        std::max(2.0f, std::min({9.0f, (room.x - 4) / no, (room.y - 4) / std::max(nw, 1)}));
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    const ImVec2 o = ImGui::GetCursorScreenPos();
+    for (int j = 0; j < nw; ++j)
+      for (int k = 0; k < no; ++k) {
+        const double slack = (plan.waypoints_ego[j] - problem.obstacles[k]).norm() - problem.eps_m;
+        ImU32 col;
+        if (slack < -kFeasibilityToleranceM)
+          col = IM_COL32(230, 40, 40, 255);
+        else if (slack < 0.05)
+          col = IM_COL32(255, 150, 20, 255);
+        else {
+          const int g = static_cast<int>(60 + 150 * std::min(1.0, slack / 2.0));
+          col = IM_COL32(40, g, 60, 255);
+        }
+        const ImVec2 a(o.x + k * cell, o.y + j * cell), b(a.x + cell - 1, a.y + cell - 1);
+        dl->AddRectFilled(a, b, col);
+      }
+    ImGui::InvisibleButton("matrix", ImVec2(cell * no, cell * nw));
+    if (ImGui::IsItemHovered()) {
+      const ImVec2 m = ImGui::GetMousePos();
+      const int k = static_cast<int>((m.x - o.x) / cell), j = static_cast<int>((m.y - o.y) / cell);
+      if (j >= 0 && j < nw && k >= 0 && k < no) {
+        hover_wp_ = j;
+        hover_ob_ = k;
+        ImGui::SetTooltip("waypoint %d, obstacle point %d: clearance - eps' = %.3f m", j, k,
+                          (plan.waypoints_ego[j] - problem.obstacles[k]).norm() - problem.eps_m);
+      }
+    }
+  } else {
+    ImGui::TextDisabled("no obstacle points");
+  }
+  ImGui::End();
+
+  // ---- solver comparison on the frozen state ----
+  ImGui::SetNextWindowPos(ImVec2(w * 0.5f - 150, 6), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(330, 112), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowCollapsed(!compare_.valid, ImGuiCond_Appearing);
+  if (compare_.just_made) ImGui::SetNextWindowCollapsed(false, ImGuiCond_Always);
+  compare_.just_made = false;
+  ImGui::Begin("Solver comparison");
+  if (ImGui::Button("plan this state with lm and ipopt")) CompareSolvers();
+  if (compare_.valid) {
+    ImGui::SameLine();
+    if (ImGui::Button("clear")) compare_ = {};
+  }
+  if (compare_.valid && ImGui::BeginTable("cmp", 5, ImGuiTableFlags_Borders)) {
+    for (const char* h : {"", "objective", "clearance", "iters", "ms"}) ImGui::TableSetupColumn(h);
+    ImGui::TableHeadersRow();
+    int row = 0;
+    for (const PlanResult* r : {&compare_.a, &compare_.b}) {
+      const PlanRound& last = r->trace.rounds.back();
+      int iters = 0;
+      for (const PlanRound& rr : r->trace.rounds) iters += rr.iterations;
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextColored(row == 0 ? ImVec4(1, 0.6f, 0.1f, 1) : ImVec4(0.6f, 0.3f, 1, 1), "%s",
+                         r->trace.solver.c_str());
+      ImGui::TableNextColumn();
+      ImGui::Text("%.4g", last.cost.end + last.cost.prior);
+      ImGui::TableNextColumn();
+      ImGui::TextColored(r->feasible ? ImVec4(0.4f, 1, 0.4f, 1) : ImVec4(1, 0.3f, 0.3f, 1), "%.3f",
+                         r->clearance.min_m);
+      ImGui::TableNextColumn();
+      ImGui::Text("%d", iters);
+      ImGui::TableNextColumn();
+      ImGui::Text("%.3f", r->trace.ms_total);
+      ++row;
+    }
+    ImGui::EndTable();
+  }
+  ImGui::End();
 }
 
 void ViewerApp::LogFrame(int frame) {
   if (log_ == nullptr) return;
   Json j = Json::Object();
-  j.Set("frame", frame).Set("sim_step", env_.step_count()).Set("paused", paused_ || drag_.preview);
+  j.Set("frame", frame).Set("sim_step", env_->step_count()).Set("paused", paused_ || drag_.preview);
   if (runner_->has_plan()) {
     const PlanResult& p = runner_->plan();
     j.Set("subgoal_world", Json(std::vector<double>{p.subgoal_world.x(), p.subgoal_world.y()}))

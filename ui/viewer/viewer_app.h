@@ -75,10 +75,14 @@ class ViewerApp {
   void SetSubgoalFromMouse(const Vec2& world);
   void SwitchPolicy(const std::string& name);
 
+  void SwitchEnv(const std::string& name);  // another environment or robot, same window
+  void CompareSolvers();
+  void DebuggerPanels();
+
   ViewerConfig config_;
   PersistedSettings persisted_;
   int width_, height_;
-  Env env_;
+  std::unique_ptr<Env> env_;
   std::unique_ptr<SubgoalPolicy> policy_;
   std::unique_ptr<MousePolicy> mouse_policy_;
   std::string policy_name_;
@@ -94,6 +98,13 @@ class ViewerApp {
   double last_x_ = 0, last_y_ = 0;
   FILE* log_ = nullptr;
   uint64_t seed_ = 0;
+  // Debugger selections: a lambda round and iterate, a hovered constraint, a comparison.
+  int sel_round_ = -1, sel_iter_ = -1, hover_wp_ = -1, hover_ob_ = -1;
+  struct Comparison {
+    bool valid = false, just_made = false;
+    PlanResult a, b;
+  } compare_;
+  std::string env_error_;
 };
 
 }  // namespace semdp::ui
