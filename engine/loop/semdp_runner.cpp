@@ -103,4 +103,42 @@ const LoopStep& SemdpRunner::Step() {
   return last_;
 }
 
+RunnerSnapshot SemdpRunner::Snapshot() const {
+  RunnerSnapshot s;
+  s.env = env_->save_state();
+  s.has_plan = has_plan_;
+  s.problem = problem_;
+  s.plan = plan_;
+  s.points = points_;
+  s.subgoal_ego = subgoal_ego_;
+  s.last = last_;
+  s.path = path_;
+  s.episode_reward = episode_reward_;
+  s.episode_cost = episode_cost_;
+  s.plans = plans_;
+  s.steps_in_high = steps_in_high_;
+  s.tracking_index = tracking_.index();
+  s.fresh_plan = fresh_plan_;
+  s.plan_ms = plan_ms_;
+  return s;
+}
+
+void SemdpRunner::Restore(const RunnerSnapshot& s) {
+  env_->restore_state(s.env);
+  has_plan_ = s.has_plan;
+  problem_ = s.problem;
+  plan_ = s.plan;
+  points_ = s.points;
+  subgoal_ego_ = s.subgoal_ego;
+  last_ = s.last;
+  path_ = s.path;
+  episode_reward_ = s.episode_reward;
+  episode_cost_ = s.episode_cost;
+  plans_ = s.plans;
+  steps_in_high_ = s.steps_in_high;
+  tracking_.set_index(s.tracking_index);
+  fresh_plan_ = s.fresh_plan;
+  plan_ms_ = s.plan_ms;
+}
+
 }  // namespace semdp

@@ -41,6 +41,23 @@ struct LoopStep {
   TrackingTarget target;
 };
 
+// Everything needed to put the loop back exactly at an earlier step (timeline scrubbing):
+// the environment's state and the loop's own (plan, tracking index, sums, path).
+struct RunnerSnapshot {
+  EnvState env;
+  bool has_plan = false;
+  PlanProblem problem;
+  PlanResult plan;
+  std::vector<ObstaclePoint> points;
+  Vec2 subgoal_ego = Vec2::Zero();
+  LoopStep last;
+  std::deque<Vec2> path;
+  double episode_reward = 0, episode_cost = 0;
+  int plans = 0, steps_in_high = 0, tracking_index = 0;
+  bool fresh_plan = false;
+  std::vector<double> plan_ms;
+};
+
 class SemdpRunner {
  public:
   // `env` and `policy` must outlive the runner. Robots without an analytic follower (Ant)
@@ -55,6 +72,10 @@ class SemdpRunner {
   // Starts a high-level step now: asks the policy for a subgoal and plans, without stepping
   // (the next Step() follows this plan). Used to show the first plan before the robot moves.
   void PlanNow();
+
+  RunnerSnapshot Snapshot() const;
+  // Precondition: a snapshot of this runner's environment (same model).
+  void Restore(const RunnerSnapshot& snapshot);
 
   Env& env() { return *env_; }
   const Env& env() const { return *env_; }

@@ -20,6 +20,7 @@ class TrackingPoint {
   explicit TrackingPoint(double min_dist_m = kTrackingMinDistM) : min_dist_m_(min_dist_m) {}
   void Reset() { index_ = 0; }  // on each new plan
   int index() const { return index_; }
+  void set_index(int i) { index_ = i; }
   double min_dist_m() const { return min_dist_m_; }
   void set_min_dist_m(double d) { min_dist_m_ = d; }
   // Precondition: at least 2 waypoints (world frame). Advances the index.

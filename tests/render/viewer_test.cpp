@@ -98,6 +98,30 @@ TEST(Viewer, EpsSliderChangesThePlansClearance) {
   EXPECT_NE(log[7].Get("min_clearance").AsNumber(), log[12].Get("min_clearance").AsNumber());
 }
 
+// Run 50 steps, pause, scrub back to step 20: the scene shows exactly the recorded state of
+// step 20 (robot position, reward so far, plan). Running on from there repeats the recorded
+// future exactly, since nothing was changed.
+TEST(Viewer, ScrubbingReproducesTheRecordedStateAndFuture) {
+  const std::vector<Json> log =
+      RunViewer("PointPush1", "50 key space\n52 set scrub 20\n55 key space\n", 70);
+  ASSERT_EQ(log.size(), 70u);
+  auto at_step = [&](int step, int from_frame) -> const Json* {
+    for (size_t f = from_frame; f < log.size(); ++f)
+      if (log[f].Get("sim_step").AsNumber() == step) return &log[f];
+    return nullptr;
+  };
+  const Json* first = at_step(20, 0);
+  const Json* scrubbed = at_step(20, 52);
+  ASSERT_TRUE(first && scrubbed);
+  EXPECT_EQ(first->Get("robot_xy").Dump(), scrubbed->Get("robot_xy").Dump());
+  EXPECT_EQ(first->Get("episode_reward").AsNumber(), scrubbed->Get("episode_reward").AsNumber());
+  EXPECT_EQ(first->Get("subgoal_world").Dump(), scrubbed->Get("subgoal_world").Dump());
+  EXPECT_EQ(first->Get("plans").AsNumber(), scrubbed->Get("plans").AsNumber());
+  const Json* again = at_step(30, 56);
+  ASSERT_TRUE(again != nullptr);
+  EXPECT_EQ(at_step(30, 0)->Get("robot_xy").Dump(), again->Get("robot_xy").Dump());
+}
+
 TEST(Viewer, BadScriptIsAClearError) {
   const std::string script = Temp("bad.txt");
   WriteFileAtomic(script, "3 wiggle 1 2\n");

@@ -8,7 +8,8 @@
 //   <frame> set <name> <value>   a control: eps, lambda0, lambda_max, escalation, margin,
 //                                iterations, waypoints, speed, solver (lm|ipopt),
 //                                policy (mouse|scripted|random), env (a name), round and
-//                                iterate (select in the lambda timeline), compare (any value)
+//                                iterate (select in the lambda timeline), compare (any value),
+//                                scrub (an env step of this episode's timeline)
 //
 // Frames count from 0; events of one frame run in file order before that frame is drawn.
 #pragma once

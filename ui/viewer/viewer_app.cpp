@@ -114,7 +114,10 @@ void ViewerApp::SwitchPolicy(const std::string& name) {
   // The runner keeps its plan across a policy switch: rebuild it on the same env.
   const bool had = runner_ != nullptr;
   runner_ = std::make_unique<SemdpRunner>(env_.get(), p, loop_);
-  if (had) runner_->PlanNow();
+  if (had) {
+    runner_->PlanNow();
+    Record();
+  }
 }
 
 void ViewerApp::ResetEpisode() {
@@ -123,11 +126,14 @@ void ViewerApp::ResetEpisode() {
   drag_ = SubgoalDrag();
   mouse_policy_->has_target = false;
   runner_->PlanNow();
+  timeline_.clear();
+  Record();
 }
 
 void ViewerApp::ApplySettings() {
   runner_->set_settings(loop_);
   runner_->Replan();
+  Record();
 }
 
 PersistedSettings ViewerApp::settings() const {
@@ -163,6 +169,7 @@ void ViewerApp::SetSubgoalFromMouse(const Vec2& world) {
   mouse_policy_->has_target = true;
   mouse_policy_->target = world;
   runner_->PlanNow();  // replan at once: the plan follows the pointer
+  Record();
 }
 
 void ViewerApp::MouseButton(bool left, bool down, double x, double y, bool shift) {
@@ -215,15 +222,9 @@ void ViewerApp::Key(const std::string& k) {
   if (k == "space") {
     paused_ = !paused_;
   } else if (k == "right") {
-    if (!env_->done()) {
-      runner_->Step();
-      history_.Append(*runner_);
-    }
+    if (!env_->done()) StepOnce();
   } else if (k == "n") {
-    for (int i = 0; i < loop_.env_steps_per_high_step && !env_->done(); ++i) {
-      runner_->Step();
-      history_.Append(*runner_);
-    }
+    for (int i = 0; i < loop_.env_steps_per_high_step && !env_->done(); ++i) StepOnce();
   } else if (k == "r") {
     ResetEpisode();
   } else if (k == "enter") {
@@ -233,6 +234,7 @@ void ViewerApp::Key(const std::string& k) {
       mouse_policy_->target = drag_.before;
       if (drag_.had_plan) runner_->PlanNow();
       drag_ = SubgoalDrag();
+      Record();
     }
   } else if (k == "f1") {
     help_ = !help_;
@@ -272,6 +274,9 @@ void ViewerApp::Set(const std::string& name, const std::string& value) {
   } else if (name == "round" || name == "iterate") {
     (name == "round" ? sel_round_ : sel_iter_) = static_cast<int>(number());
     return;
+  } else if (name == "scrub") {
+    ScrubTo(static_cast<int>(number()));
+    return;
   } else if (name == "compare") {
     CompareSolvers();
     return;
@@ -296,9 +301,70 @@ void ViewerApp::Update() {
       ++seed_;
       ResetEpisode();
     }
-    runner_->Step();
-    history_.Append(*runner_);
+    StepOnce();
   }
+}
+
+void ViewerApp::StepOnce() {
+  runner_->Step();
+  history_.Append(*runner_);
+  Record();
+}
+
+void ViewerApp::Record() {
+  const size_t t = static_cast<size_t>(env_->step_count());
+  timeline_.resize(std::min(timeline_.size(), t));  // a new future replaces the old one
+  timeline_.resize(t + 1);
+  timeline_[t] = runner_->Snapshot();
+}
+
+void ViewerApp::ScrubTo(int step) {
+  if (timeline_.empty()) return;
+  step = std::clamp(step, 0, static_cast<int>(timeline_.size()) - 1);
+  paused_ = true;
+  runner_->Restore(timeline_[step]);
+  history_.reward_sum.resize(std::min<size_t>(history_.reward_sum.size(), step));
+  history_.cost_sum.resize(std::min<size_t>(history_.cost_sum.size(), step));
+}
+
+void ViewerApp::TimelinePanel() {
+  const int n = static_cast<int>(timeline_.size());
+  if (n == 0) return;
+  ImGui::SetNextWindowPos(ImVec2(static_cast<float>(width_) * 0.5f - 150, 6),
+                          ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(330, 124), ImGuiCond_FirstUseEver);
+  ImGui::Begin("Episode timeline");
+  int t = env_->step_count();
+  if (ImGui::SliderInt("step", &t, 0, n - 1)) ScrubTo(t);
+  // Bookmarks: where cost came, lambda saturated, or a plan ended infeasible.
+  auto marked = [&](int i, int kind) {
+    const RunnerSnapshot& s = timeline_[i];
+    if (kind == 0) return s.last.env.cost > 0;
+    if (!s.last.planned || !s.has_plan) return false;
+    return kind == 1 ? s.plan.lambda >= loop_.planner.lambda_max : !s.plan.feasible;
+  };
+  static const char* kinds[] = {"cost", "lambda max", "infeasible"};
+  for (int kind = 0; kind < 3; ++kind) {
+    int count = 0, prev = -1, next = -1;
+    for (int i = 0; i < n; ++i)
+      if (marked(i, kind)) {
+        ++count;
+        if (i < env_->step_count()) prev = i;
+        if (i > env_->step_count() && next < 0) next = i;
+      }
+    ImGui::PushID(kind);
+    ImGui::BeginDisabled(prev < 0);
+    if (ImGui::SmallButton("<")) ScrubTo(prev);
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::Text("%-10s %3d", kinds[kind], count);
+    ImGui::SameLine();
+    ImGui::BeginDisabled(next < 0);
+    if (ImGui::SmallButton(">")) ScrubTo(next);
+    ImGui::EndDisabled();
+    ImGui::PopID();
+  }
+  ImGui::End();
 }
 
 void ViewerApp::BuildGui() {
@@ -394,6 +460,7 @@ void ViewerApp::BuildGui() {
   ImGui::End();
 
   DebuggerPanels();
+  TimelinePanel();
 
   if (help_) {
     ImGui::SetNextWindowPos(ImVec2(static_cast<float>(width_) * 0.3f, 60), ImGuiCond_Always);
@@ -472,7 +539,6 @@ void ViewerApp::DebuggerPanels() {
   const PlanResult& plan = runner_->plan();
   const PlanProblem& problem = runner_->problem();
   const float w = static_cast<float>(width_);
-  (void)w;
 
   // ---- lambda escalation: rounds, then iterates ----
   // A strip along the bottom between the Controls and the right-hand column keeps the middle
@@ -557,7 +623,7 @@ void ViewerApp::DebuggerPanels() {
   ImGui::End();
 
   // ---- solver comparison on the frozen state ----
-  ImGui::SetNextWindowPos(ImVec2(w * 0.5f - 150, 6), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowPos(ImVec2(w * 0.5f - 150, 136), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(330, 112), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowCollapsed(!compare_.valid, ImGuiCond_Appearing);
   if (compare_.just_made) ImGui::SetNextWindowCollapsed(false, ImGuiCond_Always);
@@ -609,6 +675,9 @@ void ViewerApp::LogFrame(int frame) {
         .Set("feasible", p.feasible);
   }
   j.Set("plans", runner_->plans());
+  const Point2 r = env_->robot_xy();
+  j.Set("robot_xy", Json(std::vector<double>{r.x, r.y}))
+      .Set("episode_reward", runner_->episode_reward());
   if (mouse_policy_->has_target)
     j.Set("mouse_target",
           Json(std::vector<double>{mouse_policy_->target.x(), mouse_policy_->target.y()}));

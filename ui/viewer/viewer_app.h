@@ -76,6 +76,10 @@ class ViewerApp {
   void SwitchPolicy(const std::string& name);
 
   void SwitchEnv(const std::string& name);  // another environment or robot, same window
+  void StepOnce();                          // one env step, recorded on the timeline
+  void Record();                            // the current state as timeline_[step]
+  void ScrubTo(int step);                   // show (and continue from) a recorded step
+  void TimelinePanel();
   void CompareSolvers();
   void DebuggerPanels();
 
@@ -105,6 +109,8 @@ class ViewerApp {
     PlanResult a, b;
   } compare_;
   std::string env_error_;
+  // The episode so far, one snapshot per env step (timeline_[t]: after t steps).
+  std::vector<RunnerSnapshot> timeline_;
 };
 
 }  // namespace semdp::ui
