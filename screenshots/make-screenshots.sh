@@ -28,6 +28,6 @@ xvfb-run -a -s "-screen 0 1600x900x24" "$viewer" PointPush2 --seed 4 --fresh --c
   --size 1280x720 --frames 14 --script "$script" --screenshot "$out/viewer_drag.png"
 # The debugger panels: a lambda round and one of its iterates picked, lm and ipopt compared.
 printf '0 key space\n1 set round 0\n2 set iterate 2\n3 set compare 1\n' > "$script"
-xvfb-run -a -s "-screen 0 1600x900x24" "$viewer" PointPush2 --seed 4 --fresh --camera top \
+xvfb-run -a -s "-screen 0 1600x900x24" "$viewer" PointPush2 --seed 4 --fresh --camera follow \
   --size 1280x720 --frames 6 --script "$script" --screenshot "$out/viewer_debugger.png"
 rm -f "$script"
