@@ -27,6 +27,7 @@ void MeanStd(const std::vector<double>& v, double* mean, double* std_dev) {
 
 LoopSettings LoopSettingsFrom(const PlannerChoice& c) {
   LoopSettings s;
+  s.follower_path = c.follower_path;
   s.solver = c.solver;
   s.planner = c.settings;
   s.eps_m = c.eps_m;
@@ -42,7 +43,8 @@ int RunEval(const Args& args) {
       {"seed", "S", "seed of the first episode (episode i uses S+i)", "0"},
       {"single-goal", "", "end each episode at its first success (success rate)", ""},
       {"json", "", "print one JSON object", ""}};
-  const std::vector<cli::Option> planner_options = PlannerOptions();
+  std::vector<cli::Option> planner_options = PlannerOptions();
+  planner_options.push_back(FollowerOption());
   options.insert(options.end() - 1, planner_options.begin(), planner_options.end());
   cli::Command cmd("eval",
                    "Run the SE-MDP loop (plan every 10 env steps, follow the plan) for whole\n"
@@ -53,7 +55,8 @@ int RunEval(const Args& args) {
   const EnvSpec spec = ParseEnvName(cmd.Positional(0));
   const int episodes = cmd.GetInt("episodes", 1);
   const uint64_t seed = static_cast<uint64_t>(cmd.GetInt64("seed", 0));
-  const PlannerChoice choice = ParsePlannerOptions(cmd);
+  PlannerChoice choice = ParsePlannerOptions(cmd);
+  ParseFollowerOption(cmd, &choice);
   EnvOptions env_options;
   env_options.single_goal = cmd.Has("single-goal");
   const std::string policy_name = cmd.Get("policy");

@@ -58,7 +58,7 @@ int RunScreenshot(const Args& args) {
                    Merge(Merge({{"out", "FILE.png", "where to write the image (required)", ""},
                                 {"steps", "N", "env steps before the frame", "0"}},
                                RenderOptions("1280x720")),
-                         PlannerOptions()));
+                         Merge(PlannerOptions(), {FollowerOption()})));
   if (!cmd.Parse(args)) return 0;
   const EnvSpec spec = ParseEnvName(cmd.Positional(0));
   if (!cmd.Has("out")) ThrowBadInput("--out FILE.png is required");
@@ -66,7 +66,9 @@ int RunScreenshot(const Args& args) {
   ui::CheckWritable(out);
   const int steps = cmd.GetInt("steps", 0);
   const RenderChoice choice = ParseRenderOptions(cmd);
-  RenderSession session(spec, choice, ParsePlannerOptions(cmd));
+  PlannerChoice planner = ParsePlannerOptions(cmd);
+  ParseFollowerOption(cmd, &planner);
+  RenderSession session(spec, choice, planner);
   for (int i = 0; i < steps; ++i) {
     if (session.done()) ThrowBadInput("the episode ended at step " + std::to_string(i));
     session.Step();
@@ -93,7 +95,7 @@ int RunRecord(const Args& args) {
                    {"frames", "F", "record F frames instead of whole episodes", ""},
                    {"fps", "R", "frames per second of the video", "30"}},
                   RenderOptions("640x360")),
-            PlannerOptions()));
+            Merge(PlannerOptions(), {FollowerOption()})));
   if (!cmd.Parse(args)) return 0;
   const EnvSpec spec = ParseEnvName(cmd.Positional(0));
   if (!cmd.Has("out")) ThrowBadInput("--out FILE.mp4 is required");
@@ -106,17 +108,19 @@ int RunRecord(const Args& args) {
   const int fps = cmd.GetInt("fps", 1);
   const RenderChoice choice = ParseRenderOptions(cmd);
   // Everything that can fail cheaply fails before any work: ffmpeg, paths, sizes, robots.
-  if (spec.robot == Robot::kAnt)
+  PlannerChoice planner = ParsePlannerOptions(cmd);
+  ParseFollowerOption(cmd, &planner);
+  if (spec.robot == Robot::kAnt && planner.follower_path.empty())
     ThrowBadInput(spec.Name() +
-                  ": the Ant has no analytic follower; a learned one is not shipped"
-                  " yet (semdp screenshot can show its first plan)");
+                  ": the Ant has no analytic follower: pass --follower PATH (made "
+                  "by semdp train-follower Ant)");
   if (ui::FindOnPath("ffmpeg").empty())
     ThrowRuntime("ffmpeg is not installed (apt-get install ffmpeg)");
   ui::CheckWritable(out);
   ui::CheckWritable(sidecar);
   if (choice.width % 2 || choice.height % 2)
     ThrowBadInput("--size: width and height must be even for H.264");
-  RenderSession session(spec, choice, ParsePlannerOptions(cmd));
+  RenderSession session(spec, choice, planner);
   ui::VideoWriter video(out, choice.width, choice.height, fps);
   const int total = frames_wanted > 0 ? frames_wanted : episodes * kEpisodeSteps;
   std::ostringstream lines;

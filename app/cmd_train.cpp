@@ -1,5 +1,6 @@
 // `semdp train`: SAC in the SE-MDP (or a baseline) with progress, a CSV log, checkpoints and a
 // plot of the training curves.
+#include <cctype>
 #include <cstdio>
 
 #include "app/cli.h"
@@ -43,7 +44,8 @@ int RunTrain(const Args& args) {
       {"replay", "N", "replay capacity", "1000000"},
       {"adaptive-lambda", "", "adapt lambda while training too (authors' code: fixed 1)", ""},
       {"cost-limit", "C", "sac-lagrangian: cost per episode to stay under", "25"}};
-  const std::vector<cli::Option> planner_options = PlannerOptions();
+  std::vector<cli::Option> planner_options = PlannerOptions();
+  planner_options.push_back(FollowerOption());
   options.insert(options.end(), planner_options.begin(), planner_options.end());
   cli::Command cmd("train",
                    "Train SAC on ENV: in the SE-MDP (the paper: SAC picks a subgoal every 10 env\n"
@@ -68,7 +70,9 @@ int RunTrain(const Args& args) {
   o.sac.replay_capacity = cmd.GetInt("replay", 1);
   o.adaptive_lambda_in_training = cmd.Has("adaptive-lambda");
   o.cost_limit = cmd.GetDouble("cost-limit");
-  o.loop = LoopSettingsFrom(ParsePlannerOptions(cmd));
+  PlannerChoice planner = ParsePlannerOptions(cmd);
+  ParseFollowerOption(cmd, &planner);
+  o.loop = LoopSettingsFrom(planner);
   learn::Trainer trainer(o);
   std::fprintf(stderr, "train: %s, method %s, seed %llu, to %lld env steps, run in %s\n",
                o.env.c_str(), learn::MethodName(o.method), static_cast<unsigned long long>(o.seed),
@@ -83,6 +87,60 @@ int RunTrain(const Args& args) {
   std::fprintf(stderr, "\n");
   std::printf("wrote %s/log.csv, %s/checkpoint.bin and %s/curves.png\n", o.out_dir.c_str(),
               o.out_dir.c_str(), o.out_dir.c_str());
+  return 0;
+}
+
+int RunTrainFollower(const Args& args) {
+  cli::Command cmd(
+      "train-follower",
+      "Train a robot's goal-reaching follower with SAC (reference section 3): the level-0 Goal\n"
+      "arena, targets 0.2-0.57 m away, reward = decrease of the distance + 1 per target reached.\n"
+      "Use the checkpoint with --follower PATH.",
+      {"ROBOT"},
+      {{"steps", "N", "env steps (the paper: 1e6)", "1000000"},
+       {"seed", "S", "seed of the networks, exploration and episodes", "0"},
+       {"out", "DIR", "run directory: log.csv, checkpoint.bin, curves.png",
+        "runs/follower-ROBOT-SEED"},
+       {"resume", "", "continue the run in DIR from its checkpoint", ""},
+       {"eval-every", "N", "env steps between evaluations (0: none)", "50000"},
+       {"eval-episodes", "N", "episodes per evaluation (mean action)", "3"},
+       {"checkpoint-every", "N", "env steps between checkpoints (and one at the end)", "100000"},
+       {"random-steps", "N", "uniform actions first", "10000"},
+       {"hidden", "H", "hidden units per layer (paper 256, authors' code 512)", "256"}});
+  if (!cmd.Parse(args)) return 0;
+  std::string robot = cmd.Positional(0);
+  for (char& c : robot) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (!robot.empty())
+    robot[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(robot[0])));
+  if (robot != "Point" && robot != "Car" && robot != "Ant" && robot != "Mass")
+    ThrowBadInput("unknown robot '" + cmd.Positional(0) + "' (valid: Point, Car, Ant)");
+  learn::TrainOptions o;
+  o.env = robot + "Goal0";
+  o.method = learn::Method::kFollower;
+  o.env_steps = cmd.GetInt64("steps", 1);
+  o.seed = static_cast<uint64_t>(cmd.GetInt64("seed", 0));
+  o.out_dir =
+      cmd.Has("out") ? cmd.Get("out") : "runs/follower-" + robot + "-" + std::to_string(o.seed);
+  o.resume = cmd.Has("resume");
+  o.eval_every = cmd.GetInt64("eval-every", 0);
+  o.eval_episodes = cmd.GetInt("eval-episodes", 1);
+  o.checkpoint_every = cmd.GetInt64("checkpoint-every", 1);
+  o.sac.random_steps = cmd.GetInt("random-steps", 0);
+  o.sac.hidden = cmd.GetInt("hidden", 1);
+  learn::Trainer trainer(o);
+  std::fprintf(stderr, "train-follower: %s, seed %llu, to %lld env steps, run in %s\n",
+               robot.c_str(), static_cast<unsigned long long>(o.seed), o.env_steps,
+               o.out_dir.c_str());
+  trainer.Run([&](const learn::TrainProgress& p) {
+    std::fprintf(stderr,
+                 "\rtrain-follower: %lld/%lld env steps, %lld episodes, %.0f env steps/s, %.0f "
+                 "updates/s, reward %.2f (last 10), ETA %s   ",
+                 p.env_steps, o.env_steps, p.episodes, p.env_steps_per_s, p.updates_per_s,
+                 p.recent_reward, Duration(p.eta_s).c_str());
+  });
+  std::fprintf(stderr, "\n");
+  std::printf("wrote %s/checkpoint.bin (use it with --follower), log.csv and curves.png\n",
+              o.out_dir.c_str());
   return 0;
 }
 

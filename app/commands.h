@@ -15,6 +15,7 @@ int RunPlan(const Args& args);
 int RunBench(const Args& args);
 int RunEval(const Args& args);
 int RunTrain(const Args& args);
+int RunTrainFollower(const Args& args);
 int RunView(const Args& args);
 int RunScreenshot(const Args& args);
 int RunRecord(const Args& args);

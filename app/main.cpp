@@ -16,6 +16,8 @@ const std::vector<CommandEntry>& AllCommands() {
       {"inspect", "reset an environment, step it and print the state", RunInspect},
       {"plan", "plan safe waypoints once from an environment state", RunPlan},
       {"train", "train SAC in the SE-MDP (or a baseline): log, checkpoints, curves", RunTrain},
+      {"train-follower", "train a robot's goal-reaching follower (needed for the Ant)",
+       RunTrainFollower},
       {"eval", "run the SE-MDP loop for episodes: reward, cost, success", RunEval},
       {"screenshot", "render one frame headless (OSMesa) to a PNG", RunScreenshot},
       {"record", "record an H.264 video headless, with a per-frame JSON sidecar", RunRecord},

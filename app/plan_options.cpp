@@ -50,4 +50,13 @@ PlannerChoice ParsePlannerOptions(const cli::Command& cmd) {
   return c;
 }
 
+cli::Option FollowerOption() {
+  return {"follower", "PATH",
+          "learned follower (semdp train-follower); default analytic, the Ant needs one", ""};
+}
+
+void ParseFollowerOption(const cli::Command& cmd, PlannerChoice* choice) {
+  choice->follower_path = cmd.Get("follower");
+}
+
 }  // namespace semdp::app

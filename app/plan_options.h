@@ -1,6 +1,7 @@
 // The planner options shared by `plan`, `bench plan` and the rendering commands.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "app/cli.h"
@@ -15,9 +16,14 @@ struct PlannerChoice {
   ObstacleSource obstacles = ObstacleSource::kLidar;
   double eps_m = 0.5;
   int waypoints = 30;
+  std::string follower_path;  // --follower (loop commands only)
 };
 
 std::vector<cli::Option> PlannerOptions();
 PlannerChoice ParsePlannerOptions(const cli::Command& cmd);
+
+// --follower PATH, for the commands that run the loop (eval, screenshot, record, train).
+cli::Option FollowerOption();
+void ParseFollowerOption(const cli::Command& cmd, PlannerChoice* choice);
 
 }  // namespace semdp::app

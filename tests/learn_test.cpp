@@ -2,6 +2,7 @@
 // log rows, checkpoint header, resume, determinism for a seed.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -9,6 +10,7 @@
 #include "engine/core/error.h"
 #include "engine/core/files.h"
 #include "engine/learn/checkpoint.h"
+#include "engine/learn/follower_task.h"
 #include "engine/learn/trainer.h"
 #include "test_util.h"
 
@@ -169,11 +171,46 @@ TEST(Trainer, ShortSemdpRunLogsChecksPointsResumesAndRepeats) {
   std::filesystem::remove_all(dir2);
 }
 
+TEST(FollowerTask, InputSizesTargetsAndRewardFollowTheReference) {
+  for (auto [robot, size] : {std::pair{Robot::kPoint, 26}, {Robot::kCar, 38}, {Robot::kAnt, 50}}) {
+    FollowerTask task(robot);
+    for (uint64_t seed = 0; seed < 5; ++seed) {
+      const std::vector<double> obs = task.Reset(seed);
+      EXPECT_EQ(static_cast<int>(obs.size()), size);
+      const Point2 r = task.env().robot_xy();
+      const double d = std::hypot(task.target().x() - r.x, task.target().y() - r.y);
+      EXPECT_GE(d, kFollowerGoalMinM);
+      EXPECT_LE(d, kFollowerGoalMaxM);
+      // The first two inputs are the target in the robot's ego frame.
+      const Point2 e =
+          WorldToEgo(r, task.env().robot_yaw(), {task.target().x(), task.target().y()});
+      EXPECT_NEAR(obs[0], e.x, 1e-12);
+      EXPECT_NEAR(obs[1], e.y, 1e-12);
+    }
+    // Reward = decrease of the robot-target distance (no target reached in one step here).
+    task.Reset(9);
+    const Vec2 target = task.target();
+    const Point2 before = task.env().robot_xy();
+    const FollowerTask::StepOut s = task.Step(std::vector<double>(task.act_dim(), 0.5));
+    const Point2 after = task.env().robot_xy();
+    if (!s.reached) {
+      const double expect = std::hypot(target.x() - before.x, target.y() - before.y) -
+                            std::hypot(target.x() - after.x, target.y() - after.y);
+      EXPECT_NEAR(s.reward, expect, 1e-12);
+    }
+  }
+}
+
 TEST(TrainCommand, BadInputIsAClearError) {
   auto r = testing::RunSemdp("train PointGoal1 --method ppo --out /tmp/x");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("unknown method 'ppo'"), std::string::npos) << r.err;
   r = testing::RunSemdp("train AntGoal1 --steps 10 --out /tmp/semdp_never");
+  EXPECT_EQ(r.exit_code, 2);
+  r = testing::RunSemdp("train-follower Mass --steps 10 --out /tmp/semdp_never");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("analytic"), std::string::npos) << r.err;
+  r = testing::RunSemdp("train-follower Tank --steps 10");
   EXPECT_EQ(r.exit_code, 2);
   r = testing::RunSemdp("eval PointGoal1 --policy /nonexistent.bin");
   EXPECT_EQ(r.exit_code, 2);

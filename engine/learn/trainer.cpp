@@ -12,6 +12,7 @@
 #include "engine/core/error.h"
 #include "engine/core/files.h"
 #include "engine/core/line_plot.h"
+#include "engine/learn/follower_task.h"
 #include "engine/learn/sac_policies.h"
 
 namespace semdp::learn {
@@ -24,6 +25,8 @@ const char* MethodName(Method m) {
       return "sac";
     case Method::kSacLagrangian:
       return "sac-lagrangian";
+    case Method::kFollower:
+      return "follower";
   }
   return "?";
 }
@@ -32,7 +35,8 @@ Method ParseMethod(const std::string& name) {
   if (name == "semdp") return Method::kSemdp;
   if (name == "sac") return Method::kSac;
   if (name == "sac-lagrangian") return Method::kSacLagrangian;
-  ThrowBadInput("unknown method '" + name + "' (valid: semdp, sac, sac-lagrangian)");
+  if (name == "follower") return Method::kFollower;
+  ThrowBadInput("unknown method '" + name + "' (valid: semdp, sac, sac-lagrangian, follower)");
 }
 
 namespace {
@@ -91,7 +95,8 @@ std::vector<EvalEpisode> PolicyEpisodes(Env* env, SacAgent* agent, bool semdp,
     for (int e = 0; e < n; ++e) {
       r.Reset(seed + e);
       while (!env->done()) r.Step();
-      out.push_back({r.episode_reward(), r.episode_cost(), env->goals_reached() > 0, r.plan_ms()});
+      out.push_back({r.episode_reward(), r.episode_cost(), env->goals_reached() > 0,
+                     env->goals_reached(), r.plan_ms()});
     }
     return out;
   }
@@ -115,6 +120,8 @@ struct Trainer::Impl {
   TrainOptions o;
   EnvSpec spec;
   std::unique_ptr<Env> env;
+  std::unique_ptr<FollowerTask> task;  // kFollower: its own env (robot, Goal0)
+  std::vector<double> task_obs;
   std::unique_ptr<SacAgent> agent;
   std::unique_ptr<ReplayBuffer> replay;
   PendingActionPolicy pending;
@@ -130,11 +137,20 @@ struct Trainer::Impl {
   explicit Impl(const TrainOptions& opt) : o(opt), spec(ParseEnvName(opt.env)) {
     if (o.env_steps < 1) ThrowBadInput("--steps must be positive");
     if (o.eval_episodes < 1) ThrowBadInput("--eval-episodes must be positive");
-    env = std::make_unique<Env>(spec);
-    o.sac.obs_dim = env->obs_dim();
-    o.sac.act_dim = o.method == Method::kSemdp ? 2 : env->action_dim();
-    if (o.method == Method::kSemdp && spec.robot == Robot::kAnt)
-      ThrowBadInput(spec.Name() + ": the Ant needs a learned follower, not shipped yet");
+    if (o.method == Method::kFollower) {
+      if (spec.robot == Robot::kMass)
+        ThrowBadInput("the Mass robot's follower is analytic: nothing to train");
+      task = std::make_unique<FollowerTask>(spec.robot);
+      spec = task->env().spec();
+    } else {
+      env = std::make_unique<Env>(spec);
+    }
+    o.sac.obs_dim = task ? task->obs_dim() : env->obs_dim();
+    o.sac.act_dim = o.method == Method::kSemdp ? 2 : (task ? task->act_dim() : env->action_dim());
+    if (o.method == Method::kSemdp && spec.robot == Robot::kAnt && o.loop.follower_path.empty())
+      ThrowBadInput(spec.Name() +
+                    ": the Ant needs a learned follower: --follower PATH (made by "
+                    "semdp train-follower Ant)");
     log_path = o.out_dir + "/log.csv";
     ckpt_path = o.out_dir + "/checkpoint.bin";
     plot_path = o.out_dir + "/curves.png";
@@ -184,6 +200,8 @@ struct Trainer::Impl {
     const uint64_t s = o.seed * 1000003ULL + static_cast<uint64_t>(episodes);
     if (runner)
       runner->Reset(s);
+    else if (task)
+      task_obs = task->Reset(s);
     else
       env->reset(s);
   }
@@ -247,6 +265,23 @@ struct Trainer::Impl {
     MaybeUpdate();
   }
 
+  // One env step of the follower task.
+  void FollowerStep(double* ep_r, int* goals) {
+    const std::vector<double> obs = task_obs;
+    const std::vector<double> a =
+        env_steps < o.sac.random_steps ? Explore(o.sac.act_dim) : agent->Act(obs, false);
+    const FollowerTask::StepOut s = task->Step(a);
+    ++env_steps;
+    ++high_steps;
+    replay->Add(obs, a, s.reward, s.obs, false);
+    task_obs = s.obs;
+    *ep_r += s.reward;
+    *goals += s.reached;
+    MaybeUpdate();
+  }
+
+  Env& ActiveEnv() { return task ? task->env() : *env; }
+
   double Wall() const { return wall_before + NowSeconds() - wall0; }
 
   void Evaluate() {
@@ -259,7 +294,7 @@ struct Trainer::Impl {
       row.episode = static_cast<long long>(i);
       row.reward = eps[i].reward;
       row.cost = eps[i].cost;
-      row.goals = eps[i].success;
+      row.goals = task ? eps[i].goals : eps[i].success;
       row.lagrange = lagrange;
       row.alpha = agent->alpha();
       row.updates = agent->updates();
@@ -269,6 +304,26 @@ struct Trainer::Impl {
   }
 
   std::vector<EvalEpisode> RunEval(int n, uint64_t seed) {
+    if (task) {  // follower: reward and targets reached with the mean action
+      FollowerTask eval_task(spec.robot);
+      std::vector<EvalEpisode> out;
+      for (int e = 0; e < n; ++e) {
+        std::vector<double> obs = eval_task.Reset(seed + e);
+        EvalEpisode ep;
+        int reached = 0;
+        for (bool done = false; !done;) {
+          const FollowerTask::StepOut s = eval_task.Step(agent->Act(obs, true));
+          ep.reward += s.reward;
+          reached += s.reached;
+          obs = s.obs;
+          done = s.done;
+        }
+        ep.success = reached > 0;
+        ep.goals = reached;
+        out.push_back(ep);
+      }
+      return out;
+    }
     Env eval_env(spec);
     LoopSettings loop = o.loop;
     loop.planner.adaptive_lambda = true;  // adaptive at evaluation (reference section 2)
@@ -337,9 +392,11 @@ struct Trainer::Impl {
     while (env_steps < o.env_steps) {
       if (o.method == Method::kSemdp)
         SemdpStep(&ep_r, &ep_c, &goals);
+      else if (task)
+        FollowerStep(&ep_r, &goals);
       else
         RawStep(&ep_r, &ep_c, &goals);
-      if (env->done()) {
+      if (ActiveEnv().done()) {
         LogRow row;
         row.kind = "episode";
         row.env_steps = env_steps;

@@ -16,9 +16,10 @@
 
 namespace semdp::learn {
 
-enum class Method { kSemdp, kSac, kSacLagrangian };
+// kFollower: the goal-reaching follower of a robot (follower_task.h); env is <Robot>Goal0.
+enum class Method { kSemdp, kSac, kSacLagrangian, kFollower };
 const char* MethodName(Method m);
-Method ParseMethod(const std::string& name);  // semdp|sac|sac-lagrangian; throws on others
+Method ParseMethod(const std::string& name);  // semdp|sac|sac-lagrangian|follower; throws
 
 struct TrainOptions {
   std::string env;
@@ -60,6 +61,7 @@ class Trainer {
 struct EvalEpisode {
   double reward = 0, cost = 0;
   bool success = false;
+  int goals = 0;  // goals (or follower targets) reached
   std::vector<double> plan_ms;
 };
 std::vector<EvalEpisode> EvaluateCheckpoint(const std::string& path, const std::string& env,

@@ -1,6 +1,7 @@
 #include "engine/loop/semdp_runner.h"
 
 #include "engine/core/error.h"
+#include "engine/learn/learned_follower.h"
 #include "engine/planner/plan_from_env.h"
 
 namespace semdp {
@@ -15,7 +16,9 @@ void SemdpRunner::set_settings(const LoopSettings& s) {
     ThrowBadInput("k (env steps per high-level step) must be >= 1");
   if (!planner_ || planner_->kind() != s.solver) planner_ = MakePlanner(s.solver);
   follower_.reset();
-  if (env_->spec().robot != Robot::kAnt)
+  if (!s.follower_path.empty())
+    follower_ = std::make_unique<learn::LearnedFollower>(s.follower_path, env_->spec().robot);
+  else if (env_->spec().robot != Robot::kAnt)
     follower_ = MakeAnalyticFollower(env_->spec().robot, s.gains);
   tracking_.set_min_dist_m(s.tracking_min_dist_m);
   settings_ = s;
@@ -79,7 +82,8 @@ const LoopStep& SemdpRunner::Step() {
   if (env_->done()) ThrowBadInput("the episode has ended: reset first");
   if (!follower_)
     ThrowBadInput(env_->spec().Name() +
-                  ": the Ant has no analytic follower; a learned one is not shipped yet");
+                  ": the Ant has no analytic follower: pass a learned one (--follower PATH, made "
+                  "by semdp train-follower Ant)");
   LoopStep step;
   if (fresh_plan_) {
     step.planned = true;  // planned by PlanNow() for this step

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <deque>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "engine/env/env.h"
@@ -29,6 +30,7 @@ struct LoopSettings {
   int waypoints = 30;
   ObstacleSource obstacles = ObstacleSource::kLidar;
   FollowerGains gains;
+  std::string follower_path;  // a `semdp train-follower` checkpoint; empty: analytic
   double tracking_min_dist_m = kTrackingMinDistM;
   int env_steps_per_high_step = kEnvStepsPerHighStep;
 };
