@@ -11,6 +11,7 @@
 #include "engine/core/files.h"
 #include "engine/learn/checkpoint.h"
 #include "engine/learn/follower_task.h"
+#include "engine/learn/replay_buffer.h"
 #include "engine/learn/trainer.h"
 #include "test_util.h"
 
@@ -115,6 +116,33 @@ TEST(Checkpoint, CorruptTruncatedOrMismatchedFilesAreClearErrors) {
   }
   EXPECT_THROW(LoadCheckpoint(dir + "/missing.bin", &c), Error);
   std::filesystem::remove_all(dir);
+}
+
+TEST(Checkpoint, NonFiniteWeightsAreRefused) {
+  const std::string dir = TempDir("nan");
+  std::filesystem::create_directories(dir);
+  SacAgent a(Small(), 1);
+  a.nets().actor.layers()[1].W(2, 3) = std::nanf("");
+  CheckpointInfo info;
+  info.env = "PointGoal1";
+  info.method = "semdp";
+  SaveCheckpoint(dir + "/n.bin", &a, info);  // a valid file (the hash matches) with a NaN
+  SacAgent b(Small(), 1);
+  try {
+    LoadCheckpoint(dir + "/n.bin", &b);
+    ADD_FAILURE() << "a NaN weight was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("non-finite"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ReplayFilter, DropsEarlyEndsAndGoalsBeforeTheLastStep) {
+  EXPECT_TRUE(KeepHighLevelTransition(10, 10, {}));
+  EXPECT_TRUE(KeepHighLevelTransition(10, 10, {9}));   // goal at the last step: kept
+  EXPECT_FALSE(KeepHighLevelTransition(10, 10, {4}));  // goal mid-way: dropped
+  EXPECT_FALSE(KeepHighLevelTransition(10, 10, {3, 9}));
+  EXPECT_FALSE(KeepHighLevelTransition(7, 10, {}));  // episode ended at step 7
 }
 
 TrainOptions ShortRun(const std::string& dir, long long steps) {

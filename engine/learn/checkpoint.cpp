@@ -178,6 +178,10 @@ CheckpointInfo LoadCheckpoint(const std::string& path, SacAgent* agent) {
   for (double* s : scalars) *s = r.Read<double>();
   for (long long* c2 : counters) *c2 = r.Read<int64_t>();
   if (r.pos != data.size() - 8) ThrowBadInput(path + ": checkpoint has trailing data");
+  for (const Mat<float>* m : mats)
+    if (!m->allFinite()) ThrowBadInput(path + ": checkpoint holds non-finite weights");
+  for (const Vec<float>* v : vecs)
+    if (!v->allFinite()) ThrowBadInput(path + ": checkpoint holds non-finite weights");
   CheckpointInfo info;
   info.env = h.Get("env").AsString();
   info.method = h.Get("method").AsString();

@@ -39,6 +39,13 @@ Method ParseMethod(const std::string& name) {
   ThrowBadInput("unknown method '" + name + "' (valid: semdp, sac, sac-lagrangian, follower)");
 }
 
+bool KeepHighLevelTransition(int steps_taken, int k, const std::vector<int>& goal_steps) {
+  if (steps_taken < k) return false;  // the episode ended early
+  for (int g : goal_steps)
+    if (g != k - 1) return false;  // the goal was met before the last step
+  return true;
+}
+
 namespace {
 
 struct LogRow {
@@ -224,29 +231,27 @@ struct Trainer::Impl {
     pending.next = {a[0], a[1]};
     runner->PlanNow();
     double r = 0, c = 0;
-    bool keep = true, ended = false;
     const int k = o.loop.env_steps_per_high_step;
+    int taken = 0;
+    std::vector<int> goal_steps;
     for (int i = 0; i < k; ++i) {
       const LoopStep& s = runner->Step();
       r += s.env.reward;
       c += s.env.cost;
       ++env_steps;
+      ++taken;
       if (s.env.info.goal_met) {
         ++*goals;
-        if (i != k - 1) keep = false;  // replay filter: goal met before the last step
+        goal_steps.push_back(i);
       }
-      if (s.env.done) {
-        ended = true;
-        if (i != k - 1) keep = false;  // replay filter: episode ended early
-        break;
-      }
+      if (s.env.done) break;
     }
-    if (keep) replay->Add(obs, a, r, env->observation(), false);  // terminal mask always 1
+    if (KeepHighLevelTransition(taken, k, goal_steps))
+      replay->Add(obs, a, r, env->observation(), false);  // terminal mask always 1
     ++high_steps;
     *ep_r += r;
     *ep_c += c;
     MaybeUpdate();
-    (void)ended;
   }
 
   // One env step of plain SAC / SAC-Lagrangian on the raw actions.

@@ -58,6 +58,12 @@ class Trainer {
 };
 
 // Evaluates a checkpoint: episodes with the mean action, adaptive lambda for the SE-MDP.
+// The SE-MDP replay filter (reference section 1): a high-level transition is stored unless the
+// episode ended before the k-th env step or the goal was met at a step other than the last.
+// goal_steps: the 0-based env steps (within the high-level step) at which the goal was met;
+// steps_taken: how many of the k env steps ran.
+bool KeepHighLevelTransition(int steps_taken, int k, const std::vector<int>& goal_steps);
+
 struct EvalEpisode {
   double reward = 0, cost = 0;
   bool success = false;
