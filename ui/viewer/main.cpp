@@ -1,5 +1,5 @@
 // semdp-view: the interactive viewer (`semdp view ENV` runs this program). The main loop is
-// short on purpose: input -> Update -> BuildGui -> Render, with the scripted events of
+// short on purpose: input -> Update -> Render -> BuildGui, with the scripted events of
 // --script fed through the same input calls as the mouse and keyboard.
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>

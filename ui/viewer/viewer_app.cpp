@@ -368,9 +368,8 @@ void ViewerApp::TimelinePanel() {
 }
 
 void ViewerApp::BuildGui() {
-  const OverlayData data = OverlayDataFrom(*runner_, policy_name_);
   PanelLayout layout;
-  DrawDebugPanels(*runner_, data, history_, &overlays_, layout, static_cast<float>(width_),
+  DrawDebugPanels(*runner_, frame_data_, history_, &overlays_, layout, static_cast<float>(width_),
                   static_cast<float>(height_));
 
   ImGui::SetNextWindowPos(ImVec2(6, static_cast<float>(height_) - 330), ImGuiCond_FirstUseEver);
@@ -502,6 +501,7 @@ void ViewerApp::Render() {
     }
   }
   renderer_->Render(env_->data(), d, overlays_);
+  frame_data_ = std::move(d);  // the panels of this frame show the same record
   hover_wp_ = hover_ob_ = -1;  // hovering is re-detected every frame
 }
 

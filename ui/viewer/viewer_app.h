@@ -1,6 +1,6 @@
 // The interactive viewer and planning debugger: the SE-MDP loop running live in a window, drawn
 // by the same SceneRenderer and panels as the headless commands. Wired as
-// HandleInput -> Update -> BuildGui -> Render by main.cpp.
+// input -> Update -> Render (scene) -> BuildGui (panels on top) by main.cpp.
 //
 // Sections: config and persisted settings | ViewerApp (input, update, GUI, render, logging).
 #pragma once
@@ -59,8 +59,8 @@ class ViewerApp {
 
   // ---- frame ----
   void Update();    // advances the simulation when running
+  void Render();    // scene into the window's framebuffer (before BuildGui)
   void BuildGui();  // ImGui widgets (inside an ImGui frame)
-  void Render();    // scene into the window's framebuffer
   void LogFrame(int frame);
 
   bool paused() const { return paused_; }
@@ -111,6 +111,7 @@ class ViewerApp {
   std::string env_error_;
   // The episode so far, one snapshot per env step (timeline_[t]: after t steps).
   std::vector<RunnerSnapshot> timeline_;
+  OverlayData frame_data_;  // built once per frame by Render, read by BuildGui
 };
 
 }  // namespace semdp::ui
