@@ -1,6 +1,7 @@
 #include "app/render_session.h"
 
 #include "engine/core/error.h"
+#include "engine/learn/sac_policies.h"
 
 namespace semdp::app {
 
@@ -10,7 +11,8 @@ std::vector<cli::Option> RenderOptions(const std::string& default_size) {
   std::string overlays = "all|none|";
   for (const std::string& o : ui::OverlayNames()) overlays += o + ",";
   overlays.pop_back();
-  return {{"policy", "NAME", "who picks subgoals: scripted|random", "scripted"},
+  return {{"policy", "NAME|PATH", "who picks subgoals: scripted | random | a train checkpoint",
+           "scripted"},
           {"seed", "S", "reset seed", "0"},
           {"size", "WxH", "image size in pixels", default_size},
           {"camera", "NAME", cameras, "follow"},
@@ -51,7 +53,7 @@ RenderSession::RenderSession(const EnvSpec& spec, const RenderChoice& render,
                              const PlannerChoice& planner)
     : choice_(render),
       env_(spec),
-      policy_(MakeSubgoalPolicy(render.policy, render.seed)),
+      policy_(learn::MakeAnySubgoalPolicy(render.policy, render.seed, spec.Name())),
       runner_(&env_, policy_.get(), LoopSettingsFrom(planner)),
       gl_(render.width, render.height),
       renderer_(env_.model(), ConfigFrom(render)) {

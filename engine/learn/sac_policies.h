@@ -28,3 +28,24 @@ class PendingActionPolicy : public SubgoalPolicy {
 };
 
 }  // namespace semdp::learn
+
+namespace semdp::learn {
+
+// A trained SE-MDP policy from a `semdp train` checkpoint, owning its networks; the mean action.
+// Throws semdp::Error (bad input) unless the file is an SE-MDP checkpoint for `env_name`.
+class CheckpointSubgoalPolicy : public SubgoalPolicy {
+ public:
+  CheckpointSubgoalPolicy(const std::string& path, const std::string& env_name);
+  std::string name() const override;  // "sac <file name>"
+  HighAction Act(const Env& env) override;
+
+ private:
+  std::string path_;
+  std::unique_ptr<SacAgent> agent_;
+};
+
+// "scripted", "random" or a checkpoint path.
+std::unique_ptr<SubgoalPolicy> MakeAnySubgoalPolicy(const std::string& name, uint64_t seed,
+                                                    const std::string& env_name);
+
+}  // namespace semdp::learn

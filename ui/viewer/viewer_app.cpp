@@ -11,6 +11,7 @@
 #include "engine/core/error.h"
 #include "engine/core/files.h"
 #include "engine/core/json.h"
+#include "engine/learn/sac_policies.h"
 #include "engine/planner/least_squares.h"
 #include "engine/planner/plan_from_env.h"
 
@@ -37,6 +38,9 @@ PersistedSettings PersistedSettings::Load() {
     s.solver = j.Get("solver").AsString();
     s.window_w = static_cast<int>(j.Get("window_w").AsNumber());
     s.window_h = static_cast<int>(j.Get("window_h").AsNumber());
+    if (s.policy != "mouse" && s.policy != "scripted" && s.policy != "random" &&
+        !std::filesystem::exists(s.policy))
+      s.policy = "scripted";  // the remembered checkpoint is gone
   } catch (const Error& e) {
     std::fprintf(stderr, "semdp view: warning: ignoring %s (%s)\n", Path().c_str(), e.what());
     s = PersistedSettings();
@@ -107,10 +111,11 @@ void ViewerApp::SwitchPolicy(const std::string& name) {
   if (name == "mouse") {
     p = mouse_policy_.get();
   } else {
-    policy_ = MakeSubgoalPolicy(name, seed_);  // throws for unknown names
+    policy_ = learn::MakeAnySubgoalPolicy(name, seed_, env_->name());  // throws for bad names
     p = policy_.get();
   }
   policy_name_ = name;
+  if (name != "mouse" && name != "scripted" && name != "random") checkpoint_ = name;
   // The runner keeps its plan across a policy switch: rebuild it on the same env.
   const bool had = runner_ != nullptr;
   runner_ = std::make_unique<SemdpRunner>(env_.get(), p, loop_);
@@ -406,11 +411,14 @@ void ViewerApp::BuildGui() {
     ResetEpisode();
   }
   if (!env_error_.empty()) ImGui::TextColored(ImVec4(1, 0.3f, 0.3f, 1), "%s", env_error_.c_str());
-  static const char* policies[] = {"mouse", "scripted", "random"};
+  // mouse | scripted | random, and the checkpoint given with --policy if there was one.
+  std::vector<const char*> policies = {"mouse", "scripted", "random"};
+  if (!checkpoint_.empty()) policies.push_back(checkpoint_.c_str());
   int pi = 0;
-  for (int i = 0; i < 3; ++i)
+  for (int i = 0; i < static_cast<int>(policies.size()); ++i)
     if (policy_name_ == policies[i]) pi = i;
-  if (ImGui::Combo("subgoals", &pi, policies, 3)) SwitchPolicy(policies[pi]);
+  if (ImGui::Combo("subgoals", &pi, policies.data(), static_cast<int>(policies.size())))
+    SwitchPolicy(policies[pi]);
   bool changed = false;
   int solver = loop_.solver == SolverKind::kLm ? 0 : 1;
   static const char* solvers[] = {"lm", "ipopt"};
@@ -516,7 +524,11 @@ void ViewerApp::SwitchEnv(const std::string& name) {
   config_.env = spec.Name();
   renderer_ = std::make_unique<SceneRenderer>(env_->model(), rc);
   renderer_->SetCamera(camera, env_->robot_body());
-  SwitchPolicy(policy_name_);
+  try {
+    SwitchPolicy(policy_name_);
+  } catch (const Error&) {
+    SwitchPolicy("scripted");  // a checkpoint trained for another environment
+  }
   compare_ = {};
   ResetEpisode();
 }

@@ -90,6 +90,7 @@ class ViewerApp {
   std::unique_ptr<SubgoalPolicy> policy_;
   std::unique_ptr<MousePolicy> mouse_policy_;
   std::string policy_name_;
+  std::string checkpoint_;  // a trained policy given with --policy PATH
   std::unique_ptr<SemdpRunner> runner_;
   LoopSettings loop_;
   std::unique_ptr<SceneRenderer> renderer_;
