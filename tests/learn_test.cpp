@@ -199,6 +199,39 @@ TEST(Trainer, ShortSemdpRunLogsChecksPointsResumesAndRepeats) {
   std::filesystem::remove_all(dir2);
 }
 
+// A short SE-MDP run on an easy setting (MassGoal1, 30k env steps, small networks: about 20 s)
+// must beat random subgoals on the same evaluation episodes by a clear margin (measured here:
+// random -1.49 +- 1.30, three training seeds 0.22, 0.88, 0.23).
+TEST(Trainer, ShortRunBeatsRandomSubgoals) {
+  const std::string dir = TempDir("beat");
+  TrainOptions o;
+  o.env = "MassGoal1";
+  o.env_steps = 30000;
+  o.seed = 0;
+  o.out_dir = dir;
+  o.eval_every = 0;
+  o.checkpoint_every = 1000000;
+  o.sac.random_steps = 300;
+  o.sac.batch = 128;
+  o.sac.hidden = 64;
+  Trainer(o).Run([](const TrainProgress&) {});
+  LoopSettings loop;
+  double trained = 0, random = 0;
+  for (const EvalEpisode& e :
+       EvaluateCheckpoint(dir + "/checkpoint.bin", "MassGoal1", 5, 50, false, loop))
+    trained += e.reward / 5;
+  Env env(ParseEnvName("MassGoal1"));
+  RandomSubgoalPolicy policy(50);
+  SemdpRunner runner(&env, &policy, loop);
+  for (int e = 0; e < 5; ++e) {
+    runner.Reset(50 + e);
+    while (!env.done()) runner.Step();
+    random += runner.episode_reward() / 5;
+  }
+  EXPECT_GT(trained, random + 1.0) << "trained " << trained << ", random " << random;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(FollowerTask, InputSizesTargetsAndRewardFollowTheReference) {
   for (auto [robot, size] : {std::pair{Robot::kPoint, 26}, {Robot::kCar, 38}, {Robot::kAnt, 50}}) {
     FollowerTask task(robot);
