@@ -458,6 +458,36 @@ void ViewerApp::BuildGui() {
   float dmin = static_cast<float>(loop_.tracking_min_dist_m);
   if (ImGui::SliderFloat("follower d_min m", &dmin, 0.05f, 0.6f))
     loop_.tracking_min_dist_m = dmin, changed = true;
+  // Follower: analytic gains, or a learned follower from a train-follower checkpoint.
+  FollowerGains& g = loop_.gains;
+  if (env_->spec().robot == Robot::kMass) {
+    float far = static_cast<float>(g.mass_far), last = static_cast<float>(g.mass_last);
+    if (ImGui::SliderFloat("mass gain", &far, 0.5f, 20.0f)) g.mass_far = far, changed = true;
+    if (ImGui::SliderFloat("mass gain (last)", &last, 0.5f, 20.0f))
+      g.mass_last = last, changed = true;
+  } else {
+    float sp = static_cast<float>(g.max_speed), tn = static_cast<float>(g.turn);
+    if (ImGui::SliderFloat("cruise m/s", &sp, 0.1f, 1.5f)) g.max_speed = sp, changed = true;
+    if (ImGui::SliderFloat("turn gain", &tn, 0.2f, 6.0f)) g.turn = tn, changed = true;
+  }
+  static char follower_path[256] = "";
+  ImGui::SetNextItemWidth(160);
+  ImGui::InputText("##follower", follower_path, sizeof(follower_path));
+  ImGui::SameLine();
+  if (ImGui::Button(loop_.follower_path.empty() ? "use learned" : "use analytic")) {
+    const std::string before = loop_.follower_path;
+    loop_.follower_path = before.empty() ? follower_path : "";
+    try {
+      runner_->set_settings(loop_);
+      env_error_.clear();
+      changed = true;
+    } catch (const Error& e) {
+      loop_.follower_path = before;
+      env_error_ = e.what();
+    }
+  }
+  ImGui::SameLine();
+  ImGui::TextDisabled("%s", loop_.follower_path.empty() ? "analytic" : "learned");
   if (changed) {
     loop_.planner.preset_name = "custom";
     ApplySettings();
@@ -483,7 +513,9 @@ void ViewerApp::BuildGui() {
 }
 
 void ViewerApp::Render() {
-  OverlayData d = OverlayDataFrom(*runner_, policy_name_);
+  OverlayData d = OverlayDataFrom(*runner_, checkpoint_.empty() || policy_name_ != checkpoint_
+                                                ? policy_name_
+                                                : policy_->name());
   if (runner_->has_plan()) {
     const PlanResult& plan = runner_->plan();
     const PlanProblem& problem = runner_->problem();
