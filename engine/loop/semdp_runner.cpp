@@ -28,40 +28,40 @@ void SemdpRunner::Reset(uint64_t seed) {
   env_->reset(seed);
   policy_->Reset(seed);
   tracking_.Reset();
-  has_plan_ = false;
-  path_.clear();
-  episode_reward_ = episode_cost_ = 0;
-  plans_ = steps_in_high_ = 0;
-  fresh_plan_ = false;
-  plan_ms_.clear();
-  last_ = LoopStep{};
+  s_.has_plan = false;
+  s_.path.clear();
+  s_.episode_reward = s_.episode_cost = 0;
+  s_.plans = s_.steps_in_high = 0;
+  s_.fresh_plan = false;
+  s_.plan_ms.clear();
+  s_.last = LoopStep{};
 }
 
 void SemdpRunner::PlanFromHere() {
-  problem_ = MakePlanProblem(*env_, subgoal_ego_, settings_.obstacles, settings_.eps_m,
-                             settings_.waypoints, &points_);
+  s_.problem = MakePlanProblem(*env_, s_.subgoal_ego, settings_.obstacles, settings_.eps_m,
+                               settings_.waypoints, &s_.points);
   PlannerSettings ps = settings_.planner;
   if (ps.init == InitMode::kWarm) {
     // Warm start from the previous plan, moved into the new ego frame; cold on the first plan.
-    if (has_plan_) {
+    if (s_.has_plan) {
       const Point2 r = env_->robot_xy();
-      for (const Vec2& w : plan_.waypoints_world) {
+      for (const Vec2& w : s_.plan.waypoints_world) {
         const Point2 e = WorldToEgo(r, env_->robot_yaw(), {w.x(), w.y()});
-        problem_.warm_start.emplace_back(e.x, e.y);
+        s_.problem.warm_start.emplace_back(e.x, e.y);
       }
-      problem_.warm_start.resize(problem_.waypoints, problem_.warm_start.back());
-      problem_.warm_start[0] = Vec2::Zero();
+      s_.problem.warm_start.resize(s_.problem.waypoints, s_.problem.warm_start.back());
+      s_.problem.warm_start[0] = Vec2::Zero();
     } else {
       ps.init = InitMode::kCold;
     }
   }
-  plan_ = planner_->Plan(problem_, ps);
-  has_plan_ = true;
+  s_.plan = planner_->Plan(s_.problem, ps);
+  s_.has_plan = true;
   tracking_.Reset();
 }
 
 void SemdpRunner::Replan() {
-  if (!has_plan_) return;
+  if (!s_.has_plan) return;
   PlanFromHere();
 }
 
@@ -70,12 +70,12 @@ void SemdpRunner::PlanNow() {
   for (double v : a)
     if (!std::isfinite(v) || v < -1 || v > 1)
       ThrowBadInput("the high-level policy gave a' outside [-1, 1]");
-  subgoal_ego_ = Vec2(kSubgoalRangeM * a[0], kSubgoalRangeM * a[1]);
+  s_.subgoal_ego = Vec2(kSubgoalRangeM * a[0], kSubgoalRangeM * a[1]);
   PlanFromHere();
-  ++plans_;
-  plan_ms_.push_back(plan_.trace.ms_total);
-  steps_in_high_ = 0;
-  fresh_plan_ = true;
+  ++s_.plans;
+  s_.plan_ms.push_back(s_.plan.trace.ms_total);
+  s_.steps_in_high = 0;
+  s_.fresh_plan = true;
 }
 
 const LoopStep& SemdpRunner::Step() {
@@ -85,64 +85,38 @@ const LoopStep& SemdpRunner::Step() {
                   ": the Ant has no analytic follower: pass a learned one (--follower PATH, made "
                   "by semdp train-follower Ant)");
   LoopStep step;
-  if (fresh_plan_) {
+  if (s_.fresh_plan) {
     step.planned = true;  // planned by PlanNow() for this step
-    fresh_plan_ = false;
-  } else if (!has_plan_ || steps_in_high_ == 0) {
+    s_.fresh_plan = false;
+  } else if (!s_.has_plan || s_.steps_in_high == 0) {
     PlanNow();
-    fresh_plan_ = false;
+    s_.fresh_plan = false;
     step.planned = true;
   }
   const Point2 r = env_->robot_xy();
-  step.target = tracking_.Update({r.x, r.y}, plan_.waypoints_world);
+  step.target = tracking_.Update({r.x, r.y}, s_.plan.waypoints_world);
   step.action = follower_->Act(*env_, step.target);
   step.env = env_->step(step.action);
-  episode_reward_ += step.env.reward;
-  episode_cost_ += step.env.cost;
+  s_.episode_reward += step.env.reward;
+  s_.episode_cost += step.env.cost;
   const Point2 after = env_->robot_xy();
-  path_.emplace_back(after.x, after.y);
-  if (static_cast<int>(path_.size()) > kPathHistorySteps) path_.pop_front();
-  steps_in_high_ = (steps_in_high_ + 1) % settings_.env_steps_per_high_step;
-  last_ = std::move(step);
-  return last_;
+  s_.path.emplace_back(after.x, after.y);
+  if (static_cast<int>(s_.path.size()) > kPathHistorySteps) s_.path.pop_front();
+  s_.steps_in_high = (s_.steps_in_high + 1) % settings_.env_steps_per_high_step;
+  s_.last = std::move(step);
+  return s_.last;
 }
 
 RunnerSnapshot SemdpRunner::Snapshot() const {
-  RunnerSnapshot s;
-  s.env = env_->save_state();
-  s.has_plan = has_plan_;
-  s.problem = problem_;
-  s.plan = plan_;
-  s.points = points_;
-  s.subgoal_ego = subgoal_ego_;
-  s.last = last_;
-  s.path = path_;
-  s.episode_reward = episode_reward_;
-  s.episode_cost = episode_cost_;
-  s.plans = plans_;
-  s.steps_in_high = steps_in_high_;
-  s.tracking_index = tracking_.index();
-  s.fresh_plan = fresh_plan_;
-  s.plan_ms = plan_ms_;
-  return s;
+  RunnerSnapshot snap{env_->save_state(), s_};
+  snap.loop.tracking_index = tracking_.index();
+  return snap;
 }
 
-void SemdpRunner::Restore(const RunnerSnapshot& s) {
-  env_->restore_state(s.env);
-  has_plan_ = s.has_plan;
-  problem_ = s.problem;
-  plan_ = s.plan;
-  points_ = s.points;
-  subgoal_ego_ = s.subgoal_ego;
-  last_ = s.last;
-  path_ = s.path;
-  episode_reward_ = s.episode_reward;
-  episode_cost_ = s.episode_cost;
-  plans_ = s.plans;
-  steps_in_high_ = s.steps_in_high;
-  tracking_.set_index(s.tracking_index);
-  fresh_plan_ = s.fresh_plan;
-  plan_ms_ = s.plan_ms;
+void SemdpRunner::Restore(const RunnerSnapshot& snap) {
+  env_->restore_state(snap.env);
+  s_ = snap.loop;
+  tracking_.set_index(snap.loop.tracking_index);
 }
 
 }  // namespace semdp

@@ -43,21 +43,25 @@ struct LoopStep {
   TrackingTarget target;
 };
 
-// Everything needed to put the loop back exactly at an earlier step (timeline scrubbing):
-// the environment's state and the loop's own (plan, tracking index, sums, path).
-struct RunnerSnapshot {
-  EnvState env;
+// The loop's own state (besides the environment's): what a snapshot keeps.
+struct LoopState {
   bool has_plan = false;
   PlanProblem problem;
   PlanResult plan;
-  std::vector<ObstaclePoint> points;
+  std::vector<ObstaclePoint> points;  // ego frame
   Vec2 subgoal_ego = Vec2::Zero();
   LoopStep last;
   std::deque<Vec2> path;
   double episode_reward = 0, episode_cost = 0;
   int plans = 0, steps_in_high = 0, tracking_index = 0;
-  bool fresh_plan = false;
+  bool fresh_plan = false;  // PlanNow() planned; the next Step() uses it
   std::vector<double> plan_ms;
+};
+
+// Everything needed to put the loop back exactly at an earlier step (timeline scrubbing).
+struct RunnerSnapshot {
+  EnvState env;
+  LoopState loop;
 };
 
 class SemdpRunner {
@@ -83,17 +87,17 @@ class SemdpRunner {
   const Env& env() const { return *env_; }
   const LoopSettings& settings() const { return settings_; }
   void set_settings(const LoopSettings& s);
-  bool has_plan() const { return has_plan_; }
-  const PlanResult& plan() const { return plan_; }
-  const PlanProblem& problem() const { return problem_; }
-  const std::vector<ObstaclePoint>& obstacle_points() const { return points_; }  // ego frame
-  Vec2 subgoal_ego() const { return subgoal_ego_; }
-  const LoopStep& last_step() const { return last_; }
-  const std::deque<Vec2>& path() const { return path_; }
-  double episode_reward() const { return episode_reward_; }
-  double episode_cost() const { return episode_cost_; }
-  int plans() const { return plans_; }
-  const std::vector<double>& plan_ms() const { return plan_ms_; }  // per plan this episode
+  bool has_plan() const { return s_.has_plan; }
+  const PlanResult& plan() const { return s_.plan; }
+  const PlanProblem& problem() const { return s_.problem; }
+  const std::vector<ObstaclePoint>& obstacle_points() const { return s_.points; }  // ego frame
+  Vec2 subgoal_ego() const { return s_.subgoal_ego; }
+  const LoopStep& last_step() const { return s_.last; }
+  const std::deque<Vec2>& path() const { return s_.path; }
+  double episode_reward() const { return s_.episode_reward; }
+  double episode_cost() const { return s_.episode_cost; }
+  int plans() const { return s_.plans; }
+  const std::vector<double>& plan_ms() const { return s_.plan_ms; }  // per plan this episode
 
  private:
   void PlanFromHere();
@@ -104,17 +108,7 @@ class SemdpRunner {
   std::unique_ptr<Planner> planner_;
   std::unique_ptr<Follower> follower_;
   TrackingPoint tracking_;
-  bool has_plan_ = false;
-  PlanProblem problem_;
-  PlanResult plan_;
-  std::vector<ObstaclePoint> points_;
-  Vec2 subgoal_ego_ = Vec2::Zero();
-  LoopStep last_;
-  std::deque<Vec2> path_;
-  double episode_reward_ = 0, episode_cost_ = 0;
-  int plans_ = 0, steps_in_high_ = 0;
-  bool fresh_plan_ = false;  // PlanNow() planned; the next Step() uses it
-  std::vector<double> plan_ms_;
+  LoopState s_;  // s_.tracking_index is kept in tracking_ while running
 };
 
 }  // namespace semdp

@@ -343,7 +343,7 @@ void ViewerApp::TimelinePanel() {
   if (ImGui::SliderInt("step", &t, 0, n - 1)) ScrubTo(t);
   // Bookmarks: where cost came, lambda saturated, or a plan ended infeasible.
   auto marked = [&](int i, int kind) {
-    const RunnerSnapshot& s = timeline_[i];
+    const LoopState& s = timeline_[i].loop;
     if (kind == 0) return s.last.env.cost > 0;
     if (!s.last.planned || !s.has_plan) return false;
     return kind == 1 ? s.plan.lambda >= loop_.planner.lambda_max : !s.plan.feasible;
