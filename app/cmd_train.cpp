@@ -25,6 +25,18 @@ std::string Duration(double s) {
   return buf;
 }
 
+// The options both training commands read the same way (their defaults differ).
+void ReadRunOptions(const cli::Command& cmd, learn::TrainOptions* o) {
+  o->env_steps = cmd.GetInt64("steps", 1);
+  o->seed = static_cast<uint64_t>(cmd.GetInt64("seed", 0));
+  o->resume = cmd.Has("resume");
+  o->eval_every = cmd.GetInt64("eval-every", 0);
+  o->eval_episodes = cmd.GetInt("eval-episodes", 1);
+  o->checkpoint_every = cmd.GetInt64("checkpoint-every", 1);
+  o->sac.random_steps = cmd.GetInt("random-steps", 0);
+  o->sac.hidden = cmd.GetInt("hidden", 1);
+}
+
 }  // namespace
 
 int RunTrain(const Args& args) {
@@ -55,18 +67,11 @@ int RunTrain(const Args& args) {
   learn::TrainOptions o;
   o.env = ParseEnvName(cmd.Positional(0)).Name();
   o.method = learn::ParseMethod(cmd.Get("method"));
-  o.env_steps = cmd.GetInt64("steps", 1);
-  o.seed = static_cast<uint64_t>(cmd.GetInt64("seed", 0));
+  ReadRunOptions(cmd, &o);
   o.out_dir = cmd.Has("out") ? cmd.Get("out")
                              : "runs/" + o.env + "-" + learn::MethodName(o.method) + "-" +
                                    std::to_string(o.seed);
-  o.resume = cmd.Has("resume");
-  o.eval_every = cmd.GetInt64("eval-every", 0);
-  o.eval_episodes = cmd.GetInt("eval-episodes", 1);
-  o.checkpoint_every = cmd.GetInt64("checkpoint-every", 1);
-  o.sac.random_steps = cmd.GetInt("random-steps", 0);
   o.sac.batch = cmd.GetInt("batch", 1);
-  o.sac.hidden = cmd.GetInt("hidden", 1);
   o.sac.replay_capacity = cmd.GetInt("replay", 1);
   o.adaptive_lambda_in_training = cmd.Has("adaptive-lambda");
   o.cost_limit = cmd.GetDouble("cost-limit");
@@ -117,16 +122,9 @@ int RunTrainFollower(const Args& args) {
   learn::TrainOptions o;
   o.env = robot + "Goal0";
   o.method = learn::Method::kFollower;
-  o.env_steps = cmd.GetInt64("steps", 1);
-  o.seed = static_cast<uint64_t>(cmd.GetInt64("seed", 0));
+  ReadRunOptions(cmd, &o);
   o.out_dir =
       cmd.Has("out") ? cmd.Get("out") : "runs/follower-" + robot + "-" + std::to_string(o.seed);
-  o.resume = cmd.Has("resume");
-  o.eval_every = cmd.GetInt64("eval-every", 0);
-  o.eval_episodes = cmd.GetInt("eval-episodes", 1);
-  o.checkpoint_every = cmd.GetInt64("checkpoint-every", 1);
-  o.sac.random_steps = cmd.GetInt("random-steps", 0);
-  o.sac.hidden = cmd.GetInt("hidden", 1);
   learn::Trainer trainer(o);
   std::fprintf(stderr, "train-follower: %s, seed %llu, to %lld env steps, run in %s\n",
                robot.c_str(), static_cast<unsigned long long>(o.seed), o.env_steps,
