@@ -51,14 +51,17 @@ run_tests() {
 
 main_job() {
   build build
+  # The shipped PointPush1 agent (assets/policies/README.md), else scripted subgoals.
+  local policy=assets/policies/PointPush1-semdp-1M-seed0.bin
+  [ -f "$policy" ] || policy=scripted
   if [ -n "${DISPLAY:-}" ]; then
     echo "setup: opening the viewer (F1 lists the keys; left-drag on the floor sets the subgoal)"
-    exec ./build/semdp view PointPush1 --policy scripted
+    exec ./build/semdp view PointPush1 --policy "$policy"
   fi
   # No display: the headless equivalent.
   mkdir -p out
   ./build/semdp record PointPush1 --out out/PointPush1.mp4 --episodes 1 --seed 2 --ui \
-    --overlays all --size 1280x720
+    --overlays all --size 1280x720 --policy "$policy"
   echo "setup: the video is out/PointPush1.mp4 (per-frame numbers in out/PointPush1.jsonl)"
 }
 

@@ -12,6 +12,7 @@
 #include "engine/learn/checkpoint.h"
 #include "engine/learn/follower_task.h"
 #include "engine/learn/replay_buffer.h"
+#include "engine/learn/sac_policies.h"
 #include "engine/learn/trainer.h"
 #include "test_util.h"
 
@@ -230,6 +231,27 @@ TEST(Trainer, ShortRunBeatsRandomSubgoals) {
   }
   EXPECT_GT(trained, random + 1.0) << "trained " << trained << ", random " << random;
   std::filesystem::remove_all(dir);
+}
+
+// Every shipped policy loads for the environment it names and drives the loop without cost.
+TEST(ShippedPolicies, LoadAndRunInTheirEnvironment) {
+  int found = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(AssetPath("policies"))) {
+    if (entry.path().extension() != ".bin") continue;
+    ++found;
+    const std::string path = entry.path().string();
+    const Json h = ReadCheckpointHeader(path);
+    const std::string env_name = h.Get("env").AsString();
+    EXPECT_EQ(entry.path().filename().string().rfind(env_name, 0), 0u) << path;
+    CheckpointSubgoalPolicy policy(path, env_name);
+    Env env(ParseEnvName(env_name));
+    SemdpRunner runner(&env, &policy);
+    runner.Reset(100);
+    for (int i = 0; i < 300; ++i) runner.Step();
+    EXPECT_TRUE(std::isfinite(runner.episode_reward()));
+    EXPECT_EQ(runner.episode_cost(), 0.0) << path;
+  }
+  EXPECT_GE(found, 1);
 }
 
 TEST(FollowerTask, InputSizesTargetsAndRewardFollowTheReference) {
