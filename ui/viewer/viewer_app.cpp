@@ -87,6 +87,11 @@ ViewerApp::ViewerApp(const ViewerConfig& config, const PersistedSettings& settin
   loop_.eps_m = settings.eps_m;
   loop_.solver = ParseSolverName(settings.solver);
   overlays_ = OverlaySet::Parse(settings.overlays);
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(AssetPath("policies"), ec))
+    if (e.path().extension() == ".bin")
+      shipped_policies_.push_back(std::filesystem::weakly_canonical(e.path(), ec).string());
+  std::sort(shipped_policies_.begin(), shipped_policies_.end());
   SwitchPolicy(settings.policy);
   RenderConfig rc;
   rc.width = width;
@@ -115,7 +120,10 @@ void ViewerApp::SwitchPolicy(const std::string& name) {
     p = policy_.get();
   }
   policy_name_ = name;
-  if (name != "mouse" && name != "scripted" && name != "random") checkpoint_ = name;
+  if (name != "mouse" && name != "scripted" && name != "random") {
+    std::error_code ec;
+    policy_name_ = checkpoint_ = std::filesystem::weakly_canonical(name, ec).string();
+  }
   // The runner keeps its plan across a policy switch: rebuild it on the same env.
   const bool had = runner_ != nullptr;
   runner_ = std::make_unique<SemdpRunner>(env_.get(), p, loop_);
@@ -411,9 +419,15 @@ void ViewerApp::BuildGui() {
     ResetEpisode();
   }
   if (!env_error_.empty()) ImGui::TextColored(ImVec4(1, 0.3f, 0.3f, 1), "%s", env_error_.c_str());
-  // mouse | scripted | random, and the checkpoint given with --policy if there was one.
+  // mouse | scripted | random, the trained policies in assets/policies/ for this environment,
+  // and the checkpoint given with --policy.
   std::vector<const char*> policies = {"mouse", "scripted", "random"};
-  if (!checkpoint_.empty()) policies.push_back(checkpoint_.c_str());
+  for (const std::string& p : shipped_policies_)
+    if (std::filesystem::path(p).filename().string().rfind(env_->name() + "-", 0) == 0)
+      policies.push_back(p.c_str());
+  if (!checkpoint_.empty() && std::find(shipped_policies_.begin(), shipped_policies_.end(),
+                                        checkpoint_) == shipped_policies_.end())
+    policies.push_back(checkpoint_.c_str());
   int pi = 0;
   for (int i = 0; i < static_cast<int>(policies.size()); ++i)
     if (policy_name_ == policies[i]) pi = i;

@@ -90,7 +90,8 @@ class ViewerApp {
   std::unique_ptr<SubgoalPolicy> policy_;
   std::unique_ptr<MousePolicy> mouse_policy_;
   std::string policy_name_;
-  std::string checkpoint_;  // a trained policy given with --policy PATH
+  std::string checkpoint_;                     // a trained policy given with --policy PATH
+  std::vector<std::string> shipped_policies_;  // assets/policies/*.bin
   std::unique_ptr<SemdpRunner> runner_;
   LoopSettings loop_;
   std::unique_ptr<SceneRenderer> renderer_;
