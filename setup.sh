@@ -56,11 +56,11 @@ main_job() {
   [ -f "$policy" ] || policy=scripted
   if [ -n "${DISPLAY:-}" ]; then
     echo "setup: opening the viewer (F1 lists the keys; left-drag on the floor sets the subgoal)"
-    exec ./build/semdp view PointPush1 --policy "$policy"
+    exec ./build/semdp view PointPush1 --seed 100 --policy "$policy"
   fi
   # No display: the headless equivalent.
   mkdir -p out
-  ./build/semdp record PointPush1 --out out/PointPush1.mp4 --episodes 1 --seed 2 --ui \
+  ./build/semdp record PointPush1 --out out/PointPush1.mp4 --episodes 1 --seed 100 --ui \
     --overlays all --size 1280x720 --policy "$policy"
   echo "setup: the video is out/PointPush1.mp4 (per-frame numbers in out/PointPush1.jsonl)"
 }
