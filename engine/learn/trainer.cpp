@@ -287,24 +287,30 @@ struct Trainer::Impl {
 
   Env& ActiveEnv() { return task ? task->env() : *env; }
 
+  // A log row with the run's counters as they are now.
+  void AddRow(const char* kind, long long episode, double reward, double cost, int goals) {
+    LogRow row;
+    row.kind = kind;
+    row.env_steps = env_steps;
+    row.high_steps = high_steps;
+    row.episode = episode;
+    row.reward = reward;
+    row.cost = cost;
+    row.goals = goals;
+    row.lagrange = lagrange;
+    row.alpha = agent->alpha();
+    row.updates = agent->updates();
+    row.wall_s = Wall();
+    rows.push_back(row);
+  }
+
   double Wall() const { return wall_before + NowSeconds() - wall0; }
 
   void Evaluate() {
     const std::vector<EvalEpisode> eps = RunEval(o.eval_episodes, o.seed + 777777ULL);
     for (size_t i = 0; i < eps.size(); ++i) {
-      LogRow row;
-      row.kind = "eval";
-      row.env_steps = env_steps;
-      row.high_steps = high_steps;
-      row.episode = static_cast<long long>(i);
-      row.reward = eps[i].reward;
-      row.cost = eps[i].cost;
-      row.goals = task ? eps[i].goals : eps[i].success;
-      row.lagrange = lagrange;
-      row.alpha = agent->alpha();
-      row.updates = agent->updates();
-      row.wall_s = Wall();
-      rows.push_back(row);
+      AddRow("eval", static_cast<long long>(i), eps[i].reward, eps[i].cost,
+             task ? eps[i].goals : eps[i].success);
     }
   }
 
@@ -402,21 +408,9 @@ struct Trainer::Impl {
       else
         RawStep(&ep_r, &ep_c, &goals);
       if (ActiveEnv().done()) {
-        LogRow row;
-        row.kind = "episode";
-        row.env_steps = env_steps;
-        row.high_steps = high_steps;
-        row.episode = episodes;
-        row.reward = ep_r;
-        row.cost = ep_c;
-        row.goals = goals;
         if (o.method == Method::kSacLagrangian)  // dual ascent on the episode cost
           lagrange = std::max(0.0, lagrange + o.lagrange_lr * (ep_c - o.cost_limit));
-        row.lagrange = lagrange;
-        row.alpha = agent->alpha();
-        row.updates = agent->updates();
-        row.wall_s = Wall();
-        rows.push_back(row);
+        AddRow("episode", episodes, ep_r, ep_c, goals);
         recent_r.push_back(ep_r);
         recent_c.push_back(ep_c);
         if (recent_r.size() > 10) recent_r.pop_front(), recent_c.pop_front();
