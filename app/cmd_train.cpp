@@ -33,6 +33,7 @@ void ReadRunOptions(const cli::Command& cmd, learn::TrainOptions* o) {
   o->eval_every = cmd.GetInt64("eval-every", 0);
   o->eval_episodes = cmd.GetInt("eval-episodes", 1);
   o->checkpoint_every = cmd.GetInt64("checkpoint-every", 1);
+  o->save_replay = !cmd.Has("no-replay");
   o->sac.random_steps = cmd.GetInt("random-steps", 0);
   o->sac.hidden = cmd.GetInt("hidden", 1);
 }
@@ -45,11 +46,14 @@ int RunTrain(const Args& args) {
        "semdp"},
       {"steps", "N", "env steps to train to (the paper: 9e6)", "9000000"},
       {"seed", "S", "seed of the networks, exploration and episodes", "0"},
-      {"out", "DIR", "run directory: log.csv, checkpoint.bin, curves.png", "runs/ENV-METHOD-SEED"},
+      {"out", "DIR", "run directory: log.csv, checkpoint.bin, replay.bin, curves.png",
+       "runs/ENV-METHOD-SEED"},
       {"resume", "", "continue the run in DIR from its checkpoint", ""},
       {"eval-every", "N", "env steps between evaluations (0: none)", "100000"},
       {"eval-episodes", "N", "episodes per evaluation (mean action, adaptive lambda)", "5"},
-      {"checkpoint-every", "N", "env steps between checkpoints (and one at the end)", "250000"},
+      {"checkpoint-every", "N", "env steps between checkpoints (at the next episode end)",
+       "250000"},
+      {"no-replay", "", "do not save DIR/replay.bin (a resumed run then restarts it empty)", ""},
       {"random-steps", "N", "uniform actions first (high-level steps for semdp)", "10000"},
       {"batch", "B", "SAC minibatch", "256"},
       {"hidden", "H", "hidden units per layer", "256"},
@@ -83,6 +87,7 @@ int RunTrain(const Args& args) {
                o.env.c_str(), learn::MethodName(o.method), static_cast<unsigned long long>(o.seed),
                o.env_steps, o.out_dir.c_str());
   trainer.Run([&](const learn::TrainProgress& p) {
+    if (!p.notice.empty()) return (void)std::fprintf(stderr, "train: note: %s\n", p.notice.c_str());
     std::fprintf(stderr,
                  "\rtrain: %lld/%lld env steps (%lld high-level), %lld episodes, %.0f env "
                  "steps/s, %.0f updates/s, reward %.2f cost %.1f (last 10), ETA %s   ",
@@ -104,12 +109,14 @@ int RunTrainFollower(const Args& args) {
       {"ROBOT"},
       {{"steps", "N", "env steps (the paper: 1e6)", "1000000"},
        {"seed", "S", "seed of the networks, exploration and episodes", "0"},
-       {"out", "DIR", "run directory: log.csv, checkpoint.bin, curves.png",
+       {"out", "DIR", "run directory: log.csv, checkpoint.bin, replay.bin, curves.png",
         "runs/follower-ROBOT-SEED"},
        {"resume", "", "continue the run in DIR from its checkpoint", ""},
        {"eval-every", "N", "env steps between evaluations (0: none)", "50000"},
        {"eval-episodes", "N", "episodes per evaluation (mean action)", "3"},
-       {"checkpoint-every", "N", "env steps between checkpoints (and one at the end)", "100000"},
+       {"checkpoint-every", "N", "env steps between checkpoints (at the next episode end)",
+        "100000"},
+       {"no-replay", "", "do not save DIR/replay.bin (a resumed run then restarts it empty)", ""},
        {"random-steps", "N", "uniform actions first", "10000"},
        {"hidden", "H", "hidden units per layer (paper 256, authors' code 512)", "256"}});
   if (!cmd.Parse(args)) return 0;
@@ -130,6 +137,8 @@ int RunTrainFollower(const Args& args) {
                robot.c_str(), static_cast<unsigned long long>(o.seed), o.env_steps,
                o.out_dir.c_str());
   trainer.Run([&](const learn::TrainProgress& p) {
+    if (!p.notice.empty())
+      return (void)std::fprintf(stderr, "train-follower: note: %s\n", p.notice.c_str());
     std::fprintf(stderr,
                  "\rtrain-follower: %lld/%lld env steps, %lld episodes, %.0f env steps/s, %.0f "
                  "updates/s, reward %.2f (last 10), ETA %s   ",

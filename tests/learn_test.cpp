@@ -138,6 +138,84 @@ TEST(Checkpoint, NonFiniteWeightsAreRefused) {
   std::filesystem::remove_all(dir);
 }
 
+// Two buffers hold the same transitions when every sampled batch is the same.
+void ExpectSameSamples(const ReplayBuffer& a, const ReplayBuffer& b) {
+  ASSERT_EQ(a.size(), b.size());
+  Rng ra(21), rb(21);
+  for (int i = 0; i < 5; ++i) {
+    const Batch x = a.Sample(64, &ra), y = b.Sample(64, &rb);
+    EXPECT_EQ(x.obs, y.obs);
+    EXPECT_EQ(x.next_obs, y.next_obs);
+    EXPECT_EQ(x.action, y.action);
+    EXPECT_EQ(x.reward, y.reward);
+    EXPECT_EQ(x.done, y.done);
+  }
+}
+
+TEST(ReplayBufferFile, RoundTripPartlyFilledAndWrappedAndRefusesBadFiles) {
+  const std::string dir = TempDir("replay");
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/replay.bin";
+  // Partly filled: 100 of 150.
+  ReplayBuffer part(5, 2, 150);
+  {
+    const ReplayBuffer src = FilledBuffer();
+    Rng r(5);
+    for (int i = 0; i < 100; ++i) {
+      const Batch one = src.Sample(1, &r);
+      part.Add(
+          {one.obs(0), one.obs(1), one.obs(2), one.obs(3), one.obs(4)},
+          {one.action(0), one.action(1)}, one.reward(0),
+          {one.next_obs(0), one.next_obs(1), one.next_obs(2), one.next_obs(3), one.next_obs(4)},
+          i % 7 == 0);
+    }
+  }
+  part.Save(path, 4321);
+  // 4 counters + tag + (2*5 + 2 + 2) floats per transition + magic, version, hash.
+  EXPECT_EQ(ReadFile(path).size(), 10u + 4 + 5 * 4 + 8 + 100u * 14 * 4 + 8);
+  ReplayBuffer back(5, 2, 150);
+  EXPECT_EQ(back.Load(path), 4321);
+  ExpectSameSamples(part, back);
+  // The write position came back too: the next Add overwrites the same slot in both.
+  for (int i = 0; i < 60; ++i) {
+    part.Add({1, 2, 3, 4, 5}, {0.5, -0.5}, i, {5, 4, 3, 2, 1}, false);
+    back.Add({1, 2, 3, 4, 5}, {0.5, -0.5}, i, {5, 4, 3, 2, 1}, false);
+  }
+  EXPECT_EQ(back.size(), 150);
+  ExpectSameSamples(part, back);
+  // Full and wrapped.
+  part.Save(path, 99);
+  ReplayBuffer wrapped(5, 2, 150);
+  EXPECT_EQ(wrapped.Load(path), 99);
+  ExpectSameSamples(part, wrapped);
+
+  // Refused, and the buffer is left as it was.
+  EXPECT_THROW(ReplayBuffer(5, 2, 100).Load(path), Error);  // other capacity
+  EXPECT_THROW(ReplayBuffer(6, 2, 150).Load(path), Error);  // other observation
+  const std::string good = ReadFile(path);
+  WriteFileAtomic(path, good.substr(0, good.size() / 2));
+  EXPECT_THROW(wrapped.Load(path), Error);  // truncated
+  std::string flipped = good;
+  flipped[good.size() / 2] ^= 0x10;
+  WriteFileAtomic(path, flipped);
+  EXPECT_THROW(wrapped.Load(path), Error);  // hash mismatch
+  ExpectSameSamples(part, wrapped);
+  ReplayBuffer with_nan(1, 1, 4);
+  with_nan.Add({std::nan("")}, {0}, 0, {1}, false);
+  with_nan.Save(path, 1);
+  ReplayBuffer clean(1, 1, 4);
+  clean.Add({2}, {0.5}, 1, {3}, false);
+  try {
+    clean.Load(path);
+    ADD_FAILURE() << "a NaN observation was loaded";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("non-finite"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(clean.size(), 1);
+  EXPECT_THROW(clean.Load(dir + "/missing.bin"), Error);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(ReplayFilter, DropsEarlyEndsAndGoalsBeforeTheLastStep) {
   EXPECT_TRUE(KeepHighLevelTransition(10, 10, {}));
   EXPECT_TRUE(KeepHighLevelTransition(10, 10, {9}));   // goal at the last step: kept
@@ -171,7 +249,17 @@ std::vector<std::string> LogRows(const std::string& dir) {
   return rows;
 }
 
-TEST(Trainer, ShortSemdpRunLogsChecksPointsResumesAndRepeats) {
+// Loads a run's final checkpoint into a fresh agent of the run's configuration.
+std::vector<Mat<float>> RunWeights(const std::string& dir) {
+  const Json header = ReadCheckpointHeader(dir + "/checkpoint.bin");
+  SacAgent agent(SacConfigFromJson(header.Get("config")), 0);
+  LoadCheckpoint(dir + "/checkpoint.bin", &agent);
+  std::vector<Mat<float>> out;
+  for (const Mat<float>* m : agent.StateMatrices()) out.push_back(*m);
+  return out;
+}
+
+TEST(Trainer, ShortSemdpRunLogsCheckpointsAndResumesExactly) {
   const std::string dir = TempDir("run"), dir2 = TempDir("run2");
   Trainer(ShortRun(dir, 3000)).Run([](const TrainProgress&) {});
   std::vector<std::string> rows = LogRows(dir);
@@ -182,20 +270,51 @@ TEST(Trainer, ShortSemdpRunLogsChecksPointsResumesAndRepeats) {
   EXPECT_EQ(header.Get("env_steps").AsNumber(), 3000);
   EXPECT_EQ(header.Get("high_steps").AsNumber(), 300);
   EXPECT_EQ(header.Get("method").AsString(), "semdp");
+  EXPECT_FALSE(header.Get("extra").Get("mid_episode").AsBool());
   EXPECT_GT(header.Get("updates").AsNumber(), 200);  // one per high-level step after warm-up
   EXPECT_EQ(ReadFile(dir + "/curves.png").substr(1, 3), "PNG");
-  // Without --resume the directory is refused; with it the run continues.
+  // 300 high-level transitions (minus those the replay filter dropped) of PointGoal1.
+  ReplayBuffer replay(header.Get("config").Get("obs_dim").AsNumber(), 2, 10000);
+  EXPECT_EQ(replay.Load(dir + "/replay.bin"), 3000);
+  EXPECT_GT(replay.size(), 250);
+  EXPECT_LE(replay.size(), 300);
+  // Without --resume the directory is refused; with it the run continues...
   EXPECT_THROW(Trainer(ShortRun(dir, 4000)).Run([](const TrainProgress&) {}), Error);
   TrainOptions more = ShortRun(dir, 4000);
   more.resume = true;
-  Trainer(more).Run([](const TrainProgress&) {});
+  std::string notice;
+  Trainer(more).Run([&](const TrainProgress& p) { notice += p.notice; });
+  EXPECT_EQ(notice, "");
   rows = LogRows(dir);
   ASSERT_EQ(rows.size(), 6u);  // + episode 4 and the evaluation at 4000
   EXPECT_EQ(rows[4].rfind("episode,4000,400,3,", 0), 0u) << rows[4];
-  // The same seed gives the same run.
-  Trainer(ShortRun(dir2, 3000)).Run([](const TrainProgress&) {});
-  const std::vector<std::string> again = LogRows(dir2);
-  for (size_t i = 0; i < again.size(); ++i) EXPECT_EQ(again[i], LogRows(dir)[i]);
+  // ...exactly as an uninterrupted run with the same seed: same log, same final weights.
+  Trainer(ShortRun(dir2, 4000)).Run([](const TrainProgress&) {});
+  EXPECT_EQ(LogRows(dir2), rows);
+  EXPECT_EQ(RunWeights(dir2), RunWeights(dir));
+
+  // Without its replay buffer a resume says so; with a replay from another step it is refused.
+  std::filesystem::remove(dir + "/replay.bin");
+  TrainOptions again = ShortRun(dir, 5000);
+  again.resume = true;
+  notice.clear();
+  Trainer(again).Run([&](const TrainProgress& p) { notice += p.notice; });
+  EXPECT_NE(notice.find("empty replay buffer"), std::string::npos) << notice;
+  ReplayBuffer(replay).Save(dir + "/replay.bin", 123);
+  again.env_steps = 6000;
+  EXPECT_THROW(Trainer(again).Run([](const TrainProgress&) {}), Error);
+
+  // A run that stops in the middle of an episode marks its checkpoint; resuming restarts the
+  // episode and says so.
+  std::filesystem::remove_all(dir2);
+  Trainer(ShortRun(dir2, 1500)).Run([](const TrainProgress&) {});
+  EXPECT_TRUE(
+      ReadCheckpointHeader(dir2 + "/checkpoint.bin").Get("extra").Get("mid_episode").AsBool());
+  TrainOptions rest = ShortRun(dir2, 2000);
+  rest.resume = true;
+  notice.clear();
+  Trainer(rest).Run([&](const TrainProgress& p) { notice += p.notice; });
+  EXPECT_NE(notice.find("middle of episode 1"), std::string::npos) << notice;
   std::filesystem::remove_all(dir);
   std::filesystem::remove_all(dir2);
 }

@@ -4,21 +4,13 @@
 
 #include "engine/core/error.h"
 #include "engine/core/files.h"
+#include "engine/core/hash.h"
 
 namespace semdp::learn {
 namespace {
 
 constexpr char kMagic[] = "SEMDPCKPT\n";
 constexpr size_t kMagicLen = 10;
-
-uint64_t Fnv1a(const char* data, size_t n) {
-  uint64_t h = 1469598103934665603ULL;
-  for (size_t i = 0; i < n; ++i) {
-    h ^= static_cast<unsigned char>(data[i]);
-    h *= 1099511628211ULL;
-  }
-  return h;
-}
 
 template <typename V>
 void Append(std::string* out, const V& v) {

@@ -8,8 +8,8 @@
 //   uint64 FNV-1a hash of everything before it
 //
 // Written atomically. Loading checks the magic, version, hash, sizes and the configuration, and
-// says which one failed. The replay buffer is not saved (1e6 transitions are 0.6 GB): a resumed
-// run refills it, so it does not continue bit-for-bit.
+// says which one failed. The replay buffer is not in here (1e6 transitions are 0.6 GB, and a
+// shipped policy does not need it): the trainer saves it beside, see ReplayBuffer::Save.
 #pragma once
 #include <cstdint>
 #include <string>

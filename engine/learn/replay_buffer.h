@@ -1,6 +1,14 @@
 // A fixed-capacity replay buffer of (obs, action, reward, next obs, done) transitions; the
 // oldest are overwritten. Sampling is uniform with the caller's Rng (deterministic).
+//
+// Save/Load keep it beside a training checkpoint so that a resumed run continues exactly:
+//   "SEMDPRPLY\n" (10 bytes), uint32 version, int32 obs_dim, act_dim, capacity, size,
+//   next_index, int64 tag (the trainer's env step), then the first `size` columns of obs,
+//   next obs, action (float32, column-major), reward, done, and a uint64 FNV-1a hash of all
+//   before it. About (2 obs_dim + act_dim + 2) * 4 bytes per transition: 0.62 GB for 1e6
+//   PointPush1 transitions.
 #pragma once
+#include <string>
 #include <vector>
 
 #include "engine/core/error.h"
@@ -46,6 +54,13 @@ class ReplayBuffer {
 
   int size() const { return size_; }
   int capacity() const { return capacity_; }
+
+  // Writes the buffer atomically with `tag` (the trainer's env step). Throws on I/O failure.
+  void Save(const std::string& path, long long tag) const;
+  // Replaces the contents with the file's and returns its tag. Throws semdp::Error (bad input)
+  // for a missing, truncated, corrupt or non-finite file, or one whose observation size, action
+  // size or capacity differ from this buffer's.
+  long long Load(const std::string& path);
 
   Batch Sample(int batch, Rng* rng) const {
     if (size_ == 0) ThrowRuntime("sampling from an empty replay buffer");

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <deque>
 #include <filesystem>
 #include <sstream>
@@ -139,7 +140,7 @@ struct Trainer::Impl {
   std::vector<LogRow> rows;
   std::deque<double> recent_r, recent_c;
   double wall0 = 0, wall_before = 0;
-  std::string log_path, ckpt_path, plot_path;
+  std::string log_path, ckpt_path, plot_path, replay_path, notice;
 
   explicit Impl(const TrainOptions& opt) : o(opt), spec(ParseEnvName(opt.env)) {
     if (o.env_steps < 1) ThrowBadInput("--steps must be positive");
@@ -161,6 +162,7 @@ struct Trainer::Impl {
     log_path = o.out_dir + "/log.csv";
     ckpt_path = o.out_dir + "/checkpoint.bin";
     plot_path = o.out_dir + "/curves.png";
+    replay_path = o.out_dir + "/replay.bin";
   }
 
   void Setup() {
@@ -184,6 +186,21 @@ struct Trainer::Impl {
       episodes = info.episodes;
       if (info.extra.Has("lagrange")) lagrange = info.extra.Get("lagrange").AsNumber();
       if (info.extra.Has("wall_s")) wall_before = info.extra.Get("wall_s").AsNumber();
+      RestoreExplorationNoise(info.extra);
+      if (info.extra.Has("mid_episode") && info.extra.Get("mid_episode").AsBool())
+        notice = ckpt_path + " was written in the middle of episode " +
+                 std::to_string(info.episodes) + ": that episode starts again";
+      if (std::filesystem::exists(replay_path)) {
+        const long long tag = replay->Load(replay_path);
+        if (tag != env_steps)
+          ThrowBadInput(replay_path + " is from env step " + std::to_string(tag) +
+                        " but the checkpoint from " + std::to_string(env_steps) +
+                        ": remove it to resume with an empty replay buffer");
+      } else {
+        notice += std::string(notice.empty() ? "" : "; ") + "no " + replay_path +
+                  ": resuming with an empty replay buffer, so the run will not continue "
+                  "exactly as an uninterrupted one";
+      }
       // Keep the log rows up to the checkpoint; later ones belonged to the interrupted run.
       std::stringstream ss(ReadFile(log_path));
       std::string line;
@@ -380,7 +397,34 @@ struct Trainer::Impl {
     WritePlotPng(plot_path, {reward, cost});
   }
 
-  void Checkpoint() {
+  // The exploration generator's state as four hex strings (JSON numbers cannot hold 64 bits).
+  Json ExplorationNoise() {
+    Json a = Json::Array();
+    for (int i = 0; i < 4; ++i) {
+      char buf[24];
+      std::snprintf(buf, sizeof buf, "%016llx",
+                    static_cast<unsigned long long>(explore_rng.state()[i]));
+      a.Push(Json(std::string(buf)));
+    }
+    return a;
+  }
+
+  void RestoreExplorationNoise(const Json& extra) {
+    if (!extra.Has("explore_rng")) return;  // older checkpoints: the seed's fresh stream
+    const std::vector<Json>& a = extra.Get("explore_rng").AsArray();
+    if (a.size() != 4) ThrowBadInput(ckpt_path + ": explore_rng needs 4 words");
+    for (int i = 0; i < 4; ++i) {
+      const std::string& h = a[i].AsString();
+      char* end = nullptr;
+      const unsigned long long v = std::strtoull(h.c_str(), &end, 16);
+      if (h.size() != 16 || *end != '\0')
+        ThrowBadInput(ckpt_path + ": malformed explore_rng word '" + h + "'");
+      explore_rng.state()[i] = v;
+    }
+  }
+
+  void Checkpoint(bool mid_episode) {
+    if (o.save_replay) replay->Save(replay_path, env_steps);  // first: it must match the ckpt
     CheckpointInfo info;
     info.env = spec.Name();
     info.method = MethodName(o.method);
@@ -388,7 +432,10 @@ struct Trainer::Impl {
     info.env_steps = env_steps;
     info.high_steps = high_steps;
     info.episodes = episodes;
-    info.extra.Set("lagrange", lagrange).Set("wall_s", Wall());
+    info.extra.Set("lagrange", lagrange)
+        .Set("wall_s", Wall())
+        .Set("explore_rng", ExplorationNoise())
+        .Set("mid_episode", mid_episode);
     SaveCheckpoint(ckpt_path, agent.get(), info);
   }
 
@@ -398,7 +445,14 @@ struct Trainer::Impl {
     const long long start_steps = env_steps, start_updates = agent->updates();
     long long next_eval = o.eval_every > 0 ? (env_steps / o.eval_every + 1) * o.eval_every : -1;
     long long next_ckpt = (env_steps / o.checkpoint_every + 1) * o.checkpoint_every;
+    if (!notice.empty()) {
+      TrainProgress p;
+      p.env_steps = env_steps;
+      p.notice = notice;
+      progress(p);
+    }
     double last_report = 0, ep_r = 0, ep_c = 0;
+    bool at_episode_start = true;
     int goals = 0;
     while (env_steps < o.env_steps) {
       if (o.method == Method::kSemdp)
@@ -407,7 +461,10 @@ struct Trainer::Impl {
         FollowerStep(&ep_r, &goals);
       else
         RawStep(&ep_r, &ep_c, &goals);
+      at_episode_start = false;
+      bool episode_ended = false;
       if (ActiveEnv().done()) {
+        episode_ended = at_episode_start = true;
         if (o.method == Method::kSacLagrangian)  // dual ascent on the episode cost
           lagrange = std::max(0.0, lagrange + o.lagrange_lr * (ep_c - o.cost_limit));
         AddRow("episode", episodes, ep_r, ep_c, goals);
@@ -425,9 +482,10 @@ struct Trainer::Impl {
         WriteLogAndPlot();
         next_eval += o.eval_every;
       }
-      if (env_steps >= next_ckpt) {
-        Checkpoint();
-        next_ckpt += o.checkpoint_every;
+      // At an episode end, so that resuming needs no simulator state.
+      if (episode_ended && env_steps >= next_ckpt && env_steps < o.env_steps) {
+        Checkpoint(false);
+        next_ckpt = (env_steps / o.checkpoint_every + 1) * o.checkpoint_every;
       }
       const double now = NowSeconds();
       if (now - last_report > 2.0 || env_steps >= o.env_steps) {
@@ -446,7 +504,7 @@ struct Trainer::Impl {
         progress(p);
       }
     }
-    Checkpoint();
+    Checkpoint(!at_episode_start);
     WriteLogAndPlot();
   }
 };

@@ -1,7 +1,10 @@
 // Training: the SE-MDP with SAC as the high-level policy (the paper), and the baselines it is
 // compared with: plain SAC on the raw actions, and SAC-Lagrangian (reward - lambda cost, with
 // lambda learned against a cost limit per episode). Writes DIR/log.csv (one row per episode and
-// per evaluation), DIR/checkpoint.bin and DIR/curves.png.
+// per evaluation), DIR/checkpoint.bin, DIR/replay.bin and DIR/curves.png.
+//
+// Checkpoints are written at episode ends (and at the end of the run), with the replay buffer
+// and the exploration noise, so that --resume continues exactly as the uninterrupted run would.
 //
 // Sections: options | progress | Trainer.
 #pragma once
@@ -30,7 +33,8 @@ struct TrainOptions {
   bool resume = false;
   long long eval_every = 100000;             // env steps between evaluations (0: never)
   int eval_episodes = 5;                     // with the mean action and adaptive lambda
-  long long checkpoint_every = 250000;       // env steps
+  long long checkpoint_every = 250000;       // env steps; written at the next episode end
+  bool save_replay = true;                   // DIR/replay.bin beside each checkpoint (exact resume)
   bool adaptive_lambda_in_training = false;  // the authors' code keeps lambda = 1
   double cost_limit = 25.0;                  // SAC-Lagrangian, cost per episode
   double lagrange_lr = 0.05;
@@ -42,6 +46,7 @@ struct TrainProgress {
   long long env_steps = 0, high_steps = 0, episodes = 0, updates = 0;
   double updates_per_s = 0, env_steps_per_s = 0, eta_s = 0;
   double recent_reward = 0, recent_cost = 0;  // mean of the last 10 episodes
+  std::string notice;  // when not empty: a one-off message (e.g. how a resume differs)
 };
 
 class Trainer {
