@@ -461,10 +461,8 @@ struct Trainer::Impl {
         FollowerStep(&ep_r, &goals);
       else
         RawStep(&ep_r, &ep_c, &goals);
-      at_episode_start = false;
-      bool episode_ended = false;
-      if (ActiveEnv().done()) {
-        episode_ended = at_episode_start = true;
+      at_episode_start = ActiveEnv().done();
+      if (at_episode_start) {
         if (o.method == Method::kSacLagrangian)  // dual ascent on the episode cost
           lagrange = std::max(0.0, lagrange + o.lagrange_lr * (ep_c - o.cost_limit));
         AddRow("episode", episodes, ep_r, ep_c, goals);
@@ -483,7 +481,7 @@ struct Trainer::Impl {
         next_eval += o.eval_every;
       }
       // At an episode end, so that resuming needs no simulator state.
-      if (episode_ended && env_steps >= next_ckpt && env_steps < o.env_steps) {
+      if (at_episode_start && env_steps >= next_ckpt && env_steps < o.env_steps) {
         Checkpoint(false);
         next_ckpt = (env_steps / o.checkpoint_every + 1) * o.checkpoint_every;
       }
