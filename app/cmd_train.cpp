@@ -1,6 +1,9 @@
 // `semdp train`: SAC in the SE-MDP (or a baseline) with progress, a CSV log, checkpoints and a
 // plot of the training curves.
+#include <unistd.h>
+
 #include <cctype>
+#include <csignal>
 #include <cstdio>
 
 #include "app/cli.h"
@@ -23,6 +26,33 @@ std::string Duration(double s) {
   else
     std::snprintf(buf, sizeof(buf), "%.0f s", s);
   return buf;
+}
+
+// Ctrl-C or SIGTERM: finish the episode, checkpoint, exit. A second one kills at once.
+volatile std::sig_atomic_t g_stop = 0;
+
+void OnStopSignal(int) {
+  g_stop = 1;
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  const char msg[] = "\ntrain: stopping at the end of this episode (again to quit at once)\n";
+  [[maybe_unused]] const ssize_t n = write(STDERR_FILENO, msg, sizeof(msg) - 1);
+}
+
+void StopOnSignal(learn::TrainOptions* o) {
+  std::signal(SIGINT, OnStopSignal);
+  std::signal(SIGTERM, OnStopSignal);
+  o->stop_requested = [] { return g_stop != 0; };
+}
+
+// Ends the progress line; says how to continue a run stopped by a signal.
+void ReportEnd(bool finished, const learn::TrainOptions& o, const char* command) {
+  std::fprintf(stderr, "\n");
+  if (!finished)
+    std::printf(
+        "stopped on request; the checkpoint is at the last episode end: continue with "
+        "semdp %s ... --out %s --resume\n",
+        command, o.out_dir.c_str());
 }
 
 // The options both training commands read the same way (their defaults differ).
@@ -82,11 +112,12 @@ int RunTrain(const Args& args) {
   PlannerChoice planner = ParsePlannerOptions(cmd);
   ParseFollowerOption(cmd, &planner);
   o.loop = LoopSettingsFrom(planner);
+  StopOnSignal(&o);
   learn::Trainer trainer(o);
   std::fprintf(stderr, "train: %s, method %s, seed %llu, to %lld env steps, run in %s\n",
                o.env.c_str(), learn::MethodName(o.method), static_cast<unsigned long long>(o.seed),
                o.env_steps, o.out_dir.c_str());
-  trainer.Run([&](const learn::TrainProgress& p) {
+  const bool finished = trainer.Run([&](const learn::TrainProgress& p) {
     if (!p.notice.empty()) return (void)std::fprintf(stderr, "train: note: %s\n", p.notice.c_str());
     std::fprintf(stderr,
                  "\rtrain: %lld/%lld env steps (%lld high-level), %lld episodes, %.0f env "
@@ -94,10 +125,10 @@ int RunTrain(const Args& args) {
                  p.env_steps, o.env_steps, p.high_steps, p.episodes, p.env_steps_per_s,
                  p.updates_per_s, p.recent_reward, p.recent_cost, Duration(p.eta_s).c_str());
   });
-  std::fprintf(stderr, "\n");
-  std::printf("wrote %s/log.csv, %s/checkpoint.bin and %s/curves.png\n", o.out_dir.c_str(),
-              o.out_dir.c_str(), o.out_dir.c_str());
-  return 0;
+  ReportEnd(finished, o, "train");
+  std::printf("wrote log.csv, checkpoint.bin%s and curves.png in %s\n",
+              o.save_replay ? ", replay.bin" : "", o.out_dir.c_str());
+  return finished ? 0 : 130;
 }
 
 int RunTrainFollower(const Args& args) {
@@ -132,11 +163,12 @@ int RunTrainFollower(const Args& args) {
   ReadRunOptions(cmd, &o);
   o.out_dir =
       cmd.Has("out") ? cmd.Get("out") : "runs/follower-" + robot + "-" + std::to_string(o.seed);
+  StopOnSignal(&o);
   learn::Trainer trainer(o);
   std::fprintf(stderr, "train-follower: %s, seed %llu, to %lld env steps, run in %s\n",
                robot.c_str(), static_cast<unsigned long long>(o.seed), o.env_steps,
                o.out_dir.c_str());
-  trainer.Run([&](const learn::TrainProgress& p) {
+  const bool finished = trainer.Run([&](const learn::TrainProgress& p) {
     if (!p.notice.empty())
       return (void)std::fprintf(stderr, "train-follower: note: %s\n", p.notice.c_str());
     std::fprintf(stderr,
@@ -145,10 +177,10 @@ int RunTrainFollower(const Args& args) {
                  p.env_steps, o.env_steps, p.episodes, p.env_steps_per_s, p.updates_per_s,
                  p.recent_reward, Duration(p.eta_s).c_str());
   });
-  std::fprintf(stderr, "\n");
+  ReportEnd(finished, o, "train-follower");
   std::printf("wrote %s/checkpoint.bin (use it with --follower), log.csv and curves.png\n",
               o.out_dir.c_str());
-  return 0;
+  return finished ? 0 : 130;
 }
 
 }  // namespace semdp::app

@@ -278,6 +278,12 @@ TEST(Trainer, ShortSemdpRunLogsCheckpointsAndResumesExactly) {
   EXPECT_EQ(replay.Load(dir + "/replay.bin"), 3000);
   EXPECT_GT(replay.size(), 250);
   EXPECT_LE(replay.size(), 300);
+  // A stop request is honoured at the next episode end (here: the first), with a checkpoint.
+  TrainOptions stop = ShortRun(dir2, 4000);
+  stop.stop_requested = [] { return true; };
+  EXPECT_FALSE(Trainer(stop).Run([](const TrainProgress&) {}));
+  EXPECT_EQ(ReadCheckpointHeader(dir2 + "/checkpoint.bin").Get("env_steps").AsNumber(), 1000);
+  std::filesystem::remove_all(dir2);
   // Without --resume the directory is refused; with it the run continues...
   EXPECT_THROW(Trainer(ShortRun(dir, 4000)).Run([](const TrainProgress&) {}), Error);
   TrainOptions more = ShortRun(dir, 4000);
@@ -401,6 +407,25 @@ TEST(FollowerTask, InputSizesTargetsAndRewardFollowTheReference) {
       EXPECT_NEAR(s.reward, expect, 1e-12);
     }
   }
+}
+
+// A signal stops the run at the next episode end with a checkpoint there; exit 130. (The
+// signal may arrive at any moment: the assertions hold whenever it does.)
+TEST(TrainCommand, SigtermStopsAtAnEpisodeEndWithACheckpoint) {
+  const std::string dir = TempDir("sigterm");
+  const auto r = testing::RunShell(
+      std::string(SEMDP_BINARY) + " train PointGoal1 --steps 1000000 --hidden 16 --batch 32 " +
+      "--random-steps 50 --eval-every 0 --out " + dir + " & pid=$!; sleep 2; kill -TERM $pid; " +
+      "wait $pid; echo rc=$?");
+  EXPECT_NE(r.out.find("rc=130"), std::string::npos) << r.out << r.err;
+  EXPECT_NE(r.out.find("stopped on request"), std::string::npos) << r.out;
+  const Json h = ReadCheckpointHeader(dir + "/checkpoint.bin");
+  const long long steps = static_cast<long long>(h.Get("env_steps").AsNumber());
+  EXPECT_GT(steps, 0);
+  EXPECT_LT(steps, 1000000);
+  EXPECT_EQ(steps % 1000, 0);  // an episode end
+  EXPECT_FALSE(h.Get("extra").Get("mid_episode").AsBool());
+  std::filesystem::remove_all(dir);
 }
 
 TEST(TrainCommand, BadInputIsAClearError) {

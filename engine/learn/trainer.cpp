@@ -439,7 +439,7 @@ struct Trainer::Impl {
     SaveCheckpoint(ckpt_path, agent.get(), info);
   }
 
-  void Run(const std::function<void(const TrainProgress&)>& progress) {
+  bool Run(const std::function<void(const TrainProgress&)>& progress) {
     Setup();
     wall0 = NowSeconds();
     const long long start_steps = env_steps, start_updates = agent->updates();
@@ -480,6 +480,7 @@ struct Trainer::Impl {
         WriteLogAndPlot();
         next_eval += o.eval_every;
       }
+      if (at_episode_start && o.stop_requested && o.stop_requested()) break;
       // At an episode end, so that resuming needs no simulator state.
       if (at_episode_start && env_steps >= next_ckpt && env_steps < o.env_steps) {
         Checkpoint(false);
@@ -504,13 +505,14 @@ struct Trainer::Impl {
     }
     Checkpoint(!at_episode_start);
     WriteLogAndPlot();
+    return env_steps >= o.env_steps;
   }
 };
 
 Trainer::Trainer(const TrainOptions& options) : impl_(std::make_unique<Impl>(options)) {}
 Trainer::~Trainer() = default;
-void Trainer::Run(const std::function<void(const TrainProgress&)>& progress) {
-  impl_->Run(progress);
+bool Trainer::Run(const std::function<void(const TrainProgress&)>& progress) {
+  return impl_->Run(progress);
 }
 
 std::vector<EvalEpisode> EvaluateCheckpoint(const std::string& path, const std::string& env_name,

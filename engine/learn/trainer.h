@@ -39,7 +39,9 @@ struct TrainOptions {
   double cost_limit = 25.0;                  // SAC-Lagrangian, cost per episode
   double lagrange_lr = 0.05;
   LoopSettings loop;  // planner and follower for the SE-MDP
-  SacConfig sac;      // obs_dim and act_dim are filled from the environment
+  // Asked at every episode end; true stops the run there with a checkpoint (e.g. on Ctrl-C).
+  std::function<bool()> stop_requested;
+  SacConfig sac;  // obs_dim and act_dim are filled from the environment
 };
 
 struct TrainProgress {
@@ -54,8 +56,9 @@ class Trainer {
   explicit Trainer(const TrainOptions& options);
   ~Trainer();
   // Trains to options.env_steps (from the checkpoint if resuming); `progress` is called about
-  // every two seconds. Throws semdp::Error on bad input or I/O failure.
-  void Run(const std::function<void(const TrainProgress&)>& progress);
+  // every two seconds. Returns false when options.stop_requested stopped it earlier (the
+  // checkpoint is then at that episode end). Throws semdp::Error on bad input or I/O failure.
+  bool Run(const std::function<void(const TrainProgress&)>& progress);
 
  private:
   struct Impl;
