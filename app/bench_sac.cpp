@@ -1,6 +1,9 @@
 // `semdp bench sac`: SAC updates per second at the reference's sizes, against the machine's own
 // matrix-multiply throughput measured in the same run.
+#include <cblas.h>
+
 #include <cstdio>
+#include <string>
 
 #include "app/bench.h"
 #include "app/cli.h"
@@ -86,6 +89,10 @@ int BenchSac(const Args& args) {
   (void)sink;
   const double gemm_gflops = 2.0 * H * H * B / Median(gemm) / 1e9;
   const double achieved = flops * ups / 1e9;
+  // OpenBLAS picks its kernels by CPU at load time (OPENBLAS_CORETYPE overrides it) and its
+  // thread count from OPENBLAS_NUM_THREADS: both change the result, so both are reported.
+  const std::string blas_core = openblas_get_corename();
+  const int blas_threads = openblas_get_num_threads();
   if (cmd.Has("json")) {
     Json j = Json::Object();
     j.Set("updates_per_s", ups)
@@ -93,11 +100,15 @@ int BenchSac(const Args& args) {
         .Set("hidden", H)
         .Set("gflop_per_update", flops / 1e9)
         .Set("achieved_gflops", achieved)
-        .Set("gemm_gflops", gemm_gflops);
+        .Set("gemm_gflops", gemm_gflops)
+        .Set("blas_core", blas_core)
+        .Set("blas_threads", blas_threads);
     std::printf("%s\n", j.Dump().c_str());
   } else {
-    std::printf("bench sac: obs %d, action %d, batch %d, hidden %d (OpenBLAS GEMM)\n", c.obs_dim,
-                c.act_dim, B, H);
+    std::printf(
+        "bench sac: obs %d, action %d, batch %d, hidden %d (OpenBLAS GEMM, %s kernels, %d "
+        "thread%s)\n",
+        c.obs_dim, c.act_dim, B, H, blas_core.c_str(), blas_threads, blas_threads == 1 ? "" : "s");
     std::printf("  updates/s (median)         %8.1f\n", ups);
     std::printf("  flop per update            %8.3f G\n", flops / 1e9);
     std::printf("  achieved                   %8.1f GFLOPS\n", achieved);

@@ -86,6 +86,21 @@ TEST(Cli, EveryCommandHasHelp) {
   EXPECT_NE(top.out.find("inspect"), std::string::npos);
 }
 
+TEST(Cli, BenchSacJsonReportsItsSizesAndTheBlasKernels) {
+  const auto r = RunSemdp("bench sac --batch 32 --hidden 16 --updates 5 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Json j = Json::Parse(r.out);
+  EXPECT_EQ(j.Get("batch").AsNumber(), 32);
+  EXPECT_EQ(j.Get("hidden").AsNumber(), 16);
+  EXPECT_GT(j.Get("updates_per_s").AsNumber(), 0);
+  // Flops of one update at obs 76, action 2, batch 32, hidden 16 (see bench_sac.cpp):
+  // actor 2*32*(76*16 + 16*16 + 16*4) = 98304, critic 2*32*(78*16 + 16*16 + 16) = 97280,
+  // total 4 actors + 14 critics.
+  EXPECT_NEAR(j.Get("gflop_per_update").AsNumber(), (4 * 98304.0 + 14 * 97280.0) / 1e9, 1e-12);
+  EXPECT_FALSE(j.Get("blas_core").AsString().empty());
+  EXPECT_GE(j.Get("blas_threads").AsNumber(), 1);
+}
+
 TEST(Cli, PlanJsonReportsRoundsAndWorldPoints) {
   const auto r = RunSemdp("plan PointPush2 --seed 4 --subgoal 1.5,0.5 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
