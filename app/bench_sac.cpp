@@ -1,8 +1,7 @@
 // `semdp bench sac`: SAC updates per second at the reference's sizes, against the machine's own
 // matrix-multiply throughput measured in the same run.
-#include <cblas.h>
-
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "app/bench.h"
@@ -10,6 +9,7 @@
 #include "engine/core/clock.h"
 #include "engine/core/json.h"
 #include "engine/env/env.h"
+#include "engine/learn/gemm.h"
 #include "engine/learn/sac.h"
 
 namespace semdp::app {
@@ -91,8 +91,8 @@ int BenchSac(const Args& args) {
   const double achieved = flops * ups / 1e9;
   // OpenBLAS picks its kernels by CPU at load time (OPENBLAS_CORETYPE overrides it) and its
   // thread count from OPENBLAS_NUM_THREADS: both change the result, so both are reported.
-  const std::string blas_core = openblas_get_corename();
-  const int blas_threads = openblas_get_num_threads();
+  const std::string blas_core = learn::BlasKernels();
+  const int blas_threads = learn::BlasThreads();
   if (cmd.Has("json")) {
     Json j = Json::Object();
     j.Set("updates_per_s", ups)
@@ -105,15 +105,23 @@ int BenchSac(const Args& args) {
         .Set("blas_threads", blas_threads);
     std::printf("%s\n", j.Dump().c_str());
   } else {
-    std::printf(
-        "bench sac: obs %d, action %d, batch %d, hidden %d (OpenBLAS GEMM, %s kernels, %d "
-        "thread%s)\n",
-        c.obs_dim, c.act_dim, B, H, blas_core.c_str(), blas_threads, blas_threads == 1 ? "" : "s");
+    std::printf("bench sac: obs %d, action %d, batch %d, hidden %d (%s)\n", c.obs_dim, c.act_dim, B,
+                H, learn::BlasSummary().c_str());
     std::printf("  updates/s (median)         %8.1f\n", ups);
     std::printf("  flop per update            %8.3f G\n", flops / 1e9);
     std::printf("  achieved                   %8.1f GFLOPS\n", achieved);
     std::printf("  baseline: Eigen %dx%d x %dx%d GEMM %6.1f GFLOPS (ratio %.2f)\n", H, H, H, B,
                 gemm_gflops, achieved / gemm_gflops);
+    // A machine-wide OPENBLAS_CORETYPE can pin an AVX-512 CPU to older kernels (this project's
+    // own machine sets Haswell, which measured 1.4-1.6x slower than SkylakeX here).
+    const char* forced = std::getenv("OPENBLAS_CORETYPE");
+    const bool avx512_kernels =
+        blas_core == "SkylakeX" || blas_core == "Cooperlake" || blas_core == "SapphireRapids";
+    if (forced != nullptr && __builtin_cpu_supports("avx512f") && !avx512_kernels)
+      std::printf(
+          "  note: this CPU has AVX-512 but OPENBLAS_CORETYPE=%s pins OpenBLAS to older\n"
+          "        kernels; try OPENBLAS_CORETYPE=SkylakeX\n",
+          forced);
   }
   return 0;
 }

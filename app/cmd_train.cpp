@@ -9,6 +9,7 @@
 #include "app/cli.h"
 #include "app/commands.h"
 #include "app/plan_options.h"
+#include "engine/learn/gemm.h"
 #include "engine/learn/trainer.h"
 
 namespace semdp::app {
@@ -114,9 +115,9 @@ int RunTrain(const Args& args) {
   o.loop = LoopSettingsFrom(planner);
   StopOnSignal(&o);
   learn::Trainer trainer(o);
-  std::fprintf(stderr, "train: %s, method %s, seed %llu, to %lld env steps, run in %s\n",
+  std::fprintf(stderr, "train: %s, method %s, seed %llu, to %lld env steps, run in %s (%s)\n",
                o.env.c_str(), learn::MethodName(o.method), static_cast<unsigned long long>(o.seed),
-               o.env_steps, o.out_dir.c_str());
+               o.env_steps, o.out_dir.c_str(), learn::BlasSummary().c_str());
   const bool finished = trainer.Run([&](const learn::TrainProgress& p) {
     if (!p.notice.empty()) return (void)std::fprintf(stderr, "train: note: %s\n", p.notice.c_str());
     std::fprintf(stderr,
@@ -165,9 +166,9 @@ int RunTrainFollower(const Args& args) {
       cmd.Has("out") ? cmd.Get("out") : "runs/follower-" + robot + "-" + std::to_string(o.seed);
   StopOnSignal(&o);
   learn::Trainer trainer(o);
-  std::fprintf(stderr, "train-follower: %s, seed %llu, to %lld env steps, run in %s\n",
+  std::fprintf(stderr, "train-follower: %s, seed %llu, to %lld env steps, run in %s (%s)\n",
                robot.c_str(), static_cast<unsigned long long>(o.seed), o.env_steps,
-               o.out_dir.c_str());
+               o.out_dir.c_str(), learn::BlasSummary().c_str());
   const bool finished = trainer.Run([&](const learn::TrainProgress& p) {
     if (!p.notice.empty())
       return (void)std::fprintf(stderr, "train-follower: note: %s\n", p.notice.c_str());

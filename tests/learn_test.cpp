@@ -11,6 +11,7 @@
 #include "engine/core/files.h"
 #include "engine/learn/checkpoint.h"
 #include "engine/learn/follower_task.h"
+#include "engine/learn/gemm.h"
 #include "engine/learn/replay_buffer.h"
 #include "engine/learn/sac_policies.h"
 #include "engine/learn/trainer.h"
@@ -321,6 +322,20 @@ TEST(Trainer, ShortSemdpRunLogsCheckpointsAndResumesExactly) {
   notice.clear();
   Trainer(rest).Run([&](const TrainProgress& p) { notice += p.notice; });
   EXPECT_NE(notice.find("middle of episode 1"), std::string::npos) << notice;
+
+  // The checkpoint records OpenBLAS's kernel set; resuming under another one says so.
+  const std::string ckpt = dir2 + "/checkpoint.bin";
+  EXPECT_EQ(ReadCheckpointHeader(ckpt).Get("extra").Get("blas_core").AsString(), BlasKernels());
+  {
+    SacAgent agent(SacConfigFromJson(ReadCheckpointHeader(ckpt).Get("config")), 0);
+    CheckpointInfo info = LoadCheckpoint(ckpt, &agent);
+    info.extra.Set("blas_core", "OtherKernels");
+    SaveCheckpoint(ckpt, &agent, info);
+  }
+  rest.env_steps = 3000;
+  notice.clear();
+  Trainer(rest).Run([&](const TrainProgress& p) { notice += p.notice; });
+  EXPECT_NE(notice.find("used OpenBLAS's OtherKernels kernels"), std::string::npos) << notice;
   std::filesystem::remove_all(dir);
   std::filesystem::remove_all(dir2);
 }

@@ -4,9 +4,25 @@
 #pragma once
 #include <cblas.h>
 
+#include <string>
+
 #include "engine/learn/mlp_types.h"
 
 namespace semdp::learn {
+
+// The kernel set OpenBLAS chose for this CPU at load time (OPENBLAS_CORETYPE overrides it) and
+// its thread count. Float results depend on both, so runs record them.
+inline std::string BlasKernels() {
+  return openblas_get_corename();
+}
+inline int BlasThreads() {
+  return openblas_get_num_threads();
+}
+inline std::string BlasSummary() {
+  const int n = BlasThreads();
+  return "OpenBLAS " + BlasKernels() + " kernels, " + std::to_string(n) +
+         (n == 1 ? " thread" : " threads");
+}
 
 template <typename T>
 void EigenGemm(const Mat<T>& A, bool ta, const Mat<T>& B, bool tb, T alpha, T beta, Mat<T>* C) {

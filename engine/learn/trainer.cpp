@@ -14,6 +14,7 @@
 #include "engine/core/files.h"
 #include "engine/core/line_plot.h"
 #include "engine/learn/follower_task.h"
+#include "engine/learn/gemm.h"
 #include "engine/learn/sac_policies.h"
 
 namespace semdp::learn {
@@ -187,9 +188,14 @@ struct Trainer::Impl {
       if (info.extra.Has("lagrange")) lagrange = info.extra.Get("lagrange").AsNumber();
       if (info.extra.Has("wall_s")) wall_before = info.extra.Get("wall_s").AsNumber();
       RestoreExplorationNoise(info.extra);
+      if (info.extra.Has("blas_core") && info.extra.Get("blas_core").AsString() != BlasKernels())
+        notice = "the run so far used OpenBLAS's " + info.extra.Get("blas_core").AsString() +
+                 " kernels, this process has " + BlasKernels() +
+                 " (OPENBLAS_CORETYPE): it continues, but not bit for bit as it would have";
       if (info.extra.Has("mid_episode") && info.extra.Get("mid_episode").AsBool())
-        notice = ckpt_path + " was written in the middle of episode " +
-                 std::to_string(info.episodes) + ": that episode starts again";
+        notice += std::string(notice.empty() ? "" : "; ") + ckpt_path +
+                  " was written in the middle of episode " + std::to_string(info.episodes) +
+                  ": that episode starts again";
       if (std::filesystem::exists(replay_path)) {
         const long long tag = replay->Load(replay_path);
         if (tag != env_steps)
@@ -435,7 +441,9 @@ struct Trainer::Impl {
     info.extra.Set("lagrange", lagrange)
         .Set("wall_s", Wall())
         .Set("explore_rng", ExplorationNoise())
-        .Set("mid_episode", mid_episode);
+        .Set("mid_episode", mid_episode)
+        .Set("blas_core", BlasKernels())
+        .Set("blas_threads", BlasThreads());
     SaveCheckpoint(ckpt_path, agent.get(), info);
   }
 
