@@ -121,4 +121,21 @@ void WritePlotPng(const std::string& path, const std::vector<PlotPanel>& panels,
   WriteFileAtomic(path, png);
 }
 
+PlotSeries TrailingMean(const PlotSeries& s, int window, const std::string& label,
+                        const unsigned char (&rgb)[3]) {
+  if (window < 1) ThrowBadInput("a trailing mean needs a window of at least 1 point");
+  PlotSeries m;
+  m.label = label;
+  for (int c = 0; c < 3; ++c) m.rgb[c] = rgb[c];
+  m.x = s.x;
+  m.y.resize(s.y.size());
+  double sum = 0;  // running sum of the window; fine for plotting precision
+  for (size_t i = 0; i < s.y.size(); ++i) {
+    sum += s.y[i];
+    if (i >= static_cast<size_t>(window)) sum -= s.y[i - window];
+    m.y[i] = sum / static_cast<double>(std::min(i + 1, static_cast<size_t>(window)));
+  }
+  return m;
+}
+
 }  // namespace semdp

@@ -371,9 +371,12 @@ struct Trainer::Impl {
     WriteFileAtomic(log_path, text);
     PlotPanel reward{"reward per episode", "env steps", {}},
         cost{"cost per episode", "env steps", {}};
-    PlotSeries tr{"train", {}, {}, {40, 90, 200}}, er{"eval", {}, {}, {220, 80, 30}};
-    PlotSeries tc{"train", {}, {}, {40, 90, 200}}, ec{"eval", {}, {}, {220, 80, 30}};
-    // Training episodes as they come; evaluations as the mean over their episodes.
+    // Training episodes as they come (light), their trailing mean over kSmoothEpisodes (dark,
+    // readable when thousands of episodes fill the band), evaluations as the mean over their
+    // episodes.
+    constexpr int kSmoothEpisodes = 100;
+    PlotSeries tr{"train", {}, {}, {175, 195, 235}}, er{"eval", {}, {}, {220, 80, 30}};
+    PlotSeries tc{"train", {}, {}, {175, 195, 235}}, ec{"eval", {}, {}, {220, 80, 30}};
     long long eval_at = -1;
     int eval_n = 0;
     for (const LogRow& r : rows) {
@@ -398,8 +401,11 @@ struct Trainer::Impl {
     }
     er.label = "eval (mean)";
     ec.label = "eval (mean)";
-    reward.series = {tr, er};
-    cost.series = {tc, ec};
+    const std::string smooth_label = "train (mean of " + std::to_string(kSmoothEpisodes) + ")";
+    const PlotSeries trm = TrailingMean(tr, kSmoothEpisodes, smooth_label, {30, 60, 160});
+    const PlotSeries tcm = TrailingMean(tc, kSmoothEpisodes, smooth_label, {30, 60, 160});
+    reward.series = {tr, trm, er};
+    cost.series = {tc, tcm, ec};
     WritePlotPng(plot_path, {reward, cost});
   }
 
