@@ -52,7 +52,7 @@ run_tests() {
 main_job() {
   build build
   # The shipped PointPush1 agent (assets/policies/README.md), else scripted subgoals.
-  local policy=assets/policies/PointPush1-semdp-1M-seed0.bin
+  local policy=assets/policies/PointPush1-semdp-9M-seed0.bin
   [ -f "$policy" ] || policy=scripted
   if [ -n "${DISPLAY:-}" ]; then
     echo "setup: opening the viewer (F1 lists the keys; left-drag on the floor sets the subgoal)"

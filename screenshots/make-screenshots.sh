@@ -11,7 +11,7 @@ shot() { local name=$1; shift; "$semdp" screenshot "$@" --out "$out/$name.png"; 
 shot pointpush2_debugger PointPush2 --seed 4 --steps 231 --ui
 # The shipped PointPush1 agent (assets/policies) pushing the box, with the panels.
 shot pointpush1_trained PointPush1 --seed 100 --steps 301 --ui \
-  --policy assets/policies/PointPush1-semdp-1M-seed0.bin
+  --policy assets/policies/PointPush1-semdp-9M-seed0.bin
 # Each robot with every overlay.
 shot massgoal1_top MassGoal1 --seed 0 --steps 51 --camera top --size 960x720
 shot carpush2_follow CarPush2 --seed 1 --steps 11
