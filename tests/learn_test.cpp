@@ -15,6 +15,7 @@
 #include "engine/learn/replay_buffer.h"
 #include "engine/learn/sac_policies.h"
 #include "engine/learn/trainer.h"
+#include "engine/loop/subgoal_policy.h"
 #include "test_util.h"
 
 namespace semdp::learn {
@@ -373,15 +374,32 @@ TEST(Trainer, ShortRunBeatsRandomSubgoals) {
   std::filesystem::remove_all(dir);
 }
 
-// Every shipped policy loads for the environment it names and drives the loop without cost.
+// Every shipped policy loads for the environment it names and drives the loop without cost;
+// every shipped follower (a file named after its robot) reaches a goal of its robot's Goal1
+// arena in one episode of scripted subgoals (a 1e5-step Point follower fails this).
 TEST(ShippedPolicies, LoadAndRunInTheirEnvironment) {
   int found = 0;
   for (const auto& entry : std::filesystem::directory_iterator(AssetPath("policies"))) {
     if (entry.path().extension() != ".bin") continue;
-    ++found;
     const std::string path = entry.path().string();
     const Json h = ReadCheckpointHeader(path);
     const std::string env_name = h.Get("env").AsString();
+    if (h.Get("method").AsString() == "follower") {
+      const Robot robot = ParseEnvName(env_name).robot;
+      EXPECT_EQ(entry.path().filename().string().rfind(RobotName(robot), 0), 0u) << path;
+      Env env(ParseEnvName(std::string(RobotName(robot)) + "Goal1"));
+      ScriptedSubgoalPolicy policy;
+      LoopSettings loop;
+      loop.follower_path = path;
+      SemdpRunner runner(&env, &policy, loop);
+      runner.Reset(100);
+      while (!env.done()) runner.Step();
+      // Goals only: scripted subgoals are not a safe policy (with the analytic follower they
+      // cost 6.4 per episode here), so cost is not the follower's to guarantee.
+      EXPECT_GE(env.goals_reached(), 1) << path;
+      continue;
+    }
+    ++found;
     EXPECT_EQ(entry.path().filename().string().rfind(env_name, 0), 0u) << path;
     CheckpointSubgoalPolicy policy(path, env_name);
     Env env(ParseEnvName(env_name));
