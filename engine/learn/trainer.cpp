@@ -189,13 +189,12 @@ struct Trainer::Impl {
       if (info.extra.Has("wall_s")) wall_before = info.extra.Get("wall_s").AsNumber();
       RestoreExplorationNoise(info.extra);
       if (info.extra.Has("blas_core") && info.extra.Get("blas_core").AsString() != BlasKernels())
-        notice = "the run so far used OpenBLAS's " + info.extra.Get("blas_core").AsString() +
-                 " kernels, this process has " + BlasKernels() +
-                 " (OPENBLAS_CORETYPE): it continues, but not bit for bit as it would have";
+        AddNotice("the run so far used OpenBLAS's " + info.extra.Get("blas_core").AsString() +
+                  " kernels, this process has " + BlasKernels() +
+                  " (OPENBLAS_CORETYPE): it continues, but not bit for bit as it would have");
       if (info.extra.Has("mid_episode") && info.extra.Get("mid_episode").AsBool())
-        notice += std::string(notice.empty() ? "" : "; ") + ckpt_path +
-                  " was written in the middle of episode " + std::to_string(info.episodes) +
-                  ": that episode starts again";
+        AddNotice(ckpt_path + " was written in the middle of episode " +
+                  std::to_string(info.episodes) + ": that episode starts again");
       if (std::filesystem::exists(replay_path)) {
         const long long tag = replay->Load(replay_path);
         if (tag != env_steps)
@@ -203,9 +202,9 @@ struct Trainer::Impl {
                         " but the checkpoint from " + std::to_string(env_steps) +
                         ": remove it to resume with an empty replay buffer");
       } else {
-        notice += std::string(notice.empty() ? "" : "; ") + "no " + replay_path +
+        AddNotice("no " + replay_path +
                   ": resuming with an empty replay buffer, so the run will not continue "
-                  "exactly as an uninterrupted one";
+                  "exactly as an uninterrupted one");
       }
       // Keep the log rows up to the checkpoint; later ones belonged to the interrupted run.
       std::stringstream ss(ReadFile(log_path));
@@ -434,6 +433,9 @@ struct Trainer::Impl {
       explore_rng.state()[i] = v;
     }
   }
+
+  // Notices of a resume, joined into the one line the progress callback gets.
+  void AddNotice(const std::string& text) { notice += (notice.empty() ? "" : "; ") + text; }
 
   void Checkpoint(bool mid_episode) {
     if (o.save_replay) replay->Save(replay_path, env_steps);  // first: it must match the ckpt
