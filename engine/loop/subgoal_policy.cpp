@@ -19,7 +19,12 @@ HighAction HighActionTowards(const Env& env, const Point2& target) {
 
 HighAction ScriptedSubgoalPolicy::Act(const Env& env) {
   const Point2 robot = env.robot_xy();
-  constexpr double kStuckM = 0.05;  // moved less than this over a high-level step
+  // Moved less than this over a high-level step. 2 cm, not more: a learned follower turns in
+  // place before it drives (3-5 cm per high-level step at first), and a detour then sends it
+  // elsewhere before it gets going (Point, scripted, 10 episodes from seed 100: 5 cm cut the
+  // learned follower from 16.5 to 3.7 in PointGoal0; the analytic one also gains in Goal0 and
+  // Push1).
+  constexpr double kStuckM = 0.02;
   if (has_last_ && std::hypot(robot.x - last_robot_.x, robot.y - last_robot_.y) < kStuckM)
     stuck_ = std::min(stuck_ + 1, 12);
   else
