@@ -8,7 +8,10 @@
 #include "app/commands.h"
 #include "app/plan_options.h"
 #include "engine/core/clock.h"
+#include "engine/core/files.h"
 #include "engine/core/json.h"
+#include "engine/learn/checkpoint.h"
+#include "engine/learn/learned_follower.h"
 #include "engine/learn/trainer.h"
 #include "engine/loop/semdp_runner.h"
 
@@ -28,6 +31,7 @@ void MeanStd(const std::vector<double>& v, double* mean, double* std_dev) {
 LoopSettings LoopSettingsFrom(const PlannerChoice& c) {
   LoopSettings s;
   s.follower_path = c.follower_path;
+  s.tracking_min_dist_m = c.tracking_min_dist_m;
   s.solver = c.solver;
   s.planner = c.settings;
   s.eps_m = c.eps_m;
@@ -44,7 +48,7 @@ int RunEval(const Args& args) {
       {"single-goal", "", "end each episode at its first success (success rate)", ""},
       {"json", "", "print one JSON object", ""}};
   std::vector<cli::Option> planner_options = PlannerOptions();
-  planner_options.push_back(FollowerOption());
+  for (const cli::Option& o : LoopOptions()) planner_options.push_back(o);
   options.insert(options.end() - 1, planner_options.begin(), planner_options.end());
   cli::Command cmd("eval",
                    "Run the SE-MDP loop (plan every 10 env steps, follow the plan) for whole\n"
@@ -56,7 +60,7 @@ int RunEval(const Args& args) {
   const int episodes = cmd.GetInt("episodes", 1);
   const uint64_t seed = static_cast<uint64_t>(cmd.GetInt64("seed", 0));
   PlannerChoice choice = ParsePlannerOptions(cmd);
-  ParseFollowerOption(cmd, &choice);
+  ParseLoopOptions(cmd, &choice);
   EnvOptions env_options;
   env_options.single_goal = cmd.Has("single-goal");
   const std::string policy_name = cmd.Get("policy");
@@ -102,6 +106,16 @@ int RunEval(const Args& args) {
   MeanStd(costs, &cm, &cs);
   const double success = static_cast<double>(successes) / episodes;
   const double plan_med = Median(plan_ms);
+  // Which follower tracked the plans (none for a baseline checkpoint: it acts on raw actions).
+  const bool uses_loop = policy_name == "scripted" || policy_name == "random" ||
+                         learn::ReadCheckpointHeader(policy_name).Get("method").AsString() ==
+                             learn::MethodName(learn::Method::kSemdp);
+  const std::string follower_path =
+      learn::ResolveFollowerPath(spec.robot, choice.follower_path, AssetPath("policies"));
+  const std::string follower = !uses_loop ? "none"
+                               : follower_path.empty()
+                                   ? "analytic"
+                                   : std::filesystem::path(follower_path).filename().string();
   if (cmd.Has("json")) {
     Json out = Json::Object();
     out.Set("env", spec.Name())
@@ -113,6 +127,8 @@ int RunEval(const Args& args) {
         .Set("cost_std", cs)
         .Set("success_rate", success)
         .Set("plan_ms_median", plan_med)
+        .Set("follower", follower)
+        .Set("d_min_m", choice.tracking_min_dist_m)
         .Set("rewards", Json(rewards))
         .Set("costs", Json(costs));
     std::printf("%s\n", out.Dump().c_str());
@@ -124,7 +140,8 @@ int RunEval(const Args& args) {
                 choice.eps_m);
     std::printf("reward %.3f +- %.3f   cost %.1f +- %.1f   episodes with a success %.0f%%\n", rm,
                 rs, cm, cs, 100 * success);
-    std::printf("planner: %zu plans, median %.3f ms per plan\n", plan_ms.size(), plan_med);
+    std::printf("planner: %zu plans, median %.3f ms per plan; follower %s, d_min %.2f m\n",
+                plan_ms.size(), plan_med, follower.c_str(), choice.tracking_min_dist_m);
   }
   return 0;
 }

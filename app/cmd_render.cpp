@@ -12,6 +12,7 @@
 #include "engine/core/error.h"
 #include "engine/core/files.h"
 #include "engine/core/json.h"
+#include "engine/learn/learned_follower.h"
 #include "ui/io/image_io.h"
 
 namespace semdp::app {
@@ -58,7 +59,7 @@ int RunScreenshot(const Args& args) {
                    Merge(Merge({{"out", "FILE.png", "where to write the image (required)", ""},
                                 {"steps", "N", "env steps before the frame", "0"}},
                                RenderOptions("1280x720")),
-                         Merge(PlannerOptions(), {FollowerOption()})));
+                         Merge(PlannerOptions(), LoopOptions())));
   if (!cmd.Parse(args)) return 0;
   const EnvSpec spec = ParseEnvName(cmd.Positional(0));
   if (!cmd.Has("out")) ThrowBadInput("--out FILE.png is required");
@@ -67,7 +68,7 @@ int RunScreenshot(const Args& args) {
   const int steps = cmd.GetInt("steps", 0);
   const RenderChoice choice = ParseRenderOptions(cmd);
   PlannerChoice planner = ParsePlannerOptions(cmd);
-  ParseFollowerOption(cmd, &planner);
+  ParseLoopOptions(cmd, &planner);
   RenderSession session(spec, choice, planner);
   for (int i = 0; i < steps; ++i) {
     if (session.done()) ThrowBadInput("the episode ended at step " + std::to_string(i));
@@ -95,7 +96,7 @@ int RunRecord(const Args& args) {
                    {"frames", "F", "record F frames instead of whole episodes", ""},
                    {"fps", "R", "frames per second of the video", "30"}},
                   RenderOptions("640x360")),
-            Merge(PlannerOptions(), {FollowerOption()})));
+            Merge(PlannerOptions(), LoopOptions())));
   if (!cmd.Parse(args)) return 0;
   const EnvSpec spec = ParseEnvName(cmd.Positional(0));
   if (!cmd.Has("out")) ThrowBadInput("--out FILE.mp4 is required");
@@ -109,11 +110,8 @@ int RunRecord(const Args& args) {
   const RenderChoice choice = ParseRenderOptions(cmd);
   // Everything that can fail cheaply fails before any work: ffmpeg, paths, sizes, robots.
   PlannerChoice planner = ParsePlannerOptions(cmd);
-  ParseFollowerOption(cmd, &planner);
-  if (spec.robot == Robot::kAnt && planner.follower_path.empty())
-    ThrowBadInput(spec.Name() +
-                  ": the Ant has no analytic follower: pass --follower PATH (made "
-                  "by semdp train-follower Ant)");
+  ParseLoopOptions(cmd, &planner);
+  learn::ResolveFollowerPath(spec.robot, planner.follower_path, AssetPath("policies"));
   if (ui::FindOnPath("ffmpeg").empty())
     ThrowRuntime("ffmpeg is not installed (apt-get install ffmpeg)");
   ui::CheckWritable(out);

@@ -92,7 +92,7 @@ int RunTrain(const Args& args) {
       {"adaptive-lambda", "", "adapt lambda while training too (authors' code: fixed 1)", ""},
       {"cost-limit", "C", "sac-lagrangian: cost per episode to stay under", "25"}};
   std::vector<cli::Option> planner_options = PlannerOptions();
-  planner_options.push_back(FollowerOption());
+  for (const cli::Option& o : LoopOptions()) planner_options.push_back(o);
   options.insert(options.end(), planner_options.begin(), planner_options.end());
   cli::Command cmd("train",
                    "Train SAC on ENV: in the SE-MDP (the paper: SAC picks a subgoal every 10 env\n"
@@ -111,7 +111,7 @@ int RunTrain(const Args& args) {
   o.adaptive_lambda_in_training = cmd.Has("adaptive-lambda");
   o.cost_limit = cmd.GetDouble("cost-limit");
   PlannerChoice planner = ParsePlannerOptions(cmd);
-  ParseFollowerOption(cmd, &planner);
+  ParseLoopOptions(cmd, &planner);
   o.loop = LoopSettingsFrom(planner);
   StopOnSignal(&o);
   learn::Trainer trainer(o);

@@ -1,5 +1,7 @@
 #include "app/plan_options.h"
 
+#include <filesystem>
+
 #include "engine/core/error.h"
 
 namespace semdp::app {
@@ -50,13 +52,19 @@ PlannerChoice ParsePlannerOptions(const cli::Command& cmd) {
   return c;
 }
 
-cli::Option FollowerOption() {
-  return {"follower", "PATH",
-          "learned follower (semdp train-follower); default analytic, the Ant needs one", ""};
+std::vector<cli::Option> LoopOptions() {
+  return {
+      {"follower", "PATH",
+       "learned follower (semdp train-follower); default analytic (the Ant: its shipped one)", ""},
+      {"d-min", "D", "tracking point: first waypoint farther than D from the robot, m", "0.2"}};
 }
 
-void ParseFollowerOption(const cli::Command& cmd, PlannerChoice* choice) {
+void ParseLoopOptions(const cli::Command& cmd, PlannerChoice* choice) {
+  if (cmd.Has("follower") && !std::filesystem::exists(cmd.Get("follower")))
+    ThrowBadInput("--follower: no such file '" + cmd.Get("follower") + "'");
   choice->follower_path = cmd.Get("follower");
+  choice->tracking_min_dist_m = cmd.GetDouble("d-min");
+  if (!(choice->tracking_min_dist_m > 0)) ThrowBadInput("--d-min must be a positive distance in m");
 }
 
 }  // namespace semdp::app

@@ -16,14 +16,17 @@ struct PlannerChoice {
   ObstacleSource obstacles = ObstacleSource::kLidar;
   double eps_m = 0.5;
   int waypoints = 30;
-  std::string follower_path;  // --follower (loop commands only)
+  std::string follower_path;         // --follower (loop commands only)
+  double tracking_min_dist_m = 0.2;  // --d-min (loop commands only)
 };
 
 std::vector<cli::Option> PlannerOptions();
 PlannerChoice ParsePlannerOptions(const cli::Command& cmd);
 
-// --follower PATH, for the commands that run the loop (eval, screenshot, record, train).
-cli::Option FollowerOption();
-void ParseFollowerOption(const cli::Command& cmd, PlannerChoice* choice);
+// --follower PATH and --d-min D, for the commands that run the loop (eval, screenshot, record,
+// train). An empty --follower: the analytic follower, or the Ant's shipped one (the loop
+// resolves it).
+std::vector<cli::Option> LoopOptions();
+void ParseLoopOptions(const cli::Command& cmd, PlannerChoice* choice);
 
 }  // namespace semdp::app

@@ -12,6 +12,7 @@
 #include "engine/learn/checkpoint.h"
 #include "engine/learn/follower_task.h"
 #include "engine/learn/gemm.h"
+#include "engine/learn/learned_follower.h"
 #include "engine/learn/replay_buffer.h"
 #include "engine/learn/sac_policies.h"
 #include "engine/learn/trainer.h"
@@ -442,6 +443,35 @@ TEST(FollowerTask, InputSizesTargetsAndRewardFollowTheReference) {
   }
 }
 
+// The Ant's default follower is the one shipped under its robot's name; the other robots keep
+// their analytic follower unless one is given; an Ant with neither is a clear error.
+TEST(ShippedFollower, FoundByRobotNameAndTheAntDefaultsToIt) {
+  const std::string dir = TempDir("shipped"), empty = TempDir("shipped_none");
+  std::filesystem::create_directories(dir);
+  std::filesystem::create_directories(empty);
+  for (const char* f :
+       {"Point-follower-1M-seed0.bin", "Ant-follower-2M-seed0.bin", "Ant-follower-1M-seed0.bin",
+        "AntGoal1-semdp-1M-seed0.bin", "Ant-follower-0.txt", "Car-follower-notes.md"})
+    std::ofstream(dir + "/" + f) << "x";
+  EXPECT_EQ(ShippedFollowerPath(Robot::kAnt, dir), dir + "/Ant-follower-1M-seed0.bin");
+  EXPECT_EQ(ShippedFollowerPath(Robot::kPoint, dir), dir + "/Point-follower-1M-seed0.bin");
+  EXPECT_EQ(ShippedFollowerPath(Robot::kCar, dir), "");
+  EXPECT_EQ(ShippedFollowerPath(Robot::kAnt, dir + "/missing"), "");
+  EXPECT_EQ(ResolveFollowerPath(Robot::kAnt, "", dir), dir + "/Ant-follower-1M-seed0.bin");
+  EXPECT_EQ(ResolveFollowerPath(Robot::kAnt, "mine.bin", dir), "mine.bin");
+  EXPECT_EQ(ResolveFollowerPath(Robot::kPoint, "", dir), "");  // analytic stays the default
+  EXPECT_EQ(ResolveFollowerPath(Robot::kCar, "given.bin", empty), "given.bin");
+  try {
+    ResolveFollowerPath(Robot::kAnt, "", empty);
+    ADD_FAILURE() << "an Ant with no follower was accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::kBadInput);
+    EXPECT_NE(std::string(e.what()).find("--follower PATH"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir);
+  std::filesystem::remove_all(empty);
+}
+
 // A signal stops the run at the next episode end with a checkpoint there; exit 130.
 TEST(TrainCommand, SigtermStopsAtAnEpisodeEndWithACheckpoint) {
   const std::string dir = TempDir("sigterm");
@@ -466,8 +496,12 @@ TEST(TrainCommand, BadInputIsAClearError) {
   auto r = testing::RunSemdp("train PointGoal1 --method ppo --out /tmp/x");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("unknown method 'ppo'"), std::string::npos) << r.err;
-  r = testing::RunSemdp("train AntGoal1 --steps 10 --out /tmp/semdp_never");
+  r = testing::RunSemdp("train AntGoal1 --steps 10 --follower /nonexistent.bin --out /tmp/x");
   EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--follower: no such file"), std::string::npos) << r.err;
+  r = testing::RunSemdp("eval PointGoal1 --episodes 1 --d-min 0");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--d-min"), std::string::npos) << r.err;
   r = testing::RunSemdp("train-follower Mass --steps 10 --out /tmp/semdp_never");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("analytic"), std::string::npos) << r.err;

@@ -1,5 +1,9 @@
 #include "engine/learn/learned_follower.h"
 
+#include <algorithm>
+#include <filesystem>
+#include <vector>
+
 #include "engine/core/error.h"
 #include "engine/learn/checkpoint.h"
 #include "engine/learn/follower_task.h"
@@ -19,8 +23,35 @@ LearnedFollower::LearnedFollower(const std::string& checkpoint, Robot robot) : p
   LoadCheckpoint(checkpoint, agent_.get());
 }
 
+std::string LearnedFollower::name() const {
+  return "learned (" + std::filesystem::path(path_).filename().string() + ")";
+}
+
 std::vector<double> LearnedFollower::Act(const Env& env, const TrackingTarget& target) {
   return agent_->Act(FollowerInput(env, target.world), true);
+}
+
+std::string ShippedFollowerPath(Robot robot, const std::string& policies_dir) {
+  const std::string prefix = std::string(RobotName(robot)) + "-follower-";
+  std::vector<std::string> found;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(policies_dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (e.path().extension() == ".bin" && name.rfind(prefix, 0) == 0)
+      found.push_back(e.path().string());
+  }
+  std::sort(found.begin(), found.end());
+  return found.empty() ? "" : found.front();
+}
+
+std::string ResolveFollowerPath(Robot robot, const std::string& given,
+                                const std::string& policies_dir) {
+  if (!given.empty() || robot != Robot::kAnt) return given;
+  const std::string shipped = ShippedFollowerPath(robot, policies_dir);
+  if (shipped.empty())
+    ThrowBadInput("the Ant has no analytic follower and none is shipped in " + policies_dir +
+                  ": pass --follower PATH (made by semdp train-follower Ant)");
+  return shipped;
 }
 
 }  // namespace semdp::learn

@@ -12,12 +12,22 @@ class LearnedFollower : public Follower {
  public:
   // Throws semdp::Error (bad input) when the file is not a follower checkpoint for `robot`.
   LearnedFollower(const std::string& checkpoint, Robot robot);
-  std::string name() const override { return "learned (" + path_ + ")"; }
+  std::string name() const override;  // "learned (FILE NAME)"
   std::vector<double> Act(const Env& env, const TrackingTarget& target) override;
 
  private:
   std::string path_;
   std::unique_ptr<SacAgent> agent_;
 };
+
+// The follower shipped for `robot` in `policies_dir`: the first file, in name order, named
+// ROBOT-follower-*.bin (e.g. Ant-follower-1M-seed0.bin); "" if there is none.
+std::string ShippedFollowerPath(Robot robot, const std::string& policies_dir);
+
+// The checkpoint the loop should load: `given` if not empty; otherwise "" (the analytic
+// follower) for Point, Car and Mass, and the shipped follower in `policies_dir` for the Ant,
+// which has no analytic one. Throws semdp::Error (bad input) for an Ant with neither.
+std::string ResolveFollowerPath(Robot robot, const std::string& given,
+                                const std::string& policies_dir);
 
 }  // namespace semdp::learn

@@ -15,6 +15,7 @@
 #include "engine/core/line_plot.h"
 #include "engine/learn/follower_task.h"
 #include "engine/learn/gemm.h"
+#include "engine/learn/learned_follower.h"
 #include "engine/learn/sac_policies.h"
 
 namespace semdp::learn {
@@ -156,10 +157,9 @@ struct Trainer::Impl {
     }
     o.sac.obs_dim = task ? task->obs_dim() : env->obs_dim();
     o.sac.act_dim = o.method == Method::kSemdp ? 2 : (task ? task->act_dim() : env->action_dim());
-    if (o.method == Method::kSemdp && spec.robot == Robot::kAnt && o.loop.follower_path.empty())
-      ThrowBadInput(spec.Name() +
-                    ": the Ant needs a learned follower: --follower PATH (made by "
-                    "semdp train-follower Ant)");
+    if (o.method == Method::kSemdp)  // the Ant's shipped follower, or a clear error
+      o.loop.follower_path =
+          ResolveFollowerPath(spec.robot, o.loop.follower_path, AssetPath("policies"));
     log_path = o.out_dir + "/log.csv";
     ckpt_path = o.out_dir + "/checkpoint.bin";
     plot_path = o.out_dir + "/curves.png";
@@ -452,6 +452,8 @@ struct Trainer::Impl {
         .Set("mid_episode", mid_episode)
         .Set("blas_core", BlasKernels())
         .Set("blas_threads", BlasThreads());
+    if (o.method == Method::kSemdp)
+      info.extra.Set("follower", o.loop.follower_path.empty() ? "analytic" : o.loop.follower_path);
     SaveCheckpoint(ckpt_path, agent.get(), info);
   }
 

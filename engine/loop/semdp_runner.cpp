@@ -1,6 +1,7 @@
 #include "engine/loop/semdp_runner.h"
 
 #include "engine/core/error.h"
+#include "engine/core/files.h"
 #include "engine/learn/learned_follower.h"
 #include "engine/planner/plan_from_env.h"
 
@@ -15,11 +16,16 @@ void SemdpRunner::set_settings(const LoopSettings& s) {
   if (s.env_steps_per_high_step < 1)
     ThrowBadInput("k (env steps per high-level step) must be >= 1");
   if (!planner_ || planner_->kind() != s.solver) planner_ = MakePlanner(s.solver);
+  const Robot robot = env_->spec().robot;
+  // The Ant has no analytic follower: its shipped one, if any (else Step() says what to do).
+  const std::string path = s.follower_path.empty() && robot == Robot::kAnt
+                               ? learn::ShippedFollowerPath(robot, AssetPath("policies"))
+                               : s.follower_path;
   follower_.reset();
-  if (!s.follower_path.empty())
-    follower_ = std::make_unique<learn::LearnedFollower>(s.follower_path, env_->spec().robot);
-  else if (env_->spec().robot != Robot::kAnt)
-    follower_ = MakeAnalyticFollower(env_->spec().robot, s.gains);
+  if (!path.empty())
+    follower_ = std::make_unique<learn::LearnedFollower>(path, robot);
+  else if (robot != Robot::kAnt)
+    follower_ = MakeAnalyticFollower(robot, s.gains);
   tracking_.set_min_dist_m(s.tracking_min_dist_m);
   settings_ = s;
 }
@@ -82,8 +88,8 @@ const LoopStep& SemdpRunner::Step() {
   if (env_->done()) ThrowBadInput("the episode has ended: reset first");
   if (!follower_)
     ThrowBadInput(env_->spec().Name() +
-                  ": the Ant has no analytic follower: pass a learned one (--follower PATH, made "
-                  "by semdp train-follower Ant)");
+                  ": the Ant has no analytic follower and none is shipped in assets/policies: "
+                  "pass a learned one (--follower PATH, made by semdp train-follower Ant)");
   LoopStep step;
   if (s_.fresh_plan) {
     step.planned = true;  // planned by PlanNow() for this step

@@ -30,7 +30,7 @@ struct LoopSettings {
   int waypoints = 30;
   ObstacleSource obstacles = ObstacleSource::kLidar;
   FollowerGains gains;
-  std::string follower_path;  // a `semdp train-follower` checkpoint; empty: analytic
+  std::string follower_path;  // a `semdp train-follower` checkpoint; empty: see SemdpRunner
   double tracking_min_dist_m = kTrackingMinDistM;
   int env_steps_per_high_step = kEnvStepsPerHighStep;
 };
@@ -66,8 +66,9 @@ struct RunnerSnapshot {
 
 class SemdpRunner {
  public:
-  // `env` and `policy` must outlive the runner. Robots without an analytic follower (Ant)
-  // can be planned for, but Step() throws a clear error for them.
+  // `env` and `policy` must outlive the runner. An empty follower_path means the analytic
+  // follower, or for the Ant (which has none) the one shipped in assets/policies; an Ant
+  // with neither can be planned for, but Step() throws a clear error.
   SemdpRunner(Env* env, SubgoalPolicy* policy, const LoopSettings& settings = {});
 
   void Reset(uint64_t seed);  // env and policy
@@ -86,6 +87,8 @@ class SemdpRunner {
   Env& env() { return *env_; }
   const Env& env() const { return *env_; }
   const LoopSettings& settings() const { return settings_; }
+  // "analytic", "learned (PATH)", or "none" (an Ant with no follower).
+  std::string follower_name() const { return follower_ ? follower_->name() : "none"; }
   void set_settings(const LoopSettings& s);
   bool has_plan() const { return s_.has_plan; }
   const PlanResult& plan() const { return s_.plan; }

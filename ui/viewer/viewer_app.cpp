@@ -11,6 +11,7 @@
 #include "engine/core/error.h"
 #include "engine/core/files.h"
 #include "engine/core/json.h"
+#include "engine/learn/learned_follower.h"
 #include "engine/learn/sac_policies.h"
 #include "engine/planner/least_squares.h"
 #include "engine/planner/plan_from_env.h"
@@ -501,7 +502,7 @@ void ViewerApp::BuildGui() {
     }
   }
   ImGui::SameLine();
-  ImGui::TextDisabled("%s", loop_.follower_path.empty() ? "analytic" : "learned");
+  ImGui::TextDisabled("%s", runner_->follower_name().c_str());
   if (changed) {
     loop_.planner.preset_name = "custom";
     ApplySettings();
@@ -561,7 +562,8 @@ void ViewerApp::Render() {
 
 void ViewerApp::SwitchEnv(const std::string& name) {
   const EnvSpec spec = ParseEnvName(name);
-  if (spec.robot == Robot::kAnt) ThrowBadInput("the Ant needs a learned follower, not shipped yet");
+  // The Ant has no analytic follower: refuse it before anything changes when none is shipped.
+  learn::ResolveFollowerPath(spec.robot, loop_.follower_path, AssetPath("policies"));
   runner_.reset();
   RenderConfig rc = renderer_->config();
   const std::string camera = rc.camera;
