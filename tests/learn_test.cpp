@@ -395,8 +395,8 @@ TEST(ShippedPolicies, LoadAndRunInTheirEnvironment) {
       SemdpRunner runner(&env, &policy, loop);
       runner.Reset(100);
       while (!env.done()) runner.Step();
-      // Goals only: scripted subgoals are not a safe policy (with the analytic follower they
-      // cost 6.4 per episode here), so cost is not the follower's to guarantee.
+      // Goals only: scripted subgoals are not a safe policy (with the analytic follower this
+      // episode costs 20), so cost is not the follower's to guarantee.
       EXPECT_GE(env.goals_reached(), 1) << path;
       continue;
     }
