@@ -17,6 +17,9 @@ shot massgoal1_top MassGoal1 --seed 0 --steps 51 --camera top --size 960x720
 shot carpush2_follow CarPush2 --seed 1 --steps 11
 shot pointgoal2_near PointGoal2 --seed 3 --steps 31 --camera fixednear
 shot antpush1_first_plan AntPush1 --seed 1
+# The shipped learned Point follower (assets/policies) tracking scripted subgoals; the HUD names it.
+shot pointgoal1_learned_follower PointGoal1 --seed 100 --steps 120 --camera top \
+  --follower assets/policies/Point-follower-1M-seed0.bin
 # Overlays one at a time: LiDAR rays and the obstacle points they give, then the margins and the
 # clearance heat map on the same state.
 shot pointpush1_lidar PointPush1 --seed 2 --steps 61 --overlays lidar,obstacles,hud

@@ -31,6 +31,7 @@ OverlayData OverlayDataFrom(const SemdpRunner& runner, const std::string& policy
   d.env_name = env.name();
   d.policy_name = policy_name;
   d.solver_name = SolverName(runner.settings().solver);
+  d.follower_name = runner.follower_name();
   d.step = env.step_count();
   d.episode_reward = runner.episode_reward();
   d.episode_cost = runner.episode_cost();

@@ -42,7 +42,7 @@ struct OverlayData {
   Vec2 target_world = Vec2::Zero();
   std::vector<Vec2> path_world;
   // Heads-up text.
-  std::string env_name, policy_name, solver_name;
+  std::string env_name, policy_name, solver_name, follower_name;
   int step = 0;
   double episode_reward = 0, episode_cost = 0;
   double plan_lambda = 0, plan_ms = 0, min_clearance_m = 0;

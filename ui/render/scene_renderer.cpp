@@ -97,18 +97,19 @@ void SceneRenderer::Render(const mjData* data, const OverlayData& d, const Overl
 
 void SceneRenderer::DrawHud(const OverlayData& d) {
   char values[512];
-  std::snprintf(values, sizeof(values), "%s\n%s / %s\n%d\n%.3f\n%.0f\n%s\n%d\n%.2f ms\n%s",
-                d.env_name.c_str(), d.policy_name.c_str(), d.solver_name.c_str(), d.step,
-                d.episode_reward, d.episode_cost,
+  std::snprintf(values, sizeof(values), "%s\n%s / %s\n%s\n%d\n%.3f\n%.0f\n%s\n%d\n%.2f ms\n%s",
+                d.env_name.c_str(), d.policy_name.c_str(), d.solver_name.c_str(),
+                d.follower_name.c_str(), d.step, d.episode_reward, d.episode_cost,
                 d.has_plan ? std::to_string(static_cast<long long>(d.plan_lambda)).c_str() : "-",
                 d.plan_rounds, d.plan_ms,
                 d.has_plan ? (std::to_string(d.min_clearance_m).substr(0, 5) + " m" +
                               (d.plan_feasible ? "" : " (!)"))
                                  .c_str()
                            : "-");
-  mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport(),
-              "env\npolicy / solver\nstep\nreward\ncost\nlambda\nrounds\nsolve\nmin clearance",
-              values, &con_);
+  mjr_overlay(
+      mjFONT_NORMAL, mjGRID_TOPLEFT, viewport(),
+      "env\npolicy / solver\nfollower\nstep\nreward\ncost\nlambda\nrounds\nsolve\nmin clearance",
+      values, &con_);
 }
 
 void SceneRenderer::ReadPixels(std::vector<uint8_t>* rgb) {

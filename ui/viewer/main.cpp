@@ -9,10 +9,13 @@
 #include <algorithm>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 
 #include "app/cli.h"
 #include "engine/core/error.h"
 #include "engine/core/files.h"
+#include "engine/env/env_spec.h"
+#include "engine/learn/learned_follower.h"
 #include "ui/io/image_io.h"
 #include "ui/render/gl_headers.h"
 #include "ui/viewer/input_script.h"
@@ -72,6 +75,10 @@ int Run(int argc, char** argv) {
        {"log", "FILE", "one JSON line per frame (subgoal, eps, lambda, clearance, plans)", ""},
        {"camera", "NAME", "follow|fixednear|fixedfar|top (default: last used)", ""},
        {"quality", "", "shadows, reflections and MSAA (slow without a GPU)", ""},
+       {"follower", "PATH",
+        "learned follower (semdp train-follower); default analytic (the Ant: its shipped one)",
+        ""},
+       {"d-min", "D", "tracking point: first waypoint farther than D from the robot, m", "0.2"},
        {"fresh", "", "ignore and do not save the persisted settings", ""}});
   if (!cmd.Parse(std::vector<std::string>(argv + 1, argv + argc))) return 0;
   ui::ViewerConfig config;
@@ -83,6 +90,14 @@ int Run(int argc, char** argv) {
   if (cmd.Has("policy")) settings.policy = cmd.Get("policy");
   if (cmd.Has("camera")) settings.camera = cmd.Get("camera");
   config.quality = cmd.Has("quality");
+  config.follower_path = cmd.Get("follower");
+  if (cmd.Has("follower") && !std::filesystem::exists(config.follower_path))
+    ThrowBadInput("--follower: no such file '" + config.follower_path + "'");
+  config.tracking_min_dist_m = cmd.GetDouble("d-min");
+  if (!(config.tracking_min_dist_m > 0)) ThrowBadInput("--d-min must be a positive distance in m");
+  // The Ant has no analytic follower: refuse it at once when none is shipped either.
+  learn::ResolveFollowerPath(ParseEnvName(config.env).robot, config.follower_path,
+                             AssetPath("policies"));
   if (cmd.Has("size"))
     cli::ParseSize(cmd.Get("size"), "--size", &settings.window_w, &settings.window_h);
   std::vector<ui::InputEvent> script;

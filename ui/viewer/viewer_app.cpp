@@ -86,6 +86,8 @@ ViewerApp::ViewerApp(const ViewerConfig& config, const PersistedSettings& settin
       mouse_policy_(std::make_unique<MousePolicy>()),
       seed_(config.seed) {
   loop_.eps_m = settings.eps_m;
+  loop_.follower_path = config.follower_path;
+  loop_.tracking_min_dist_m = config.tracking_min_dist_m;
   loop_.solver = ParseSolverName(settings.solver);
   overlays_ = OverlaySet::Parse(settings.overlays);
   std::error_code ec;
@@ -486,6 +488,8 @@ void ViewerApp::BuildGui() {
     if (ImGui::SliderFloat("turn gain", &tn, 0.2f, 6.0f)) g.turn = tn, changed = true;
   }
   static char follower_path[256] = "";
+  if (!follower_path[0] && !config_.follower_path.empty())  // --follower fills the field once
+    std::snprintf(follower_path, sizeof(follower_path), "%s", config_.follower_path.c_str());
   ImGui::SetNextItemWidth(160);
   ImGui::InputText("##follower", follower_path, sizeof(follower_path));
   ImGui::SameLine();
