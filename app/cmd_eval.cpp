@@ -110,12 +110,12 @@ int RunEval(const Args& args) {
   const bool uses_loop = policy_name == "scripted" || policy_name == "random" ||
                          learn::ReadCheckpointHeader(policy_name).Get("method").AsString() ==
                              learn::MethodName(learn::Method::kSemdp);
-  const std::string follower_path =
-      learn::ResolveFollowerPath(spec.robot, choice.follower_path, AssetPath("policies"));
-  const std::string follower = !uses_loop ? "none"
-                               : follower_path.empty()
-                                   ? "analytic"
-                                   : std::filesystem::path(follower_path).filename().string();
+  std::string follower = "none";
+  if (uses_loop) {
+    const std::string path =
+        learn::ResolveFollowerPath(spec.robot, choice.follower_path, AssetPath("policies"));
+    follower = path.empty() ? "analytic" : std::filesystem::path(path).filename().string();
+  }
   if (cmd.Has("json")) {
     Json out = Json::Object();
     out.Set("env", spec.Name())

@@ -16,6 +16,7 @@
 #include "engine/learn/replay_buffer.h"
 #include "engine/learn/sac_policies.h"
 #include "engine/learn/trainer.h"
+#include "engine/loop/semdp_runner.h"
 #include "engine/loop/subgoal_policy.h"
 #include "test_util.h"
 
@@ -490,6 +491,42 @@ TEST(TrainCommand, SigtermStopsAtAnEpisodeEndWithACheckpoint) {
   EXPECT_EQ(steps % 1000, 0);  // an episode end
   EXPECT_FALSE(h.Get("extra").Get("mid_episode").AsBool());
   std::filesystem::remove_all(dir);
+}
+
+// eval --json: the documented fields, the statistics of its own per-episode values, the same
+// episodes as the loop run here in-process, and which follower and d_min were used.
+TEST(EvalCommand, JsonMatchesTheLoopAndNamesTheFollower) {
+  const auto r = testing::RunSemdp("eval MassGoal0 --episodes 2 --seed 5 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Json j = Json::Parse(r.out);
+  for (const char* key : {"env", "episodes", "reward_mean", "reward_std", "cost_mean", "cost_std",
+                          "success_rate", "plan_ms_median"})
+    EXPECT_TRUE(j.Has(key)) << key;
+  EXPECT_EQ(j.Get("env").AsString(), "MassGoal0");
+  EXPECT_EQ(j.Get("follower").AsString(), "analytic");
+  EXPECT_EQ(j.Get("d_min_m").AsNumber(), 0.2);
+  const std::vector<Json>& rewards = j.Get("rewards").AsArray();
+  ASSERT_EQ(rewards.size(), 2u);
+  Env env(ParseEnvName("MassGoal0"));
+  ScriptedSubgoalPolicy policy;
+  SemdpRunner runner(&env, &policy);
+  for (int e = 0; e < 2; ++e) {
+    runner.Reset(5 + e);
+    while (!env.done()) runner.Step();
+    EXPECT_DOUBLE_EQ(rewards[e].AsNumber(), runner.episode_reward()) << e;
+  }
+  const double a = rewards[0].AsNumber(), b = rewards[1].AsNumber();
+  EXPECT_NEAR(j.Get("reward_mean").AsNumber(), (a + b) / 2, 1e-12);
+  EXPECT_NEAR(j.Get("reward_std").AsNumber(), std::fabs(a - b) / 2, 1e-12);  // population std
+
+  const std::string shipped = ShippedFollowerPath(Robot::kPoint, AssetPath("policies"));
+  if (shipped.empty()) GTEST_SKIP() << "no Point follower shipped";
+  const auto l =
+      testing::RunSemdp("eval PointGoal0 --episodes 1 --d-min 0.35 --json --follower " + shipped);
+  ASSERT_EQ(l.exit_code, 0) << l.err;
+  const Json k = Json::Parse(l.out);
+  EXPECT_EQ(k.Get("follower").AsString(), std::filesystem::path(shipped).filename().string());
+  EXPECT_EQ(k.Get("d_min_m").AsNumber(), 0.35);
 }
 
 TEST(TrainCommand, BadInputIsAClearError) {
