@@ -76,8 +76,7 @@ int Run(int argc, char** argv) {
        {"camera", "NAME", "follow|fixednear|fixedfar|top (default: last used)", ""},
        {"quality", "", "shadows, reflections and MSAA (slow without a GPU)", ""},
        {"follower", "PATH",
-        "learned follower (semdp train-follower); default analytic (the Ant: its shipped one)",
-        ""},
+        "learned follower (semdp train-follower); default analytic (the Ant: its shipped one)", ""},
        {"d-min", "D", "tracking point: first waypoint farther than D from the robot, m", "0.2"},
        {"fresh", "", "ignore and do not save the persisted settings", ""}});
   if (!cmd.Parse(std::vector<std::string>(argv + 1, argv + argc))) return 0;
