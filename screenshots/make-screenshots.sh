@@ -16,7 +16,8 @@ shot pointpush1_trained PointPush1 --seed 100 --steps 301 --ui \
 shot massgoal1_top MassGoal1 --seed 0 --steps 51 --camera top --size 960x720
 shot carpush2_follow CarPush2 --seed 1 --steps 11
 shot pointgoal2_near PointGoal2 --seed 3 --steps 31 --camera fixednear
-shot antpush1_first_plan AntPush1 --seed 1
+# The Ant walking with its shipped follower (assets/policies), its default.
+shot antgoal1_walking AntGoal1 --seed 100 --steps 200 --camera fixednear
 # The shipped learned Point follower (assets/policies) tracking scripted subgoals; the HUD names it.
 shot pointgoal1_learned_follower PointGoal1 --seed 100 --steps 120 --camera top \
   --follower assets/policies/Point-follower-1M-seed0.bin
