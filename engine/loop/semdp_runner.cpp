@@ -21,11 +21,14 @@ void SemdpRunner::set_settings(const LoopSettings& s) {
   const std::string path = s.follower_path.empty() && robot == Robot::kAnt
                                ? learn::ShippedFollowerPath(robot, AssetPath("policies"))
                                : s.follower_path;
-  follower_.reset();
-  if (!path.empty())
+  if (path.empty()) {
+    follower_ = robot == Robot::kAnt ? nullptr : MakeAnalyticFollower(robot, s.gains);
+  } else if (!follower_ || path != follower_file_) {
+    // Loaded only when the file changes: a checkpoint is megabytes, and the viewer calls this
+    // on every slider move. A bad file throws before the current follower is replaced.
     follower_ = std::make_unique<learn::LearnedFollower>(path, robot);
-  else if (robot != Robot::kAnt)
-    follower_ = MakeAnalyticFollower(robot, s.gains);
+  }
+  follower_file_ = path;
   tracking_.set_min_dist_m(s.tracking_min_dist_m);
   settings_ = s;
 }

@@ -110,6 +110,7 @@ class SemdpRunner {
   LoopSettings settings_;
   std::unique_ptr<Planner> planner_;
   std::unique_ptr<Follower> follower_;
+  std::string follower_file_;  // the checkpoint follower_ was loaded from; "" if analytic
   TrackingPoint tracking_;
   LoopState s_;  // s_.tracking_index is kept in tracking_ while running
 };
