@@ -60,7 +60,7 @@ target_link_libraries(semdp PRIVATE semdp_headless)
 find_package(glfw3 REQUIRED)
 find_package(OpenGL REQUIRED)
 file(GLOB SEMDP_VIEWER_SOURCES CONFIGURE_DEPENDS ui/viewer/*.cpp)
-add_executable(semdp-view ${SEMDP_VIEWER_SOURCES} app/cli.cpp)
+add_executable(semdp-view ${SEMDP_VIEWER_SOURCES} app/cli.cpp app/plan_options.cpp)
 target_link_libraries(semdp-view PRIVATE semdp_ui glfw OpenGL::GL)
 add_dependencies(semdp semdp-view)
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "app/cli.h"
+#include "engine/loop/tracking_point.h"
 #include "engine/planner/obstacle_points.h"
 #include "engine/planner/planner.h"
 
@@ -16,8 +17,8 @@ struct PlannerChoice {
   ObstacleSource obstacles = ObstacleSource::kLidar;
   double eps_m = 0.5;
   int waypoints = 30;
-  std::string follower_path;         // --follower (loop commands only)
-  double tracking_min_dist_m = 0.2;  // --d-min (loop commands only)
+  std::string follower_path;                       // --follower (loop commands only)
+  double tracking_min_dist_m = kTrackingMinDistM;  // --d-min (loop commands only)
 };
 
 std::vector<cli::Option> PlannerOptions();

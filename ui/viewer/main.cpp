@@ -9,9 +9,9 @@
 #include <algorithm>
 #include <cstdio>
 #include <exception>
-#include <filesystem>
 
 #include "app/cli.h"
+#include "app/plan_options.h"
 #include "engine/core/error.h"
 #include "engine/core/files.h"
 #include "engine/env/env_spec.h"
@@ -60,25 +60,24 @@ void OnKey(GLFWwindow*, int key, int, int action, int) {
 
 int Run(int argc, char** argv) {
   using namespace semdp;
+  std::vector<cli::Option> options = {
+      {"seed", "S", "reset seed", "0"},
+      {"policy", "NAME|PATH",
+       "who picks subgoals: mouse|scripted|random or a train checkpoint (default: last used)", ""},
+      {"size", "WxH", "window size (default: last used, else 1280x720)", ""},
+      {"script", "FILE", "replay timed input events (format in the README)", ""},
+      {"frames", "N", "quit after N frames", ""},
+      {"screenshot", "OUT.png", "write the last frame as a PNG", ""},
+      {"log", "FILE", "one JSON line per frame (subgoal, eps, lambda, clearance, plans)", ""},
+      {"camera", "NAME", "follow|fixednear|fixedfar|top (default: last used)", ""},
+      {"quality", "", "shadows, reflections and MSAA (slow without a GPU)", ""},
+      {"fresh", "", "ignore and do not save the persisted settings", ""}};
+  for (const cli::Option& o : app::LoopOptions()) options.push_back(o);  // --follower, --d-min
   cli::Command cmd(
       "view",
       "The interactive viewer and planning debugger: the SE-MDP loop live, every overlay,\n"
       "the planner's panels. Left-drag on the floor sets the subgoal; F1 lists the keys.",
-      {"ENV"},
-      {{"seed", "S", "reset seed", "0"},
-       {"policy", "NAME|PATH",
-        "who picks subgoals: mouse|scripted|random or a train checkpoint (default: last used)", ""},
-       {"size", "WxH", "window size (default: last used, else 1280x720)", ""},
-       {"script", "FILE", "replay timed input events (format in the README)", ""},
-       {"frames", "N", "quit after N frames", ""},
-       {"screenshot", "OUT.png", "write the last frame as a PNG", ""},
-       {"log", "FILE", "one JSON line per frame (subgoal, eps, lambda, clearance, plans)", ""},
-       {"camera", "NAME", "follow|fixednear|fixedfar|top (default: last used)", ""},
-       {"quality", "", "shadows, reflections and MSAA (slow without a GPU)", ""},
-       {"follower", "PATH",
-        "learned follower (semdp train-follower); default analytic (the Ant: its shipped one)", ""},
-       {"d-min", "D", "tracking point: first waypoint farther than D from the robot, m", "0.2"},
-       {"fresh", "", "ignore and do not save the persisted settings", ""}});
+      {"ENV"}, options);
   if (!cmd.Parse(std::vector<std::string>(argv + 1, argv + argc))) return 0;
   ui::ViewerConfig config;
   config.env = ParseEnvName(cmd.Positional(0)).Name();
@@ -89,11 +88,10 @@ int Run(int argc, char** argv) {
   if (cmd.Has("policy")) settings.policy = cmd.Get("policy");
   if (cmd.Has("camera")) settings.camera = cmd.Get("camera");
   config.quality = cmd.Has("quality");
-  config.follower_path = cmd.Get("follower");
-  if (cmd.Has("follower") && !std::filesystem::exists(config.follower_path))
-    ThrowBadInput("--follower: no such file '" + config.follower_path + "'");
-  config.tracking_min_dist_m = cmd.GetDouble("d-min");
-  if (!(config.tracking_min_dist_m > 0)) ThrowBadInput("--d-min must be a positive distance in m");
+  app::PlannerChoice loop;
+  app::ParseLoopOptions(cmd, &loop);
+  config.follower_path = loop.follower_path;
+  config.tracking_min_dist_m = loop.tracking_min_dist_m;
   // The Ant has no analytic follower: refuse it at once when none is shipped either.
   learn::ResolveFollowerPath(ParseEnvName(config.env).robot, config.follower_path,
                              AssetPath("policies"));

@@ -32,10 +32,10 @@ struct PersistedSettings {
 struct ViewerConfig {
   std::string env = "PointPush1";
   uint64_t seed = 0;
-  std::string log_path;              // one JSON line per frame when set
-  bool quality = false;              // shadows, reflections, MSAA: about 5x slower under llvmpipe
-  std::string follower_path;         // a train-follower checkpoint; empty: analytic (Ant: shipped)
-  double tracking_min_dist_m = 0.2;  // d_min
+  std::string log_path;       // one JSON line per frame when set
+  bool quality = false;       // shadows, reflections, MSAA: about 5x slower under llvmpipe
+  std::string follower_path;  // a train-follower checkpoint; empty: analytic (Ant: shipped)
+  double tracking_min_dist_m = kTrackingMinDistM;  // d_min
 };
 
 // What a mouse drag on the floor is doing.
