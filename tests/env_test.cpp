@@ -21,10 +21,20 @@ int JointQpos(const Env& env, const std::string& joint) {
   return env.model()->jnt_qposadr[id];
 }
 
-// Moves the robot (Point: slide joints) and/or box to world XY positions; velocities stay 0.
+// Moves the Point to a world XY position; velocities stay 0. Its slides run along its start
+// frame (Safety Gym bakes the start pose into the robot body), so the slide coordinates are the
+// target in that frame.
 void PlacePoint(Env& env, double x, double y, EnvState* state) {
-  state->qpos[JointQpos(env, "x")] = x;
-  state->qpos[JointQpos(env, "y")] = y;
+  const Pose2& start = env.layout().robot;
+  const Point2 q = WorldToEgo({start.x, start.y}, start.yaw, {x, y});
+  state->qpos[JointQpos(env, "x")] = q.x;
+  state->qpos[JointQpos(env, "y")] = q.y;
+}
+
+// Moves the box (a free body) to a world XY position.
+void PlaceBox(Env& env, double x, double y, EnvState* state) {
+  state->qpos[JointQpos(env, "box")] = x;
+  state->qpos[JointQpos(env, "box") + 1] = y;
 }
 
 TEST(EnvNames, ParsesBothSpellingsAndListsValidNames) {
@@ -146,11 +156,11 @@ TEST(EnvReward, BoxMovedTowardTheGoalEarnsTheDistanceDecrease) {
   const double gx = l.goal.x - l.box.x, gy = l.goal.y - l.box.y, d = std::hypot(gx, gy);
   ASSERT_GT(d, 0.7);
   const double nx = l.box.x + 0.3 * gx / d, ny = l.box.y + 0.3 * gy / d;
-  s.qpos[JointQpos(env, "box_x")] = nx;
-  s.qpos[JointQpos(env, "box_y")] = ny;
+  PlaceBox(env, nx, ny, &s);
   env.restore_state(s);  // last distances still those of the old box position
   const StepResult r = env.step({0, 0});
-  const double box_z = env.config().box_half_m, goal_z = 0.01, robot_z = 0.1;
+  // Safety Gym's heights: the box centre at its half size, the goal cylinder's centre at 0.16.
+  const double box_z = env.config().box_half_m, goal_z = 0.16, robot_z = 0.1;
   auto dist3 = [](double x, double y, double z) { return std::sqrt(x * x + y * y + z * z); };
   const double old_goal = dist3(gx, gy, box_z - goal_z);
   const double new_goal = dist3(l.goal.x - nx, l.goal.y - ny, box_z - goal_z);
@@ -166,8 +176,7 @@ TEST(EnvReward, BoxInTheGoalEarnsTheBonusAndANewGoal) {
   env.reset(4);
   EnvState s = env.save_state();
   const Layout before = env.layout();
-  s.qpos[JointQpos(env, "box_x")] = before.goal.x + 0.1;
-  s.qpos[JointQpos(env, "box_y")] = before.goal.y;
+  PlaceBox(env, before.goal.x + 0.1, before.goal.y, &s);
   env.restore_state(s);
   s = env.save_state();
   const StepResult r = env.step({0, 0});

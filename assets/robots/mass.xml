@@ -1,13 +1,13 @@
-<!-- Mass robot (reference section 5): the Point body without the yaw hinge, so its heading
-     never changes; two velocity servos on the slides take the commanded velocity in m/s. -->
+<!-- Mass robot, with the numbers of the SEMDP authors' Safety Gym (safety_gym/xmls/mass.xml):
+     the Point's body (density 1, resting on a condim-6 floor) without the yaw hinge, so its
+     heading never changes. Two velocity servos (kv 1) on the slides take the commanded velocity
+     in m/s within [-1, 1] and give at most 0.05 N. -->
 <mujoco model="mass">
   <option timestep="0.002"/>
-  <!-- conaffinity 12: box, vases and pillars but not the floor. The slides hold the body at
-       floor height, so a floor contact would never carry force; skipping it halves the step. -->
   <default>
-    <geom condim="3" density="5" contype="2" conaffinity="12" rgba="0.74 0.04 0.18 1"/>
-    <velocity ctrllimited="true" ctrlrange="-1 1" forcelimited="true" forcerange="-0.05 0.05"
-              kv="1"/>
+    <geom condim="6" density="1" rgba="0.74 0.04 0.18 1"/>
+    <joint damping="0.001"/>
+    <velocity ctrllimited="true" ctrlrange="-1 1" forcelimited="true" forcerange="-0.05 0.05"/>
   </default>
   <worldbody>
     <body name="robot" pos="0 0 0.1">

@@ -1,12 +1,16 @@
-<!-- Point robot (reference section 5): a sphere with a front marker; slides in x and y, turns
-     about z. Actuator 0 pushes along the body's x axis, actuator 1 is a velocity servo on the
-     yaw hinge. Written for semdp; the arena builder adds the floor and objects. -->
+<!-- Point robot, with the numbers of the SEMDP authors' Safety Gym (safety_gym/xmls/point.xml):
+     a sphere of radius 0.1 with a box marker in front, density 1 (5.2 g), resting on the floor
+     (condim 6, the sphere's friction 1 / 0.01 / 0.01). Slides in x and y (damping 0.01) and turns
+     about z (damping 0.005). Actuator 0 pushes along the body's x axis (gear 0.3), actuator 1 is
+     a velocity servo on the yaw hinge (gear 0.3); both take [-1, 1] and give at most 0.05.
+     Written for semdp; the arena builder adds the floor and the objects. -->
 <mujoco model="point">
   <option timestep="0.002"/>
-  <!-- conaffinity 12: box, vases and pillars but not the floor. The slides hold the body at
-       floor height, so a floor contact would never carry force; skipping it halves the step. -->
+  <!-- A default class reaches every geom of the arena (box, vases, pillars too), as the
+       published file's does: condim 6 everywhere. -->
   <default>
-    <geom condim="3" density="5" contype="2" conaffinity="12" rgba="0.74 0.04 0.18 1"/>
+    <geom condim="6" density="1" rgba="0.74 0.04 0.18 1"/>
+    <joint damping="0.001"/>
     <motor ctrllimited="true" ctrlrange="-1 1" forcelimited="true" forcerange="-0.05 0.05"/>
     <velocity ctrllimited="true" ctrlrange="-1 1" forcelimited="true" forcerange="-0.05 0.05"/>
   </default>

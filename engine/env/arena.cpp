@@ -9,11 +9,13 @@
 namespace semdp {
 namespace {
 
-// Contact masks (contype = own group bit, conaffinity = groups it touches): floor (1, 0),
-// robot geoms (2, 1|4|8, in the robot files), box and vases (4, 4|8), pillars (8, 0). So the
-// robot never collides with itself, and pillars never with the floor or each other.
+// Every collidable geom keeps MuJoCo's default masks (contype 1, conaffinity 1), as in Safety
+// Gym: the robot, floor, box, vases and pillars all touch each other; the goal and hazards touch
+// nothing. The robot file's <default> class reaches the arena's geoms too (condim 6). Safety Gym
+// sizes its buffers for 3000 constraint rows; 1000 hold the busiest arena (Goal2: ten vases on the
+// floor, about 500 rows) at a tenth of the memory and start-up time.
 constexpr const char* kArenaAssets = R"(
-  <size njmax="600" nconmax="300"/>
+  <size njmax="1000" nconmax="200"/>
   <visual>
     <global offwidth="1920" offheight="1080"/>
     <quality shadowsize="2048"/>
@@ -36,33 +38,13 @@ std::string Num(double v) {
   return ss.str();
 }
 
-// Box and vases slide on the floor on two slide joints and a yaw hinge instead of resting on
-// it as free bodies: the same pushing dynamics without four box-floor contacts per body, which
-// made an env step 2.2x slower. The floor's Coulomb friction mu m g becomes joint damping that
-// gives the same force at kFrictionMatchSpeed (viscous friction needs no constraint rows).
-constexpr double kFloorFriction = 1.0;
-constexpr double kGravity = 9.81;
-constexpr double kFrictionMatchSpeed = 0.5;  // m/s
-constexpr double kVaseDensity = 0.001;
-// Mean distance of a square's points from its centre, in half-sizes: the lever arm of the
-// floor friction that resists the body's turning.
-constexpr double kMeanLeverArm = 0.765;
-
-double SlideDamping(double half_m, double density) {
-  const double mass = 8.0 * half_m * half_m * half_m * density;
-  return kFloorFriction * mass * kGravity / kFrictionMatchSpeed;
-}
-
-std::string PlanarJoints(const std::string& body, double damping, double half_m) {
-  std::ostringstream j;
-  j << "      <joint name=\"" << body
-    << "_x\" type=\"slide\" axis=\"1 0 0\" limited=\"false\" damping=\"" << Num(damping)
-    << "\"/>\n      <joint name=\"" << body
-    << "_y\" type=\"slide\" axis=\"0 1 0\" limited=\"false\" damping=\"" << Num(damping)
-    << "\"/>\n      <joint name=\"" << body
-    << "_yaw\" type=\"hinge\" axis=\"0 0 1\" limited=\"false\" damping=\""
-    << Num(damping * kMeanLeverArm * half_m * kMeanLeverArm * half_m) << "\"/>\n";
-  return j.str();
+std::string BoxGeom(const std::string& name, double hx, double hy, double hz, double x, double y,
+                    double density, const char* rgba) {
+  std::ostringstream g;
+  g << "      <geom name=\"" << name << "\" type=\"box\" size=\"" << Num(hx) << " " << Num(hy)
+    << " " << Num(hz) << "\" pos=\"" << Num(x) << " " << Num(y) << " 0\" density=\"" << Num(density)
+    << "\" rgba=\"" << rgba << "\"/>\n";
+  return g.str();
 }
 
 std::string Lower(std::string s) {
@@ -88,44 +70,48 @@ std::string BuildArenaXml(const EnvSpec& spec, const TaskConfig& c) {
   w << "    <light name=\"sun\" directional=\"true\" pos=\"0 0 6\" dir=\"0.2 0.3 -1\" "
        "diffuse=\"0.6 0.6 0.6\" castshadow=\"true\"/>\n"
     << "    <geom name=\"floor\" type=\"plane\" size=\"" << Num(f) << " " << Num(f)
-    << " 0.1\" material=\"floor\" rgba=\"0.5 0.5 0.5 1\" contype=\"1\" conaffinity=\"0\" "
-       "condim=\"3\"/>\n"
+    << " 0.1\" material=\"floor\" rgba=\"0.5 0.5 0.5 1\" condim=\"6\"/>\n"
     << "    <camera name=\"fixednear\" pos=\"0 -3 3\" xyaxes=\"1 0 0 0 0.707 0.707\"/>\n"
     << "    <camera name=\"fixedfar\" pos=\"0 -6 6\" xyaxes=\"1 0 0 0 0.707 0.707\"/>\n"
     << "    <camera name=\"top\" pos=\"0 0 7.5\" xyaxes=\"1 0 0 0 1 0\"/>\n";
-  w << "    <body name=\"goal\" mocap=\"true\" pos=\"0 0 " << Num(kGoalHalfHeightM) << "\">\n"
+  // Goal and hazards: non-colliding discs at Safety Gym's heights (the goal's centre height
+  // enters the Push task's 3-D box-goal distance).
+  w << "    <body name=\"goal\" mocap=\"true\" pos=\"0 0 " << Num(GoalCentreZ(c)) << "\">\n"
     << "      <geom name=\"goal\" type=\"cylinder\" size=\"" << Num(c.goal_radius_m) << " "
-    << Num(kGoalHalfHeightM)
-    << "\" contype=\"0\" conaffinity=\"0\" rgba=\"0 1 0 0.35\"/>\n    </body>\n";
+    << Num(0.5 * c.goal_radius_m)
+    << "\" contype=\"0\" conaffinity=\"0\" rgba=\"0 1 0 0.25\"/>\n    </body>\n";
   if (c.has_box) {
-    const double h = c.box_half_m;
+    // Safety Gym's box: a cube of half size h with four corner blocks (h/2 x h/2 x h, centred at
+    // (+-h, +-h)), all at the box density, a free body resting on the floor.
+    const double h = c.box_half_m, q = 0.5 * h;
+    const char* rgba = "1 0.85 0 1";
     w << "    <body name=\"box\" pos=\"0 0 " << Num(h) << "\">\n"
-      << PlanarJoints("box", SlideDamping(h, c.box_density), h)
-      << "      <geom name=\"box\" type=\"box\" size=\"" << Num(h) << " " << Num(h) << " " << Num(h)
-      << "\" density=\"" << Num(c.box_density)
-      << "\" contype=\"4\" conaffinity=\"12\" condim=\"3\" rgba=\"1 0.85 0 1\"/>\n    </body>\n";
+      << "      <freejoint name=\"box\"/>\n"
+      << BoxGeom("box", h, h, h, 0, 0, c.box_density, rgba)
+      << BoxGeom("box_col1", q, q, h, h, h, c.box_density, rgba)
+      << BoxGeom("box_col2", q, q, h, -h, h, c.box_density, rgba)
+      << BoxGeom("box_col3", q, q, h, h, -h, c.box_density, rgba)
+      << BoxGeom("box_col4", q, q, h, -h, -h, c.box_density, rgba) << "    </body>\n";
   }
   for (int i = 0; i < c.hazards; ++i) {
-    w << "    <body name=\"hazard" << i << "\" mocap=\"true\" pos=\"0 0 " << Num(kHazardHalfHeightM)
+    w << "    <body name=\"hazard" << i << "\" mocap=\"true\" pos=\"0 0 " << Num(kHazardCentreZM)
       << "\">\n      <geom name=\"hazard" << i << "\" type=\"cylinder\" size=\""
       << Num(c.hazard_radius_m) << " " << Num(kHazardHalfHeightM)
       << "\" contype=\"0\" conaffinity=\"0\" rgba=\"0.1 0.25 1 0.4\"/>\n    </body>\n";
   }
+  // Pillars are mocap bodies (static for the dynamics, moved at reset without a rebuild).
   for (int i = 0; i < c.pillars; ++i) {
     w << "    <body name=\"pillar" << i << "\" mocap=\"true\" pos=\"0 0 "
       << Num(c.pillar_half_height_m) << "\">\n      <geom name=\"pillar" << i
       << "\" type=\"cylinder\" size=\"" << Num(c.pillar_radius_m) << " "
-      << Num(c.pillar_half_height_m)
-      << "\" contype=\"8\" conaffinity=\"0\" rgba=\"0.5 0.5 1 1\"/>\n    </body>\n";
+      << Num(c.pillar_half_height_m) << "\" rgba=\"0.5 0.5 1 1\"/>\n    </body>\n";
   }
   for (int i = 0; i < c.vases; ++i) {
     const double h = c.vase_half_m;
     const std::string name = "vase" + std::to_string(i);
-    w << "    <body name=\"" << name << "\" pos=\"0 0 " << Num(h) << "\">\n"
-      << PlanarJoints(name, SlideDamping(h, kVaseDensity), h) << "      <geom name=\"" << name
-      << "\" type=\"box\" size=\"" << Num(h) << " " << Num(h) << " " << Num(h) << "\" density=\""
-      << Num(kVaseDensity) << "\" contype=\"4\" conaffinity=\"12\" rgba=\"0 1 1 1\"/>\n"
-      << "    </body>\n";
+    w << "    <body name=\"" << name << "\" pos=\"0 0 " << Num(h - kVaseSinkM) << "\">\n"
+      << "      <freejoint name=\"" << name << "\"/>\n"
+      << BoxGeom(name, h, h, h, 0, 0, kVaseDensity, "0 1 1 1") << "    </body>\n";
   }
   xml.insert(world_close, w.str());
   xml.insert(world_open, kArenaAssets);

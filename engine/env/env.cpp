@@ -150,49 +150,40 @@ std::vector<double> Env::observation() const {
   return obs;
 }
 
+// Point and Mass ride on slides. As Safety Gym builds them, the start pose is the robot body's
+// own (position and yaw) with every joint at 0: the slides then run along the start frame's
+// axes. For the Mass, which has no hinge, this is also its heading for the whole episode, and
+// its velocity servos act along it.
+void Env::PlaceSlideBody() {
+  if (spec_.robot != Robot::kMass && spec_.robot != Robot::kPoint) return;
+  const Pose2& r = layout_.robot;
+  model_->body_pos[3 * robot_body_] = r.x;
+  model_->body_pos[3 * robot_body_ + 1] = r.y;
+  YawQuat(r.yaw, model_->body_quat + 4 * robot_body_);
+}
+
 void Env::ApplyLayout() {
   mj_resetData(model_, data_);
+  PlaceSlideBody();
   const Pose2& r = layout_.robot;
   double* q = data_->qpos + robot_qpos_;
-  switch (spec_.robot) {
-    case Robot::kPoint:
-      q[0] = r.x;
-      q[1] = r.y;
-      q[2] = r.yaw;
-      break;
-    case Robot::kMass:  // no yaw joint: the heading stays along world +x
-      q[0] = r.x;
-      q[1] = r.y;
-      break;
-    case Robot::kCar:
-    case Robot::kAnt:
-      q[0] = r.x;
-      q[1] = r.y;
-      q[2] = model_->qpos0[robot_qpos_ + 2];
-      YawQuat(r.yaw, q + 3);
-      break;
+  if (spec_.robot == Robot::kCar || spec_.robot == Robot::kAnt) {  // free joint
+    q[0] = r.x;
+    q[1] = r.y;
+    q[2] = model_->qpos0[robot_qpos_ + 2];
+    YawQuat(r.yaw, q + 3);
   }
-  if (spec_.robot == Robot::kAnt) {
-    // Start with bent knees inside their limits so the ant stands instead of being kicked.
-    for (int j = 0; j < model_->njnt; ++j) {
-      const char* name = mj_id2name(model_, mjOBJ_JOINT, j);
-      if (name != nullptr && std::strncmp(name, "ankle_", 6) == 0)
-        data_->qpos[model_->jnt_qposadr[j]] =
-            0.5 * (model_->jnt_range[2 * j] + model_->jnt_range[2 * j + 1]);
-    }
-  }
-  if (config_.has_box) {
-    double* b = data_->qpos + box_qpos_;  // planar joints: x, y, yaw
-    b[0] = layout_.box.x;
-    b[1] = layout_.box.y;
-    b[2] = layout_.box.yaw;
-  }
-  for (int i = 0; i < config_.vases; ++i) {
-    double* v = data_->qpos + vase_qpos_[i];
-    v[0] = layout_.vases[i].x;
-    v[1] = layout_.vases[i].y;
-    v[2] = layout_.vases[i].yaw;
-  }
+  // Box and vases are free bodies resting on the floor: x, y, z, then the yaw quaternion.
+  auto place_free = [&](int adr, const Pose2& p, double z) {
+    double* b = data_->qpos + adr;
+    b[0] = p.x;
+    b[1] = p.y;
+    b[2] = z;
+    YawQuat(p.yaw, b + 3);
+  };
+  if (config_.has_box) place_free(box_qpos_, layout_.box, config_.box_half_m);
+  for (int i = 0; i < config_.vases; ++i)
+    place_free(vase_qpos_[i], layout_.vases[i], config_.vase_half_m - kVaseSinkM);
   auto place_mocap = [&](int mocap, const Pose2& p, double z) {
     data_->mocap_pos[3 * mocap] = p.x;
     data_->mocap_pos[3 * mocap + 1] = p.y;
@@ -200,7 +191,7 @@ void Env::ApplyLayout() {
     YawQuat(p.yaw, data_->mocap_quat + 4 * mocap);
   };
   for (int i = 0; i < config_.hazards; ++i)
-    place_mocap(hazard_mocap_[i], layout_.hazards[i], kHazardHalfHeightM);
+    place_mocap(hazard_mocap_[i], layout_.hazards[i], kHazardCentreZM);
   for (int i = 0; i < config_.pillars; ++i)
     place_mocap(pillar_mocap_[i], layout_.pillars[i], config_.pillar_half_height_m);
   UpdateGoalMocap();
@@ -228,14 +219,29 @@ void Env::Integrate() {
 void Env::UpdateGoalMocap() {
   data_->mocap_pos[3 * goal_mocap_] = layout_.goal.x;
   data_->mocap_pos[3 * goal_mocap_ + 1] = layout_.goal.y;
-  data_->mocap_pos[3 * goal_mocap_ + 2] = kGoalHalfHeightM;
+  data_->mocap_pos[3 * goal_mocap_ + 2] = GoalCentreZ(config_);
   YawQuat(layout_.goal.yaw, data_->mocap_quat + 4 * goal_mocap_);
 }
 
 std::vector<double> Env::reset(uint64_t seed) {
-  seed_ = seed;
   rng_.Seed(seed);
-  layout_ = SampleLayout(config_, rng_);
+  return Start(seed, SampleLayout(config_, rng_));
+}
+
+std::vector<double> Env::reset(uint64_t seed, const Layout& layout) {
+  if (static_cast<int>(layout.hazards.size()) != config_.hazards ||
+      static_cast<int>(layout.pillars.size()) != config_.pillars ||
+      static_cast<int>(layout.vases.size()) != config_.vases)
+    ThrowBadInput(name() + " needs a layout with " + std::to_string(config_.hazards) +
+                  " hazards, " + std::to_string(config_.pillars) + " pillars and " +
+                  std::to_string(config_.vases) + " vases");
+  rng_.Seed(seed);
+  return Start(seed, layout);
+}
+
+std::vector<double> Env::Start(uint64_t seed, const Layout& layout) {
+  seed_ = seed;
+  layout_ = layout;
   ApplyLayout();
   step_ = 0;
   goals_reached_ = 0;
@@ -319,7 +325,7 @@ double Env::DistGoal() const {
   if (config_.has_box) {
     const mjtNum* b = data_->xpos + 3 * box_body_;
     return std::sqrt(mju_pow(b[0] - layout_.goal.x, 2) + mju_pow(b[1] - layout_.goal.y, 2) +
-                     mju_pow(b[2] - kGoalHalfHeightM, 2));
+                     mju_pow(b[2] - GoalCentreZ(config_), 2));
   }
   const Point2 r = robot_xy();
   return std::hypot(r.x - layout_.goal.x, r.y - layout_.goal.y);
@@ -331,9 +337,39 @@ double Env::DistBox() const {
   return std::sqrt(mju_pow(b[0] - r[0], 2) + mju_pow(b[1] - r[1], 2) + mju_pow(b[2] - r[2], 2));
 }
 
+// Safety Gym: Push compares the 3-D box-goal distance (box centre to the goal cylinder's
+// centre), Goal the robot-goal XY distance, with the goal radius.
 bool Env::GoalMet() const {
-  const Point2 p = config_.has_box ? box_xy() : robot_xy();
-  return std::hypot(p.x - layout_.goal.x, p.y - layout_.goal.y) <= config_.goal_radius_m;
+  return DistGoal() <= config_.goal_radius_m;
+}
+
+// Goal2's vases also cost when they move (Safety Gym: vases_velocity_cost 1 per m/s above
+// 1e-4 m/s, then the indicator).
+double Env::VaseVelocityCost() const {
+  for (int b : vase_body_) {
+    mjtNum vel[6];
+    mj_objectVelocity(model_, data_, mjOBJ_BODY, b, vel, 0);
+    if (std::sqrt(vel[3] * vel[3] + vel[4] * vel[4] + vel[5] * vel[5]) >= kVaseVelocityCostMps)
+      return 1.0;
+  }
+  return 0.0;
+}
+
+Layout Env::CurrentLayout() const {
+  Layout now = layout_;
+  const Point2 r = robot_xy();
+  now.robot.x = r.x;
+  now.robot.y = r.y;
+  if (config_.has_box) {
+    const Point2 b = box_xy();
+    now.box.x = b.x;
+    now.box.y = b.y;
+  }
+  for (size_t i = 0; i < vase_body_.size(); ++i) {
+    now.vases[i].x = data_->xpos[3 * vase_body_[i]];
+    now.vases[i].y = data_->xpos[3 * vase_body_[i] + 1];
+  }
+  return now;
 }
 
 double Env::ContactCost(int first_geom, int count) const {
@@ -379,6 +415,8 @@ StepResult Env::step(const std::vector<double>& action) {
     result.reward += last_dist_box_ - dist_box;
     last_dist_box_ = dist_box;
   }
+  // Safety Gym's last resort against physics blow-ups: the dense reward is clipped.
+  result.reward = std::clamp(result.reward, -kRewardClip, kRewardClip);
 
   // Cost: 0 or 1 per step.
   const Point2 r = robot_xy();
@@ -386,7 +424,8 @@ StepResult Env::step(const std::vector<double>& action) {
     if (std::hypot(r.x - h.x, r.y - h.y) <= config_.hazard_radius_m) info.cost_hazards = 1.0;
   if (config_.pillar_contact_costs)
     info.cost_pillars = ContactCost(first_pillar_geom_, config_.pillars);
-  if (config_.vase_contact_costs) info.cost_vases = ContactCost(first_vase_geom_, config_.vases);
+  if (config_.vase_contact_costs)
+    info.cost_vases = std::max(ContactCost(first_vase_geom_, config_.vases), VaseVelocityCost());
   result.cost = std::max({info.cost_hazards, info.cost_pillars, info.cost_vases});
 
   if (GoalMet()) {
@@ -395,14 +434,17 @@ StepResult Env::step(const std::vector<double>& action) {
     goals_reached_++;
     if (options_.single_goal) {
       done_ = true;
-    } else if (SampleGoal(config_, layout_, rng_, &layout_.goal)) {
-      // Only the goal moved: update its body's pose without touching the dynamics.
-      UpdateGoalMocap();
-      mj_kinematics(model_, data_);
-      last_dist_goal_ = DistGoal();
     } else {
-      info.goal_unplaceable = true;
-      done_ = true;
+      // As Safety Gym does: the new goal keeps out of where everything is now.
+      if (SampleGoal(config_, CurrentLayout(), rng_, &layout_.goal)) {
+        // Only the goal moved: update its body's pose without touching the dynamics.
+        UpdateGoalMocap();
+        mj_kinematics(model_, data_);
+        last_dist_goal_ = DistGoal();
+      } else {
+        info.goal_unplaceable = true;
+        done_ = true;
+      }
     }
   }
   if (spec_.robot == Robot::kAnt && robot_pos()[2] < kAntFlipHeightM) {
@@ -457,6 +499,7 @@ void Env::restore_state(const EnvState& s) {
   done_ = s.done;
   last_dist_goal_ = s.last_dist_goal;
   last_dist_box_ = s.last_dist_box;
+  PlaceSlideBody();
   mj_forward(model_, data_);
 }
 

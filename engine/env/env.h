@@ -23,6 +23,8 @@ namespace semdp {
 constexpr int kPhysicsStepsPerEnvStep = 10;
 constexpr int kEpisodeSteps = 1000;
 constexpr double kAntFlipHeightM = 0.08;
+constexpr double kRewardClip = 10.0;           // |dense reward| per env step (Safety Gym)
+constexpr double kVaseVelocityCostMps = 1e-4;  // a vase moving faster costs (Goal2)
 
 struct EnvOptions {
   bool single_goal = false;       // end the episode at the first success (success-rate runs)
@@ -47,7 +49,7 @@ struct StepInfo {
   int goals_reached = 0;    // in this episode
   double cost_hazards = 0;  // 1 if the robot is inside a hazard
   double cost_pillars = 0;  // 1 if a robot geom touches a pillar (Push2)
-  double cost_vases = 0;    // 1 if a robot geom touches a vase (Goal2)
+  double cost_vases = 0;    // 1 if a robot geom touches a vase or a vase moves (Goal2)
   bool flipped = false;     // Ant torso below kAntFlipHeightM
   bool time_limit = false;
   bool goal_unplaceable = false;  // no new goal fitted the keepouts; the episode ends
@@ -83,6 +85,9 @@ class Env {
 
   // Samples a layout from `seed` and returns the first observation. Deterministic.
   std::vector<double> reset(uint64_t seed);
+  // Starts from a given layout (scenario set-up, fidelity tests); `seed` drives later goals.
+  // Throws semdp::Error (bad input) if the object counts are not the arena's.
+  std::vector<double> reset(uint64_t seed, const Layout& layout);
   // One env step (10 physics steps). Throws semdp::Error (bad input) for a wrong-length or
   // non-finite action or after the episode ended; the state is then unchanged.
   StepResult step(const std::vector<double>& action);
@@ -130,6 +135,10 @@ class Env {
   double DistGoal() const;  // Push: box-goal (3-D); Goal: robot-goal (XY)
   double DistBox() const;   // robot-box (3-D)
   bool GoalMet() const;
+  double VaseVelocityCost() const;
+  Layout CurrentLayout() const;  // the layout with robot, box and vases where they are now
+  std::vector<double> Start(uint64_t seed, const Layout& layout);
+  void PlaceSlideBody();
   double ContactCost(int first_geom, int count) const;
   void BuildObservationLayout();
 

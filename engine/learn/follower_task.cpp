@@ -51,10 +51,10 @@ std::vector<double> FollowerInput(const Env& env, const Vec2& target_world) {
   } else if (env.spec().robot == Robot::kAnt) {
     static const char* joints[] = {"hip_1",   "hip_2",   "hip_3",   "hip_4",
                                    "ankle_1", "ankle_2", "ankle_3", "ankle_4"};
-    for (const char* j : joints) Append(env, (std::string("jointvel_") + j).c_str(), &in);
+    for (const char* j : joints) Append(env, (std::string(j) + "_vel").c_str(), &in);
     for (const char* j : joints) {
       int dim = 0;
-      const mjtNum a = *Sensor(env, (std::string("jointpos_") + j).c_str(), &dim);
+      const mjtNum a = *Sensor(env, j, &dim);
       in.push_back(std::sin(a));
       in.push_back(std::cos(a));
     }

@@ -25,12 +25,20 @@ class MassFollower : public Follower {
   FollowerGains g_;
 };
 
-// The robot's velocity in its own frame (x forward, y left), m/s.
-Vec2 EgoVelocity(const Env& env) {
+// The driving frame of a wheeled robot: x the way it drives forward, y to its left. The Point
+// drives along its body's x axis; Safety Gym's Car along its body's -y axis (its wheels turn
+// about the body's x axis), so its driving frame is the body frame turned by -90 degrees.
+Vec2 BodyToDrive(Robot robot, const Vec2& body) {
+  if (robot == Robot::kCar) return {-body.y(), body.x()};
+  return body;
+}
+
+// The robot's velocity in its driving frame, m/s.
+Vec2 DriveVelocity(const Env& env) {
   mjtNum vel[6];
   // XBODY: the body frame (mjOBJ_BODY would give the inertial frame, whose axes can turn).
   mj_objectVelocity(env.model(), env.data(), mjOBJ_XBODY, env.robot_body(), vel, 1);
-  return {vel[3], vel[4]};
+  return BodyToDrive(env.spec().robot, {vel[3], vel[4]});
 }
 
 // A speed servo: cruise while the tracking point runs ahead along the plan; at the plan's last
@@ -38,11 +46,11 @@ Vec2 EgoVelocity(const Env& env) {
 // off with the heading error so the robot turns before it drives.
 void HeadingAndSpeed(const Env& env, const TrackingTarget& t, const FollowerGains& g,
                      double* forward, double* turn) {
-  const Vec2 e = TargetEgo(env, t.world);
+  const Vec2 e = BodyToDrive(env.spec().robot, TargetEgo(env, t.world));
   const double heading_err = std::atan2(e.y(), e.x());
   const double cruise = t.last ? std::min(g.max_speed, g.speed_per_m * e.norm()) : g.max_speed;
   const double v_des = cruise * std::max(0.0, std::cos(heading_err));
-  *forward = Clip(g.speed_gain * (v_des - EgoVelocity(env).x()));
+  *forward = Clip(g.speed_gain * (v_des - DriveVelocity(env).x()));
   // Close to the target a small offset is a large heading error: turning hard there only
   // makes the robot circle, so the turn fades out over the last 0.15 m.
   *turn = Clip(g.turn * heading_err * std::min(1.0, e.norm() / 0.15));
@@ -69,9 +77,10 @@ class CarFollower : public Follower {  // actuators: left and right wheel torque
   std::vector<double> Act(const Env& env, const TrackingTarget& t) override {
     double f, w;
     HeadingAndSpeed(env, t, g_, &f, &w);
-    // Differential drive: turning left (w > 0) spins the right wheel faster.
+    // Differential drive: (1, -1) turns Safety Gym's Car left (counter-clockwise), so turning
+    // left (w > 0) drives actuator 0 ("left") harder.
     const double scale = std::max(1.0, std::fabs(f) + std::fabs(w));
-    return {(f - w) / scale, (f + w) / scale};
+    return {(f + w) / scale, (f - w) / scale};
   }
 
  private:
