@@ -4,7 +4,8 @@ include(GoogleTest)
 file(GLOB SEMDP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(semdp_tests ${SEMDP_TEST_SOURCES})
 target_link_libraries(semdp_tests PRIVATE semdp_engine GTest::gtest GTest::gtest_main)
-target_compile_definitions(semdp_tests PRIVATE SEMDP_BINARY="$<TARGET_FILE:semdp>")
+target_compile_definitions(semdp_tests PRIVATE SEMDP_BINARY="$<TARGET_FILE:semdp>"
+                           SEMDP_FIDELITY_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fidelity")
 add_dependencies(semdp_tests semdp)
 gtest_discover_tests(semdp_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
