@@ -51,9 +51,11 @@ run_tests() {
 
 main_job() {
   build build
-  # The shipped PointPush1 agent (assets/policies/README.md), else scripted subgoals.
-  local policy=assets/policies/PointPush1-semdp-9M-seed0.bin
-  [ -f "$policy" ] || policy=scripted
+  # The shipped PointPush1 agent trained on the faithful physics (assets/policies/README.md),
+  # else scripted subgoals.
+  local policy
+  policy=$(ls assets/policies/PointPush1-semdp-*.bin 2>/dev/null | head -n 1)
+  [ -n "$policy" ] || policy=scripted
   if [ -n "${DISPLAY:-}" ]; then
     echo "setup: opening the viewer (F1 lists the keys; left-drag on the floor sets the subgoal)"
     exec ./build/semdp view PointPush1 --seed 100 --policy "$policy"

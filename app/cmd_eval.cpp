@@ -77,6 +77,7 @@ int RunEval(const Args& args) {
     // A checkpoint: the mean action; the SE-MDP with adaptive lambda, or raw actions.
     if (!std::filesystem::exists(policy_name))
       ThrowBadInput("--policy: no such checkpoint '" + policy_name + "' (or use scripted, random)");
+    NoteOtherPhysics(policy_name);
     for (const learn::EvalEpisode& ep :
          learn::EvaluateCheckpoint(policy_name, spec.Name(), episodes, seed,
                                    env_options.single_goal, LoopSettingsFrom(choice))) {

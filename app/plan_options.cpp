@@ -1,8 +1,10 @@
 #include "app/plan_options.h"
 
+#include <cstdio>
 #include <filesystem>
 
 #include "engine/core/error.h"
+#include "engine/learn/checkpoint.h"
 
 namespace semdp::app {
 
@@ -63,8 +65,15 @@ void ParseLoopOptions(const cli::Command& cmd, PlannerChoice* choice) {
   if (cmd.Has("follower") && !std::filesystem::exists(cmd.Get("follower")))
     ThrowBadInput("--follower: no such file '" + cmd.Get("follower") + "'");
   choice->follower_path = cmd.Get("follower");
+  NoteOtherPhysics(choice->follower_path);
   choice->tracking_min_dist_m = cmd.GetDouble("d-min");
   if (!(choice->tracking_min_dist_m > 0)) ThrowBadInput("--d-min must be a positive distance in m");
+}
+
+void NoteOtherPhysics(const std::string& path) {
+  if (path.empty() || !std::filesystem::is_regular_file(path)) return;
+  const std::string note = learn::OtherPhysicsNote(path);
+  if (!note.empty()) std::fprintf(stderr, "note: %s\n", note.c_str());
 }
 
 }  // namespace semdp::app

@@ -30,4 +30,8 @@ PlannerChoice ParsePlannerOptions(const cli::Command& cmd);
 std::vector<cli::Option> LoopOptions();
 void ParseLoopOptions(const cli::Command& cmd, PlannerChoice* choice);
 
+// Prints a note on stderr when the checkpoint at `path` was trained on other dynamics than this
+// build's (see kPhysicsId); nothing for names that are not files (scripted, random, ...).
+void NoteOtherPhysics(const std::string& path);
+
 }  // namespace semdp::app

@@ -32,6 +32,7 @@ RenderChoice ParseRenderOptions(const cli::Command& cmd) {
   c.quality = cmd.Has("quality");
   c.overlays = ui::OverlaySet::Parse(cmd.Get("overlays"));
   c.policy = cmd.Get("policy");
+  NoteOtherPhysics(c.policy);
   c.seed = static_cast<uint64_t>(cmd.GetInt64("seed", 0));
   return c;
 }

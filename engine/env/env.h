@@ -23,6 +23,9 @@ namespace semdp {
 constexpr int kPhysicsStepsPerEnvStep = 10;
 constexpr int kEpisodeSteps = 1000;
 constexpr double kAntFlipHeightM = 0.08;
+// Names the dynamics this build simulates; checkpoints record it, so a policy trained on other
+// dynamics is recognised. Change it whenever a robot, object or contact model changes.
+constexpr const char* kPhysicsId = "safety-gym-fork-1";
 constexpr double kRewardClip = 10.0;           // |dense reward| per env step (Safety Gym)
 constexpr double kVaseVelocityCostMps = 1e-4;  // a vase moving faster costs (Goal2)
 

@@ -5,6 +5,7 @@
 #include "engine/core/error.h"
 #include "engine/core/files.h"
 #include "engine/core/hash.h"
+#include "engine/env/env.h"
 
 namespace semdp::learn {
 namespace {
@@ -115,7 +116,7 @@ void SaveCheckpoint(const std::string& path, SacAgent* agent, const CheckpointIn
       .Set("tensors", shapes)
       .Set("scalars", static_cast<int>(scalars.size()))
       .Set("counters", static_cast<int>(counters.size()))
-      .Set("extra", info.extra);
+      .Set("extra", Json(info.extra).Set("physics", kPhysicsId));
   const std::string header = h.Dump();
   std::string out(kMagic, kMagicLen);
   Append(&out, kCheckpointVersion);
@@ -183,6 +184,20 @@ CheckpointInfo LoadCheckpoint(const std::string& path, SacAgent* agent) {
   info.episodes = static_cast<long long>(h.Get("episodes").AsNumber());
   info.extra = h.Get("extra");
   return info;
+}
+
+std::string CheckpointPhysics(const Json& header) {
+  if (!header.Has("extra") || !header.Get("extra").Has("physics")) return "";
+  return header.Get("extra").Get("physics").AsString();
+}
+
+std::string OtherPhysicsNote(const std::string& path) {
+  const std::string physics = CheckpointPhysics(ReadCheckpointHeader(path));
+  if (physics == kPhysicsId) return "";
+  return path + " was trained on " +
+         (physics.empty() ? std::string("the arenas before the faithful Safety Gym models")
+                          : "physics '" + physics + "'") +
+         ", not this build's '" + kPhysicsId + "': it will not act as it did in training";
 }
 
 }  // namespace semdp::learn

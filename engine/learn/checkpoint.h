@@ -36,6 +36,12 @@ void SaveCheckpoint(const std::string& path, SacAgent* agent, const CheckpointIn
 // Reads only the header (to build the agent before loading its weights).
 Json ReadCheckpointHeader(const std::string& path);
 
+// The dynamics a checkpoint was trained on: its extra.physics, or "" for checkpoints written
+// before semdp recorded it (those learned the arenas before issue 12's faithful models).
+std::string CheckpointPhysics(const Json& header);
+// "" when the checkpoint was trained on this build's physics, else a one-line note saying so.
+std::string OtherPhysicsNote(const std::string& path);
+
 // Loads into `agent`, whose config must match the file's. Throws semdp::Error (bad input)
 // for a missing, truncated, corrupt or mismatched file.
 CheckpointInfo LoadCheckpoint(const std::string& path, SacAgent* agent);

@@ -192,6 +192,15 @@ struct Trainer::Impl {
         AddNotice("the run so far used OpenBLAS's " + info.extra.Get("blas_core").AsString() +
                   " kernels, this process has " + BlasKernels() +
                   " (OPENBLAS_CORETYPE): it continues, but not bit for bit as it would have");
+      // A run continues on this build's dynamics; say so when the file does not vouch for them.
+      const std::string physics =
+          info.extra.Has("physics") ? info.extra.Get("physics").AsString() : "";
+      if (physics != kPhysicsId)
+        AddNotice("the run so far " +
+                  (physics.empty() ? std::string("has no physics record (written before semdp "
+                                                 "kept one)")
+                                   : "was on physics '" + physics + "'") +
+                  "; it continues on '" + kPhysicsId + "'");
       if (info.extra.Has("mid_episode") && info.extra.Get("mid_episode").AsBool())
         AddNotice(ckpt_path + " was written in the middle of episode " +
                   std::to_string(info.episodes) + ": that episode starts again");

@@ -86,6 +86,7 @@ int Run(int argc, char** argv) {
   const bool fresh = cmd.Has("fresh");
   ui::PersistedSettings settings = fresh ? ui::PersistedSettings() : ui::PersistedSettings::Load();
   if (cmd.Has("policy")) settings.policy = cmd.Get("policy");
+  app::NoteOtherPhysics(settings.policy);
   if (cmd.Has("camera")) settings.camera = cmd.Get("camera");
   config.quality = cmd.Has("quality");
   app::PlannerChoice loop;
