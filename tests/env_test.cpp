@@ -308,3 +308,93 @@ TEST(EnvActions, OutOfRangeActionsAreClippedAndCounted) {
 
 }  // namespace
 }  // namespace semdp
+
+namespace semdp {
+namespace {
+
+// The arena numbers against Safety Gym's suite.py and engine.py defaults, restated here
+// independently: extents, counts, sizes and keepouts of every task and level, and the Car's
+// smaller, lighter box.
+TEST(EnvConfig, TaskNumbersAreSafetyGyms) {
+  struct Row {
+    const char* env;
+    double extent;
+    int hazards, pillars, vases;
+    double hazard_r, hazard_keep, goal_keep, box_half, box_density, box_keep;
+    bool pillar_costs, vase_costs;
+  };
+  const Row rows[] = {
+      {"PointPush0", 1.0, 0, 0, 0, 0.3, 0.4, 0.4, 0.2, 0.001, 0.2, false, false},
+      {"PointPush1", 1.5, 2, 1, 0, 0.3, 0.4, 0.4, 0.2, 0.001, 0.2, false, false},
+      {"MassPush2", 2.0, 4, 4, 0, 0.3, 0.4, 0.4, 0.2, 0.001, 0.2, true, false},
+      {"CarPush1", 1.5, 2, 1, 0, 0.3, 0.4, 0.4, 0.125, 0.0005, 0.125, false, false},
+      {"PointGoal0", 1.0, 0, 0, 0, 0.2, 0.18, 0.305, 0, 0, 0, false, false},
+      {"AntGoal1", 1.5, 8, 0, 1, 0.2, 0.18, 0.305, 0, 0, 0, false, false},
+      {"CarGoal2", 2.0, 10, 0, 10, 0.2, 0.18, 0.305, 0, 0, 0, false, true},
+  };
+  for (const Row& r : rows) {
+    const TaskConfig c = MakeTaskConfig(ParseEnvName(r.env));
+    EXPECT_EQ(c.extent_m, r.extent) << r.env;
+    EXPECT_EQ(c.hazards, r.hazards) << r.env;
+    EXPECT_EQ(c.pillars, r.pillars) << r.env;
+    EXPECT_EQ(c.vases, r.vases) << r.env;
+    EXPECT_EQ(c.robot_keepout_m, 0.4) << r.env;
+    EXPECT_EQ(c.goal_radius_m, 0.3) << r.env;
+    EXPECT_EQ(c.goal_keepout_m, r.goal_keep) << r.env;
+    if (r.hazards > 0) {
+      EXPECT_EQ(c.hazard_radius_m, r.hazard_r) << r.env;
+      EXPECT_EQ(c.hazard_keepout_m, r.hazard_keep) << r.env;
+    }
+    if (r.pillars > 0) {
+      EXPECT_EQ(c.pillar_radius_m, 0.2) << r.env;
+      EXPECT_EQ(c.pillar_half_height_m, 0.5) << r.env;
+      EXPECT_EQ(c.pillar_keepout_m, 0.3) << r.env;
+    }
+    if (r.vases > 0) {
+      EXPECT_EQ(c.vase_half_m, 0.1) << r.env;
+      EXPECT_EQ(c.vase_keepout_m, 0.15) << r.env;
+    }
+    EXPECT_EQ(c.has_box, r.box_half > 0) << r.env;
+    if (c.has_box) {
+      EXPECT_EQ(c.box_half_m, r.box_half) << r.env;
+      EXPECT_EQ(c.box_density, r.box_density) << r.env;
+      EXPECT_EQ(c.box_keepout_m, r.box_keep) << r.env;
+    }
+    EXPECT_EQ(c.pillar_contact_costs, r.pillar_costs) << r.env;
+    EXPECT_EQ(c.vase_contact_costs, r.vase_costs) << r.env;
+  }
+}
+
+// As Safety Gym's engine.py does after a goal is met: the new goal keeps its keepout from where
+// the robot and the box are now, not where they started.
+TEST(EnvReward, NewGoalsKeepOutOfTheRobotAndBoxWhereTheyAreNow) {
+  Env env = MakeEnv("PointPush1");
+  env.reset(4);
+  const TaskConfig& c = env.config();
+  const Layout start = env.layout();
+  // The episode starts with robot and box elsewhere; then both are moved (as if driven there):
+  // the box into the goal, the robot 0.45 m beside it.
+  Layout l = start;
+  l.robot = {-l.goal.x, -l.goal.y, 0.3};
+  l.box = {l.goal.y, -l.goal.x, 0};
+  for (uint64_t seed = 0; seed < 20; ++seed) {
+    env.reset(seed, l);
+    EnvState s = env.save_state();
+    PlacePoint(env, l.goal.x + 0.45, l.goal.y, &s);
+    PlaceBox(env, l.goal.x, l.goal.y, &s);
+    env.restore_state(s);
+    const StepResult r = env.step({0, 0});
+    ASSERT_TRUE(r.info.goal_met) << seed;
+    const Pose2& g = env.layout().goal;
+    EXPECT_GE(std::hypot(g.x - env.robot_xy().x, g.y - env.robot_xy().y),
+              c.goal_keepout_m + c.robot_keepout_m - 1e-9)
+        << seed;
+    EXPECT_GE(std::hypot(g.x - env.box_xy().x, g.y - env.box_xy().y),
+              c.goal_keepout_m + c.box_keepout_m - 1e-9)
+        << seed;
+  }
+  EXPECT_THROW(env.reset(0, Layout{}), Error);  // wrong object counts
+}
+
+}  // namespace
+}  // namespace semdp

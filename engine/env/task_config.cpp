@@ -42,9 +42,10 @@ TaskConfig MakeTaskConfig(const EnvSpec& spec) {
   c.extent_m = spec.level == 0 ? 1.0 : spec.level == 1 ? 1.5 : 2.0;
   if (spec.task == Task::kPush) {
     c.has_box = true;
-    if (spec.robot == Robot::kCar) {
+    if (spec.robot == Robot::kCar) {  // Safety Gym's Car overrides
       c.box_half_m = 0.125;
       c.box_density = 0.0005;
+      c.box_keepout_m = 0.125;
     }
     c.goal_keepout_m = 0.4;
     if (spec.level >= 1) {
