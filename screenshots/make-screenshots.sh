@@ -9,18 +9,17 @@ shot() { local name=$1; shift; "$semdp" screenshot "$@" --out "$out/$name.png"; 
 
 # The debugger: a PointPush2 plan that needed five lambda rounds (ghosts), with the panels.
 shot pointpush2_debugger PointPush2 --seed 4 --steps 231 --ui
-# The shipped PointPush1 agent (assets/policies) pushing the box, with the panels.
-shot pointpush1_trained PointPush1 --seed 100 --steps 301 --ui \
-  --policy assets/policies/PointPush1-semdp-9M-seed0.bin
+# Scripted subgoals pushing the box (Safety Gym's box with its corner blocks), with the panels.
+shot pointpush1_pushing PointPush1 --seed 100 --steps 301 --ui
 # Each robot with every overlay.
 shot massgoal1_top MassGoal1 --seed 0 --steps 51 --camera top --size 960x720
 shot carpush2_follow CarPush2 --seed 1 --steps 11
 shot pointgoal2_near PointGoal2 --seed 3 --steps 31 --camera fixednear
-# The Ant walking with its shipped follower (assets/policies), its default.
-shot antgoal1_walking AntGoal1 --seed 100 --steps 200 --camera fixednear
-# The shipped learned Point follower (assets/policies) tracking scripted subgoals; the HUD names it.
-shot pointgoal1_learned_follower PointGoal1 --seed 100 --steps 120 --camera top \
-  --follower assets/policies/Point-follower-1M-seed0.bin
+# The Ant at Safety Gym's start (every joint at 0: the legs flat, the ankles outside their
+# limits) and its first plan; no follower trained on the faithful physics is shipped yet.
+shot antgoal1_first_plan AntGoal1 --seed 100 --steps 0 --camera fixednear
+# The Car (driving along its body's -y axis) tracking scripted subgoals with its analytic follower.
+shot cargoal1_tracking CarGoal1 --seed 100 --steps 120 --camera top
 # Overlays one at a time: LiDAR rays and the obstacle points they give, then the margins and the
 # clearance heat map on the same state.
 shot pointpush1_lidar PointPush1 --seed 2 --steps 61 --overlays lidar,obstacles,hud
