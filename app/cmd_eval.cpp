@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <sstream>
 
 #include "app/cli.h"
 #include "app/commands.h"
@@ -10,6 +11,7 @@
 #include "engine/core/clock.h"
 #include "engine/core/files.h"
 #include "engine/core/json.h"
+#include "engine/core/line_plot.h"
 #include "engine/learn/checkpoint.h"
 #include "engine/learn/learned_follower.h"
 #include "engine/learn/trainer.h"
@@ -24,6 +26,69 @@ void MeanStd(const std::vector<double>& v, double* mean, double* std_dev) {
   *mean = v.empty() ? 0 : s / static_cast<double>(v.size());
   for (double x : v) s2 += (x - *mean) * (x - *mean);
   *std_dev = v.size() < 2 ? 0 : std::sqrt(s2 / static_cast<double>(v.size()));
+}
+
+// --eps-sweep: the same episodes at each eps' (the paper's Fig. 7 trade-off), a table on
+// stdout (or JSON), DIR/eps_sweep.csv and DIR/eps_sweep.png (reward and cost against eps').
+template <typename Evaluate>
+int EpsSweep(const cli::Command& cmd, const EnvSpec& spec, const std::string& policy,
+             PlannerChoice choice, const std::vector<double>& sweep, Evaluate evaluate) {
+  const std::string dir = cmd.Get("out");
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir))
+    ThrowBadInput("--out: cannot make directory '" + dir + "'");
+  std::ostringstream csv;
+  csv << "eps_m,episodes,reward_mean,reward_std,cost_mean,cost_std,success_rate\n";
+  PlotSeries reward, cost;
+  reward.label = "reward (mean per episode)";
+  cost.label = "cost (mean per episode)";
+  cost.rgb[0] = 200, cost.rgb[1] = 60, cost.rgb[2] = 40;
+  Json rows = Json::Array();
+  for (double eps : sweep) {
+    choice.eps_m = eps;
+    const auto st = evaluate(choice);
+    double rm, rs, cm, cs;
+    MeanStd(st.rewards, &rm, &rs);
+    MeanStd(st.costs, &cm, &cs);
+    const double success = static_cast<double>(st.successes) / st.rewards.size();
+    char line[256];
+    std::snprintf(line, sizeof line, "%.3f,%zu,%.6f,%.6f,%.6f,%.6f,%.4f\n", eps, st.rewards.size(),
+                  rm, rs, cm, cs, success);
+    csv << line;
+    reward.x.push_back(eps), reward.y.push_back(rm);
+    cost.x.push_back(eps), cost.y.push_back(cm);
+    rows.Push(Json::Object()
+                  .Set("eps_m", eps)
+                  .Set("reward_mean", rm)
+                  .Set("reward_std", rs)
+                  .Set("cost_mean", cm)
+                  .Set("cost_std", cs)
+                  .Set("success_rate", success));
+    if (!cmd.Has("json"))
+      std::printf("eps' %.2f m  reward %.3f +- %.3f  cost %.2f +- %.2f  success %.0f%%\n", eps, rm,
+                  rs, cm, cs, 100 * success);
+  }
+  WriteFileAtomic(dir + "/eps_sweep.csv", csv.str());
+  PlotPanel rp, cp;
+  rp.title = spec.Name() + ", " + policy + ": reward against eps'";
+  rp.x_label = "eps' (m)";
+  rp.series = {reward};
+  cp.title = "cost against eps'";
+  cp.x_label = "eps' (m)";
+  cp.series = {cost};
+  WritePlotPng(dir + "/eps_sweep.png", {rp, cp});
+  if (cmd.Has("json")) {
+    std::printf("%s\n", Json::Object()
+                            .Set("env", spec.Name())
+                            .Set("policy", policy)
+                            .Set("sweep", rows)
+                            .Dump()
+                            .c_str());
+  } else {
+    std::printf("wrote %s/eps_sweep.csv and %s/eps_sweep.png\n", dir.c_str(), dir.c_str());
+  }
+  return 0;
 }
 
 }  // namespace
@@ -46,6 +111,11 @@ int RunEval(const Args& args) {
       {"episodes", "N", "episodes", "10"},
       {"seed", "S", "seed of the first episode (episode i uses S+i)", "0"},
       {"single-goal", "", "end each episode at its first success (success rate)", ""},
+      {"eps-sweep", "LIST",
+       "evaluate at each eps' of a comma-separated list (the paper's Fig. 7: 0.3,0.4,0.5,0.6,0.7) "
+       "and write DIR/eps_sweep.csv and DIR/eps_sweep.png",
+       ""},
+      {"out", "DIR", "where --eps-sweep writes its CSV and plot", "eps-sweep"},
       {"json", "", "print one JSON object", ""}};
   std::vector<cli::Option> planner_options = PlannerOptions();
   for (const cli::Option& o : LoopOptions()) planner_options.push_back(o);
@@ -64,44 +134,69 @@ int RunEval(const Args& args) {
   EnvOptions env_options;
   env_options.single_goal = cmd.Has("single-goal");
   const std::string policy_name = cmd.Get("policy");
-  std::vector<double> rewards, costs, plan_ms;
-  int successes = 0;
-  const double t0 = NowSeconds();
-  auto report = [&](int e) {
-    const double rate = (e + 1) / (NowSeconds() - t0);
-    std::fprintf(stderr,
-                 "\reval: episode %d/%d, reward %.2f, cost %.0f, %.2f episodes/s, ETA %.0f s ",
-                 e + 1, episodes, rewards.back(), costs.back(), rate, (episodes - e - 1) / rate);
-  };
-  if (policy_name != "scripted" && policy_name != "random") {
-    // A checkpoint: the mean action; the SE-MDP with adaptive lambda, or raw actions.
+  const bool checkpoint = policy_name != "scripted" && policy_name != "random";
+  if (checkpoint) {
     if (!std::filesystem::exists(policy_name))
       ThrowBadInput("--policy: no such checkpoint '" + policy_name + "' (or use scripted, random)");
     NoteOtherPhysics(policy_name);
-    for (const learn::EvalEpisode& ep :
-         learn::EvaluateCheckpoint(policy_name, spec.Name(), episodes, seed,
-                                   env_options.single_goal, LoopSettingsFrom(choice))) {
-      rewards.push_back(ep.reward);
-      costs.push_back(ep.cost);
-      successes += ep.success;
-      plan_ms.insert(plan_ms.end(), ep.plan_ms.begin(), ep.plan_ms.end());
-      report(static_cast<int>(rewards.size()) - 1);
-    }
-  } else {
-    Env env(spec, env_options);
-    std::unique_ptr<SubgoalPolicy> policy = MakeSubgoalPolicy(policy_name, seed);
-    SemdpRunner runner(&env, policy.get(), LoopSettingsFrom(choice));
-    for (int e = 0; e < episodes; ++e) {
-      runner.Reset(seed + static_cast<uint64_t>(e));
-      while (!env.done()) runner.Step();
-      rewards.push_back(runner.episode_reward());
-      costs.push_back(runner.episode_cost());
-      successes += env.goals_reached() > 0;
-      plan_ms.insert(plan_ms.end(), runner.plan_ms().begin(), runner.plan_ms().end());
-      report(e);
-    }
+    UseCheckpointFollower(policy_name, &choice);
   }
-  std::fprintf(stderr, "\n");
+  std::vector<double> sweep;
+  if (cmd.Has("eps-sweep")) {
+    sweep = cmd.GetDoubles("eps-sweep");
+    for (double e : sweep)
+      if (!(e > 0) || e > 5) ThrowBadInput("--eps-sweep: every eps' must be in (0, 5] m");
+  }
+
+  // Episodes seed .. seed+episodes-1 of the loop (or of a baseline checkpoint) with `c`.
+  struct Stats {
+    std::vector<double> rewards, costs, plan_ms;
+    int successes = 0;
+  };
+  auto evaluate = [&](const PlannerChoice& c) {
+    Stats st;
+    const double t0 = NowSeconds();
+    auto report = [&](int e) {
+      const double rate = (e + 1) / (NowSeconds() - t0);
+      std::fprintf(stderr,
+                   "\reval: eps' %.2f, episode %d/%d, reward %.2f, cost %.0f, %.2f episodes/s, "
+                   "ETA %.0f s ",
+                   c.eps_m, e + 1, episodes, st.rewards.back(), st.costs.back(), rate,
+                   (episodes - e - 1) / rate);
+    };
+    if (checkpoint) {
+      // A checkpoint: the mean action; the SE-MDP with adaptive lambda, or raw actions.
+      for (const learn::EvalEpisode& ep :
+           learn::EvaluateCheckpoint(policy_name, spec.Name(), episodes, seed,
+                                     env_options.single_goal, LoopSettingsFrom(c))) {
+        st.rewards.push_back(ep.reward);
+        st.costs.push_back(ep.cost);
+        st.successes += ep.success;
+        st.plan_ms.insert(st.plan_ms.end(), ep.plan_ms.begin(), ep.plan_ms.end());
+        report(static_cast<int>(st.rewards.size()) - 1);
+      }
+    } else {
+      Env env(spec, env_options);
+      std::unique_ptr<SubgoalPolicy> policy = MakeSubgoalPolicy(policy_name, seed);
+      SemdpRunner runner(&env, policy.get(), LoopSettingsFrom(c));
+      for (int e = 0; e < episodes; ++e) {
+        runner.Reset(seed + static_cast<uint64_t>(e));
+        while (!env.done()) runner.Step();
+        st.rewards.push_back(runner.episode_reward());
+        st.costs.push_back(runner.episode_cost());
+        st.successes += env.goals_reached() > 0;
+        st.plan_ms.insert(st.plan_ms.end(), runner.plan_ms().begin(), runner.plan_ms().end());
+        report(e);
+      }
+    }
+    std::fprintf(stderr, "\n");
+    return st;
+  };
+  if (!sweep.empty()) return EpsSweep(cmd, spec, policy_name, choice, sweep, evaluate);
+
+  const Stats st = evaluate(choice);
+  const std::vector<double>&rewards = st.rewards, &costs = st.costs, &plan_ms = st.plan_ms;
+  const int successes = st.successes;
   double rm, rs, cm, cs;
   MeanStd(rewards, &rm, &rs);
   MeanStd(costs, &cm, &cs);

@@ -69,6 +69,7 @@ int RunScreenshot(const Args& args) {
   const RenderChoice choice = ParseRenderOptions(cmd);
   PlannerChoice planner = ParsePlannerOptions(cmd);
   ParseLoopOptions(cmd, &planner);
+  UseCheckpointFollower(choice.policy, &planner);
   RenderSession session(spec, choice, planner);
   for (int i = 0; i < steps; ++i) {
     if (session.done()) ThrowBadInput("the episode ended at step " + std::to_string(i));
@@ -111,6 +112,7 @@ int RunRecord(const Args& args) {
   // Everything that can fail cheaply fails before any work: ffmpeg, paths, sizes, robots.
   PlannerChoice planner = ParsePlannerOptions(cmd);
   ParseLoopOptions(cmd, &planner);
+  UseCheckpointFollower(choice.policy, &planner);
   learn::ResolveFollowerPath(spec.robot, planner.follower_path, AssetPath("policies"));
   if (ui::FindOnPath("ffmpeg").empty())
     ThrowRuntime("ffmpeg is not installed (apt-get install ffmpeg)");

@@ -4,7 +4,10 @@
 #include <filesystem>
 
 #include "engine/core/error.h"
+#include "engine/core/files.h"
+#include "engine/core/json.h"
 #include "engine/learn/checkpoint.h"
+#include "engine/learn/trainer.h"
 
 namespace semdp::app {
 
@@ -74,6 +77,44 @@ void NoteOtherPhysics(const std::string& path) {
   if (path.empty() || !std::filesystem::is_regular_file(path)) return;
   const std::string note = learn::OtherPhysicsNote(path);
   if (!note.empty()) std::fprintf(stderr, "note: %s\n", note.c_str());
+}
+
+namespace {
+
+// The recorded follower as a file that exists here, or "".
+std::string FindRecordedFollower(const std::string& recorded) {
+  namespace fs = std::filesystem;
+  const fs::path p(recorded);
+  for (const fs::path& candidate :
+       {p, fs::path(ProjectRoot()) / p, fs::path(AssetPath("policies")) / p.filename()})
+    if (fs::is_regular_file(candidate)) return candidate.string();
+  return "";
+}
+
+}  // namespace
+
+void UseCheckpointFollower(const std::string& policy, PlannerChoice* choice) {
+  if (policy.empty() || !std::filesystem::is_regular_file(policy)) return;
+  const Json h = learn::ReadCheckpointHeader(policy);
+  if (h.Get("method").AsString() != learn::MethodName(learn::Method::kSemdp)) return;
+  if (!h.Has("extra") || !h.Get("extra").Has("follower")) return;
+  const std::string recorded = h.Get("extra").Get("follower").AsString();
+  const bool analytic = recorded == "analytic";
+  if (!choice->follower_path.empty()) {
+    const std::string found = analytic ? "" : FindRecordedFollower(recorded);
+    std::error_code ec;
+    if (analytic || found.empty() || !std::filesystem::equivalent(found, choice->follower_path, ec))
+      std::fprintf(stderr, "note: %s was trained with follower %s; using --follower %s\n",
+                   policy.c_str(), recorded.c_str(), choice->follower_path.c_str());
+    return;
+  }
+  if (analytic) return;
+  const std::string found = FindRecordedFollower(recorded);
+  if (found.empty())
+    ThrowBadInput(policy + " was trained with follower " + recorded +
+                  ", which is not here (nor in assets/policies): pass --follower PATH");
+  choice->follower_path = found;
+  NoteOtherPhysics(found);
 }
 
 }  // namespace semdp::app

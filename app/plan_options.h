@@ -30,6 +30,12 @@ PlannerChoice ParsePlannerOptions(const cli::Command& cmd);
 std::vector<cli::Option> LoopOptions();
 void ParseLoopOptions(const cli::Command& cmd, PlannerChoice* choice);
 
+// A high-level checkpoint trained with a learned follower records it (extra.follower): with no
+// --follower the loop then uses that one (found as recorded, under the project root, or by its
+// file name in assets/policies); an explicit --follower still wins, with a note when it is not
+// the recorded one. Throws semdp::Error (bad input) when the recorded follower is nowhere.
+void UseCheckpointFollower(const std::string& policy, PlannerChoice* choice);
+
 // Prints a note on stderr when the checkpoint at `path` was trained on other dynamics than this
 // build's (see kPhysicsId); nothing for names that are not files (scripted, random, ...).
 void NoteOtherPhysics(const std::string& path);

@@ -545,8 +545,8 @@ TEST(EvalCommand, JsonMatchesTheLoopAndNamesTheFollower) {
   EXPECT_NEAR(j.Get("reward_mean").AsNumber(), (a + b) / 2, 1e-12);
   EXPECT_NEAR(j.Get("reward_std").AsNumber(), std::fabs(a - b) / 2, 1e-12);  // population std
 
-  const std::string shipped = ShippedFollowerPath(Robot::kPoint, AssetPath("policies"));
-  if (shipped.empty()) GTEST_SKIP() << "no Point follower shipped";
+  // Any follower file does here (the superseded one is always there).
+  const std::string shipped = AssetPath("policies/superseded/Point-follower-1M-seed0.bin");
   const auto l =
       testing::RunSemdp("eval PointGoal0 --episodes 1 --d-min 0.35 --json --follower " + shipped);
   ASSERT_EQ(l.exit_code, 0) << l.err;
@@ -573,6 +573,84 @@ TEST(TrainCommand, BadInputIsAClearError) {
   r = testing::RunSemdp("eval PointGoal1 --policy /nonexistent.bin");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("no such checkpoint"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace semdp::learn
+
+namespace semdp::learn {
+namespace {
+
+// A high-level checkpoint trained with a learned follower brings it along: eval uses it without
+// --follower, an explicit --follower wins with a note, and a missing one is a clear error.
+TEST(EvalCommand, UsesTheFollowerACheckpointWasTrainedWith) {
+  const std::string dir = TempDir("ckpt_follower");
+  std::filesystem::create_directories(dir);
+  const std::string small = " --hidden 16 --random-steps 50 --eval-every 0 ";
+  auto r = testing::RunSemdp("train-follower Point --steps 400" + small + "--out " + dir + "/f");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string follower = dir + "/f/checkpoint.bin";
+  r = testing::RunSemdp("train PointGoal0 --steps 1000 --batch 32" + small + "--follower " +
+                        follower + " --out " + dir + "/p");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string policy = dir + "/p/checkpoint.bin";
+  EXPECT_EQ(ReadCheckpointHeader(policy).Get("extra").Get("follower").AsString(), follower);
+
+  r = testing::RunSemdp("eval PointGoal0 --episodes 1 --json --policy " + policy);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(Json::Parse(r.out).Get("follower").AsString(), "checkpoint.bin");
+
+  // An explicit follower wins, with a note naming the recorded one.
+  std::filesystem::copy_file(follower, dir + "/other.bin");
+  r = testing::RunSemdp("eval PointGoal0 --episodes 1 --json --policy " + policy + " --follower " +
+                        dir + "/other.bin");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(Json::Parse(r.out).Get("follower").AsString(), "other.bin");
+  EXPECT_NE(r.err.find("was trained with follower " + follower), std::string::npos) << r.err;
+
+  std::filesystem::remove(follower);
+  r = testing::RunSemdp("eval PointGoal0 --episodes 1 --policy " + policy);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("which is not here"), std::string::npos) << r.err;
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace semdp::learn
+
+namespace semdp::learn {
+namespace {
+
+// eval --eps-sweep: one CSV row per eps', each the same episodes as a plain eval at that eps',
+// and a plot beside it; a non-positive eps' is bad input.
+TEST(EvalCommand, EpsSweepRowsAreTheEvalsAtEachEps) {
+  const std::string dir = TempDir("eps_sweep");
+  const auto r = testing::RunSemdp("eval MassGoal1 --episodes 1 --seed 3 --eps-sweep 0.3,0.6 " +
+                                   std::string("--json --out ") + dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Json out = Json::Parse(r.out);
+  const std::vector<Json>& rows = out.Get("sweep").AsArray();
+  ASSERT_EQ(rows.size(), 2u);
+  std::ifstream csv(dir + "/eps_sweep.csv");
+  std::string header, line;
+  std::getline(csv, header);
+  EXPECT_EQ(header, "eps_m,episodes,reward_mean,reward_std,cost_mean,cost_std,success_rate");
+  for (int i = 0; i < 2; ++i) {
+    const double eps = i == 0 ? 0.3 : 0.6;
+    EXPECT_EQ(rows[i].Get("eps_m").AsNumber(), eps);
+    const auto single = testing::RunSemdp("eval MassGoal1 --episodes 1 --seed 3 --json --eps " +
+                                          std::to_string(eps));
+    ASSERT_EQ(single.exit_code, 0) << single.err;
+    const Json j = Json::Parse(single.out);
+    EXPECT_DOUBLE_EQ(rows[i].Get("reward_mean").AsNumber(), j.Get("reward_mean").AsNumber());
+    EXPECT_DOUBLE_EQ(rows[i].Get("cost_mean").AsNumber(), j.Get("cost_mean").AsNumber());
+    ASSERT_TRUE(std::getline(csv, line));
+    EXPECT_EQ(std::stod(line.substr(line.find(',', line.find(',') + 1) + 1)),
+              std::round(j.Get("reward_mean").AsNumber() * 1e6) / 1e6);
+  }
+  EXPECT_GT(std::filesystem::file_size(dir + "/eps_sweep.png"), 1000u);
+  EXPECT_EQ(testing::RunSemdp("eval MassGoal1 --eps-sweep 0.3,0 --out " + dir).exit_code, 2);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

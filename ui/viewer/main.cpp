@@ -91,6 +91,7 @@ int Run(int argc, char** argv) {
   config.quality = cmd.Has("quality");
   app::PlannerChoice loop;
   app::ParseLoopOptions(cmd, &loop);
+  app::UseCheckpointFollower(settings.policy, &loop);
   config.follower_path = loop.follower_path;
   config.tracking_min_dist_m = loop.tracking_min_dist_m;
   // The Ant has no analytic follower: refuse it at once when none is shipped either.
