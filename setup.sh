@@ -16,7 +16,7 @@ PACKAGES=(
   cmake g++ make pkg-config git clang-format
   libmujoco-dev libqhull-dev libeigen3-dev coinor-libipopt-dev
   libglfw3-dev libimgui-dev libosmesa6-dev libgl-dev libstb-dev
-  libgtest-dev libopenblas-dev
+  libgtest-dev libopenblas-dev nlohmann-json3-dev
   ffmpeg xvfb xauth
 )
 

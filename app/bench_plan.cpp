@@ -58,13 +58,13 @@ int BenchPlan(const Args& args) {
                    "plan. Times are per plan for the whole lambda schedule, traces without\n"
                    "iterates (as the training loop runs).",
                    {},
-                   {{"states", "K", "number of states", "2000"},
+                   {{"states", "K", "number of states (1..1000000)", "2000"},
                     {"seed", "S", "seed of the episodes and subgoals", "1"},
                     {"obstacles", "lidar|truth", "obstacle points", "lidar"},
                     {"ipopt-cold", "", "also run ipopt from a straight line (slow)", ""},
                     {"json", "", "print a JSON list of per-solver results", ""}});
   if (!cmd.Parse(args)) return 0;
-  const int count = cmd.GetInt("states", 1);
+  const int count = cmd.GetInt("states", 1, 1000000);
   const bool json = cmd.Has("json");
   const std::vector<PlanProblem> problems =
       CollectStates(count, static_cast<uint64_t>(cmd.GetInt64("seed", 0)),

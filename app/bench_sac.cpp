@@ -9,6 +9,7 @@
 #include "engine/core/clock.h"
 #include "engine/core/json.h"
 #include "engine/env/env.h"
+#include "engine/learn/checkpoint.h"
 #include "engine/learn/gemm.h"
 #include "engine/learn/sac.h"
 
@@ -29,22 +30,23 @@ double NetFlops(const std::vector<int>& sizes, int batch) {
 }  // namespace
 
 int BenchSac(const Args& args) {
-  cli::Command cmd("bench sac",
-                   "SAC updates per second (twin critics, actor, temperature, targets) at the\n"
-                   "PointPush1 observation size, and the float GEMM rate of this machine in the\n"
-                   "same run as the baseline.",
-                   {},
-                   {{"batch", "B", "minibatch size", "256"},
-                    {"hidden", "H", "hidden units per layer (two layers)", "256"},
-                    {"updates", "N", "updates to time (after 20 warm-up updates)", "300"},
-                    {"json", "", "print {updates_per_s, batch, hidden, ...} as JSON", ""}});
+  cli::Command cmd(
+      "bench sac",
+      "SAC updates per second (twin critics, actor, temperature, targets) at the\n"
+      "PointPush1 observation size, and the float GEMM rate of this machine in the\n"
+      "same run as the baseline.",
+      {},
+      {{"batch", "B", "minibatch size (1..65536)", "256"},
+       {"hidden", "H", "hidden units per layer, two layers (1..4096)", "256"},
+       {"updates", "N", "updates to time after 20 warm-up updates (1..1000000)", "300"},
+       {"json", "", "print {updates_per_s, batch, hidden, ...} as JSON", ""}});
   if (!cmd.Parse(args)) return 0;
   learn::SacConfig c;
   c.obs_dim = Env(ParseEnvName("PointPush1")).obs_dim();
   c.act_dim = 2;
-  c.batch = cmd.GetInt("batch", 1);
-  c.hidden = cmd.GetInt("hidden", 1);
-  const int n = cmd.GetInt("updates", 1);
+  c.batch = cmd.GetInt("batch", 1, static_cast<int>(learn::kMaxBatch));
+  c.hidden = cmd.GetInt("hidden", 1, static_cast<int>(learn::kMaxHidden));
+  const int n = cmd.GetInt("updates", 1, 1000000);
   learn::SacAgent agent(c, 1);
   learn::ReplayBuffer buf(c.obs_dim, c.act_dim, 20000);
   Rng rng(2);

@@ -26,8 +26,8 @@ long long ParseInt(const std::string& text, const std::string& what) {
   errno = 0;
   char* end = nullptr;
   const long long v = std::strtoll(text.c_str(), &end, 10);
-  if (end != text.c_str() + text.size() || errno == ERANGE)
-    ThrowBadInput(what + ": '" + text + "' is not an integer");
+  if (end != text.c_str() + text.size()) ThrowBadInput(what + ": '" + text + "' is not an integer");
+  if (errno == ERANGE) ThrowBadInput(what + ": '" + text + "' is out of range");
   return v;
 }
 
@@ -116,18 +116,17 @@ std::string Command::Get(const std::string& name) const {
   return it != values_.end() ? it->second : o.default_value;
 }
 
-long long Command::GetInt64(const std::string& name, long long min_value) const {
+long long Command::GetInt64(const std::string& name, long long min_value,
+                            long long max_value) const {
   const long long v = ParseInt(Get(name), "--" + name);
-  if (v < min_value)
-    ThrowBadInput("--" + name + ": " + std::to_string(v) + " is below the minimum " +
-                  std::to_string(min_value));
+  if (v < min_value || v > max_value)
+    ThrowBadInput("--" + name + ": " + std::to_string(v) + " is outside " +
+                  std::to_string(min_value) + ".." + std::to_string(max_value));
   return v;
 }
 
-int Command::GetInt(const std::string& name, int min_value) const {
-  const long long v = GetInt64(name, min_value);
-  if (v > 2147483647LL) ThrowBadInput("--" + name + ": " + std::to_string(v) + " is too large");
-  return static_cast<int>(v);
+int Command::GetInt(const std::string& name, int min_value, int max_value) const {
+  return static_cast<int>(GetInt64(name, min_value, max_value));
 }
 
 double Command::GetDouble(const std::string& name) const {

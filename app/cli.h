@@ -28,8 +28,10 @@ class Command {
   const std::string& Positional(size_t i) const { return positional_values_.at(i); }
   bool Has(const std::string& name) const;
   std::string Get(const std::string& name) const;  // value or declared default
-  int GetInt(const std::string& name, int min_value) const;
-  long long GetInt64(const std::string& name, long long min_value) const;
+  // Integers within [min_value, max_value]; outside it is a bad-input error that names both.
+  int GetInt(const std::string& name, int min_value, int max_value = 2147483647) const;
+  long long GetInt64(const std::string& name, long long min_value,
+                     long long max_value = 9223372036854775807LL) const;
   double GetDouble(const std::string& name) const;                // finite
   std::vector<double> GetDoubles(const std::string& name) const;  // comma-separated, may be NaN
 

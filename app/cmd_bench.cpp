@@ -22,8 +22,8 @@ int BenchEnv(const Args& args) {
       "baseline is 10 bare mj_step calls on the same model in the same run.",
       {},
       {{"env", "ENV", "measure only this environment", ""},
-       {"steps", "N", "env steps per repeat", "20000"},
-       {"repeats", "R", "repeats (the median is reported)", "5"},
+       {"steps", "N", "env steps per repeat (1..10000000)", "20000"},
+       {"repeats", "R", "repeats, the median is reported (1..1000)", "5"},
        {"json", "", "print a JSON list of {env, steps_per_s, ...}", ""}});
   if (!cmd.Parse(args)) return 0;
   std::vector<EnvSpec> specs;
@@ -32,7 +32,7 @@ int BenchEnv(const Args& args) {
   } else {
     for (Robot r : AllRobots()) specs.push_back({r, Task::kPush, 1});
   }
-  const int steps = cmd.GetInt("steps", 1), repeats = cmd.GetInt("repeats", 1);
+  const int steps = cmd.GetInt("steps", 1, 10000000), repeats = cmd.GetInt("repeats", 1, 1000);
   const bool json = cmd.Has("json");
   Json out = Json::Array();
   if (!json)

@@ -48,14 +48,14 @@ int RunInspect(const Args& args) {
       "robot pose, objects, LiDAR per object type, the observation, reward, cost and done.",
       {"ENV"},
       {{"seed", "S", "reset seed", "0"},
-       {"steps", "N", "env steps to take after reset", "0"},
+       {"steps", "N", "env steps to take after reset (0..1000000)", "0"},
        {"action", "a,b,...", "action for every step, one value per actuator", "zeros"},
        {"single-goal", "", "end the episode at the first success", ""},
        {"json", "", "print one JSON object", ""}});
   if (!cmd.Parse(args)) return 0;
   const EnvSpec spec = ParseEnvName(cmd.Positional(0));
   const long long seed = cmd.GetInt64("seed", 0);
-  const int steps = cmd.GetInt("steps", 0);
+  const int steps = cmd.GetInt("steps", 0, 1000000);
   EnvOptions options;
   options.single_goal = cmd.Has("single-goal");
   Env env(spec, options);

@@ -108,7 +108,7 @@ LoopSettings LoopSettingsFrom(const PlannerChoice& c) {
 int RunEval(const Args& args) {
   std::vector<cli::Option> options = {
       {"policy", "NAME|PATH", "scripted | random | a checkpoint from semdp train", "scripted"},
-      {"episodes", "N", "episodes", "10"},
+      {"episodes", "N", "episodes (1..100000)", "10"},
       {"seed", "S", "seed of the first episode (episode i uses S+i)", "0"},
       {"single-goal", "", "end each episode at its first success (success rate)", ""},
       {"eps-sweep", "LIST",
@@ -127,7 +127,7 @@ int RunEval(const Args& args) {
                    {"ENV"}, options);
   if (!cmd.Parse(args)) return 0;
   const EnvSpec spec = ParseEnvName(cmd.Positional(0));
-  const int episodes = cmd.GetInt("episodes", 1);
+  const int episodes = cmd.GetInt("episodes", 1, 100000);
   const uint64_t seed = static_cast<uint64_t>(cmd.GetInt64("seed", 0));
   PlannerChoice choice = ParsePlannerOptions(cmd);
   ParseLoopOptions(cmd, &choice);

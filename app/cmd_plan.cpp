@@ -25,7 +25,7 @@ Json Points(const std::vector<Vec2>& pts) {
 int RunPlan(const Args& args) {
   std::vector<cli::Option> options = {
       {"seed", "S", "reset seed", "0"},
-      {"steps", "N", "env steps (zero action) before planning", "0"},
+      {"steps", "N", "env steps (zero action) before planning (0..1000000)", "0"},
       {"subgoal", "X,Y", "subgoal in the robot's ego frame, each within [-2, 2] m", ""},
       {"json", "", "print one JSON object", ""}};
   const std::vector<cli::Option> planner_options = PlannerOptions();
@@ -45,7 +45,7 @@ int RunPlan(const Args& args) {
       ThrowBadInput("--subgoal: " + FormatNumber(v) + " is outside the policy's range [-2, 2]");
   }
   const PlannerChoice choice = ParsePlannerOptions(cmd);
-  const int steps = cmd.GetInt("steps", 0);
+  const int steps = cmd.GetInt("steps", 0, 1000000);
 
   Env env(spec);
   env.reset(static_cast<uint64_t>(cmd.GetInt64("seed", 0)));

@@ -57,7 +57,7 @@ int RunScreenshot(const Args& args) {
                    "(OSMesa): the scene, the overlays and, with --ui, the debugger's panels.",
                    {"ENV"},
                    Merge(Merge({{"out", "FILE.png", "where to write the image (required)", ""},
-                                {"steps", "N", "env steps before the frame", "0"}},
+                                {"steps", "N", "env steps before the frame (0..1000000)", "0"}},
                                RenderOptions("1280x720")),
                          Merge(PlannerOptions(), LoopOptions())));
   if (!cmd.Parse(args)) return 0;
@@ -65,7 +65,7 @@ int RunScreenshot(const Args& args) {
   if (!cmd.Has("out")) ThrowBadInput("--out FILE.png is required");
   const std::string out = cmd.Get("out");
   ui::CheckWritable(out);
-  const int steps = cmd.GetInt("steps", 0);
+  const int steps = cmd.GetInt("steps", 0, 1000000);
   const RenderChoice choice = ParseRenderOptions(cmd);
   PlannerChoice planner = ParsePlannerOptions(cmd);
   ParseLoopOptions(cmd, &planner);
@@ -93,9 +93,9 @@ int RunRecord(const Args& args) {
       "reward, cost, lambda, rounds, min clearance, plan ms, subgoal).",
       {"ENV"},
       Merge(Merge({{"out", "FILE.mp4", "where to write the video (required)", ""},
-                   {"episodes", "N", "whole episodes to record (seeds S, S+1, ...)", "1"},
-                   {"frames", "F", "record F frames instead of whole episodes", ""},
-                   {"fps", "R", "frames per second of the video", "30"}},
+                   {"episodes", "N", "whole episodes to record (seeds S, S+1, ...; 1..1000)", "1"},
+                   {"frames", "F", "record F frames instead of whole episodes (1..1000000)", ""},
+                   {"fps", "R", "frames per second of the video (1..240)", "30"}},
                   RenderOptions("640x360")),
             Merge(PlannerOptions(), LoopOptions())));
   if (!cmd.Parse(args)) return 0;
@@ -105,9 +105,9 @@ int RunRecord(const Args& args) {
   const std::string sidecar = out.size() > 4 && out.substr(out.size() - 4) == ".mp4"
                                   ? out.substr(0, out.size() - 4) + ".jsonl"
                                   : out + ".jsonl";
-  const int episodes = cmd.GetInt("episodes", 1);
-  const int frames_wanted = cmd.Has("frames") ? cmd.GetInt("frames", 1) : -1;
-  const int fps = cmd.GetInt("fps", 1);
+  const int episodes = cmd.GetInt("episodes", 1, 1000);
+  const int frames_wanted = cmd.Has("frames") ? cmd.GetInt("frames", 1, 1000000) : -1;
+  const int fps = cmd.GetInt("fps", 1, 240);
   const RenderChoice choice = ParseRenderOptions(cmd);
   // Everything that can fail cheaply fails before any work: ffmpeg, paths, sizes, robots.
   PlannerChoice planner = ParsePlannerOptions(cmd);
@@ -159,14 +159,14 @@ int BenchRender(const Args& args) {
                    "whole recording frame (env step + plan + render + read-back).",
                    {},
                    {{"size", "WxH", "frame size", "640x360"},
-                    {"frames", "F", "frames per measurement", "200"},
+                    {"frames", "F", "frames per measurement (10..100000)", "200"},
                     {"ui", "", "include the panels", ""},
                     {"json", "", "print {fps, size} and the parts as JSON", ""}});
   if (!cmd.Parse(args)) return 0;
   RenderChoice choice;
   cli::ParseSize(cmd.Get("size"), "--size", &choice.width, &choice.height);
   choice.ui = cmd.Has("ui");
-  const int frames = cmd.GetInt("frames", 10);
+  const int frames = cmd.GetInt("frames", 10, 100000);
   PlannerChoice planner;
   planner.settings = PlannerSettings::Tuned();
   RenderSession session(ParseEnvName("PointPush1"), choice, planner);

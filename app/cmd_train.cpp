@@ -9,6 +9,7 @@
 #include "app/cli.h"
 #include "app/commands.h"
 #include "app/plan_options.h"
+#include "engine/learn/checkpoint.h"
 #include "engine/learn/gemm.h"
 #include "engine/learn/trainer.h"
 
@@ -58,15 +59,15 @@ void ReportEnd(bool finished, const learn::TrainOptions& o, const char* command)
 
 // The options both training commands read the same way (their defaults differ).
 void ReadRunOptions(const cli::Command& cmd, learn::TrainOptions* o) {
-  o->env_steps = cmd.GetInt64("steps", 1);
+  o->env_steps = cmd.GetInt64("steps", 1, 1000000000000LL);
   o->seed = static_cast<uint64_t>(cmd.GetInt64("seed", 0));
   o->resume = cmd.Has("resume");
-  o->eval_every = cmd.GetInt64("eval-every", 0);
-  o->eval_episodes = cmd.GetInt("eval-episodes", 1);
-  o->checkpoint_every = cmd.GetInt64("checkpoint-every", 1);
+  o->eval_every = cmd.GetInt64("eval-every", 0, 1000000000000LL);
+  o->eval_episodes = cmd.GetInt("eval-episodes", 1, 1000);
+  o->checkpoint_every = cmd.GetInt64("checkpoint-every", 1, 1000000000000LL);
   o->save_replay = !cmd.Has("no-replay");
   o->sac.random_steps = cmd.GetInt("random-steps", 0);
-  o->sac.hidden = cmd.GetInt("hidden", 1);
+  o->sac.hidden = cmd.GetInt("hidden", 1, static_cast<int>(learn::kMaxHidden));
 }
 
 }  // namespace
@@ -86,9 +87,9 @@ int RunTrain(const Args& args) {
        "250000"},
       {"no-replay", "", "do not save DIR/replay.bin (a resumed run then restarts it empty)", ""},
       {"random-steps", "N", "uniform actions first (high-level steps for semdp)", "10000"},
-      {"batch", "B", "SAC minibatch", "256"},
-      {"hidden", "H", "hidden units per layer", "256"},
-      {"replay", "N", "replay capacity", "1000000"},
+      {"batch", "B", "SAC minibatch (1..65536)", "256"},
+      {"hidden", "H", "hidden units per layer (1..4096)", "256"},
+      {"replay", "N", "replay capacity (1..20000000)", "1000000"},
       {"adaptive-lambda", "", "adapt lambda while training too (authors' code: fixed 1)", ""},
       {"cost-limit", "C", "sac-lagrangian: cost per episode to stay under", "25"}};
   std::vector<cli::Option> planner_options = PlannerOptions();
@@ -106,8 +107,8 @@ int RunTrain(const Args& args) {
   o.out_dir = cmd.Has("out") ? cmd.Get("out")
                              : "runs/" + o.env + "-" + learn::MethodName(o.method) + "-" +
                                    std::to_string(o.seed);
-  o.sac.batch = cmd.GetInt("batch", 1);
-  o.sac.replay_capacity = cmd.GetInt("replay", 1);
+  o.sac.batch = cmd.GetInt("batch", 1, static_cast<int>(learn::kMaxBatch));
+  o.sac.replay_capacity = cmd.GetInt("replay", 1, static_cast<int>(learn::kMaxReplay));
   o.adaptive_lambda_in_training = cmd.Has("adaptive-lambda");
   o.cost_limit = cmd.GetDouble("cost-limit");
   PlannerChoice planner = ParsePlannerOptions(cmd);
@@ -150,7 +151,7 @@ int RunTrainFollower(const Args& args) {
         "100000"},
        {"no-replay", "", "do not save DIR/replay.bin (a resumed run then restarts it empty)", ""},
        {"random-steps", "N", "uniform actions first", "10000"},
-       {"hidden", "H", "hidden units per layer (paper 256, authors' code 512)", "256"}});
+       {"hidden", "H", "hidden units per layer (paper 256, authors' code 512; 1..4096)", "256"}});
   if (!cmd.Parse(args)) return 0;
   std::string robot = cmd.Positional(0);
   for (char& c : robot) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));

@@ -20,9 +20,9 @@ std::vector<cli::Option> PlannerOptions() {
       {"lambda-max", "M", "largest Lagrange multiplier", "1024"},
       {"escalation", "F", "lambda factor after an infeasible round", "2"},
       {"margin", "D", "hinge margin above eps', m (preset: tuned 0.05, paper 0.01)", ""},
-      {"iterations", "K", "LM iterations per round (both presets: 10)", ""},
+      {"iterations", "K", "LM iterations per round (both presets: 10; at most 1000)", ""},
       {"init", "cold|straight|warm", "first iterate (both presets: cold)", ""},
-      {"waypoints", "N", "number of waypoints", "30"},
+      {"waypoints", "N", "number of waypoints (2..500)", "30"},
       {"fixed-lambda", "", "one round at lambda0 (training mode of the authors' code)", ""},
       {"obstacles", "lidar|truth", "obstacle points from LiDAR or the true positions", "lidar"}};
 }
@@ -43,7 +43,8 @@ PlannerChoice ParsePlannerOptions(const cli::Command& cmd) {
   c.settings.escalation = cmd.GetDouble("escalation");
   bool custom = cmd.Has("lambda0") || cmd.Has("lambda-max") || cmd.Has("escalation");
   if (cmd.Has("margin")) c.settings.hinge_margin_m = cmd.GetDouble("margin");
-  if (cmd.Has("iterations")) c.settings.max_iterations = cmd.GetInt("iterations", 1);
+  if (cmd.Has("iterations"))
+    c.settings.max_iterations = cmd.GetInt("iterations", 1, kMaxPlannerIterations);
   if (cmd.Has("init")) c.settings.init = ParseInitMode(cmd.Get("init"));
   if (c.settings.init == InitMode::kWarm)
     ThrowBadInput("--init warm needs a previous plan; use it from the viewer or the loop");
@@ -51,7 +52,7 @@ PlannerChoice ParsePlannerOptions(const cli::Command& cmd) {
   custom = custom || cmd.Has("margin") || cmd.Has("iterations") || cmd.Has("init") ||
            cmd.Has("fixed-lambda");
   if (custom) c.settings.preset_name = preset + "+custom";
-  c.waypoints = cmd.GetInt("waypoints", 2);
+  c.waypoints = cmd.GetInt("waypoints", 2, kMaxWaypoints);
   c.obstacles = ParseObstacleSource(cmd.Get("obstacles"));
   if (!(c.eps_m > 0)) ThrowBadInput("--eps must be positive");
   return c;

@@ -11,8 +11,14 @@ namespace semdp {
 std::string ProjectRoot();
 std::string AssetPath(const std::string& relative);
 
-// Throws semdp::Error (runtime) with the path and the reason on failure.
-std::string ReadFile(const std::string& path);
+// Whole files, from regular files only (never a FIFO, device or directory, which could block
+// or never end) of at most `max_bytes`.
+constexpr long long kMaxUserFileBytes = 256LL << 20;  // checkpoints, scripts, settings, logs
+// The project's own files (assets, shaders): throws semdp::Error (runtime) on failure.
+std::string ReadFile(const std::string& path, long long max_bytes = kMaxUserFileBytes);
+// A file the user named: throws semdp::Error (bad input) for a missing, special, oversized or
+// unreadable file, with the path and the reason in one line.
+std::string ReadUserFile(const std::string& path, long long max_bytes = kMaxUserFileBytes);
 void WriteFileAtomic(const std::string& path, const std::string& contents);
 
 }  // namespace semdp

@@ -4,164 +4,57 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include <nlohmann/json.hpp>
+
 #include "engine/core/error.h"
 
 namespace semdp {
 namespace {
 
-class Parser {
- public:
-  explicit Parser(const std::string& text) : s_(text) {}
+using Nl = nlohmann::ordered_json;
 
-  Json ParseDocument() {
-    Json v = ParseValue();
-    SkipSpace();
-    if (pos_ != s_.size()) Fail("trailing characters");
-    return v;
-  }
-
- private:
-  [[noreturn]] void Fail(const std::string& what) {
-    ThrowBadInput("malformed JSON at offset " + std::to_string(pos_) + ": " + what);
-  }
-  void SkipSpace() {
-    while (pos_ < s_.size() &&
-           (s_[pos_] == ' ' || s_[pos_] == '\n' || s_[pos_] == '\t' || s_[pos_] == '\r'))
-      pos_++;
-  }
-  bool Consume(const char* word) {
-    size_t n = std::char_traits<char>::length(word);
-    if (s_.compare(pos_, n, word) == 0) {
-      pos_ += n;
-      return true;
+Json FromNlohmann(const Nl& v) {
+  switch (v.type()) {
+    case Nl::value_t::null:
+      return Json();
+    case Nl::value_t::boolean:
+      return Json(v.get<bool>());
+    case Nl::value_t::number_integer:
+      return Json(v.get<long long>());
+    case Nl::value_t::number_unsigned:
+      return Json(v.get<unsigned long long>());
+    case Nl::value_t::number_float: {
+      const double d = v.get<double>();
+      if (!std::isfinite(d)) ThrowBadInput("malformed JSON: a number is out of range");
+      return Json(d);
     }
-    return false;
-  }
-  Json ParseValue() {
-    SkipSpace();
-    if (pos_ >= s_.size()) Fail("unexpected end");
-    const char c = s_[pos_];
-    if (c == '{') return ParseObject();
-    if (c == '[') return ParseArray();
-    if (c == '"') return Json(ParseString());
-    if (Consume("true")) return Json(true);
-    if (Consume("false")) return Json(false);
-    if (Consume("null")) return Json();
-    return ParseNumber();
-  }
-  Json ParseNumber() {
-    const char* begin = s_.c_str() + pos_;
-    char* end = nullptr;
-    const double d = std::strtod(begin, &end);
-    if (end == begin) Fail("expected a value");
-    pos_ += static_cast<size_t>(end - begin);
-    return Json(d);
-  }
-  std::string ParseString() {
-    pos_++;  // opening quote
-    std::string out;
-    while (pos_ < s_.size() && s_[pos_] != '"') {
-      char c = s_[pos_++];
-      if (c == '\\') {
-        if (pos_ >= s_.size()) Fail("unterminated escape");
-        const char e = s_[pos_++];
-        switch (e) {
-          case 'n':
-            out += '\n';
-            break;
-          case 't':
-            out += '\t';
-            break;
-          case 'r':
-            out += '\r';
-            break;
-          case 'b':
-            out += '\b';
-            break;
-          case 'f':
-            out += '\f';
-            break;
-          case 'u': {
-            if (pos_ + 4 > s_.size()) Fail("short \\u escape");
-            const unsigned code = std::stoul(s_.substr(pos_, 4), nullptr, 16);
-            pos_ += 4;
-            if (code < 0x80) {
-              out += static_cast<char>(code);
-            } else if (code < 0x800) {
-              out += static_cast<char>(0xC0 | (code >> 6));
-              out += static_cast<char>(0x80 | (code & 0x3F));
-            } else {
-              out += static_cast<char>(0xE0 | (code >> 12));
-              out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
-              out += static_cast<char>(0x80 | (code & 0x3F));
-            }
-            break;
-          }
-          default:
-            out += e;
-        }
-      } else {
-        out += c;
-      }
-    }
-    if (pos_ >= s_.size()) Fail("unterminated string");
-    pos_++;
-    return out;
-  }
-  Json ParseArray() {
-    pos_++;
-    Json a = Json::Array();
-    SkipSpace();
-    if (pos_ < s_.size() && s_[pos_] == ']') {
-      pos_++;
+    case Nl::value_t::string:
+      return Json(v.get<std::string>());
+    case Nl::value_t::array: {
+      Json a = Json::Array();
+      for (const Nl& e : v) a.Push(FromNlohmann(e));
       return a;
     }
-    while (true) {
-      a.Push(ParseValue());
-      SkipSpace();
-      if (pos_ < s_.size() && s_[pos_] == ',') {
-        pos_++;
-        continue;
-      }
-      if (pos_ < s_.size() && s_[pos_] == ']') {
-        pos_++;
-        return a;
-      }
-      Fail("expected ',' or ']'");
-    }
-  }
-  Json ParseObject() {
-    pos_++;
-    Json o = Json::Object();
-    SkipSpace();
-    if (pos_ < s_.size() && s_[pos_] == '}') {
-      pos_++;
+    case Nl::value_t::object: {
+      Json o = Json::Object();
+      for (const auto& [key, e] : v.items()) o.Set(key, FromNlohmann(e));
       return o;
     }
-    while (true) {
-      SkipSpace();
-      if (pos_ >= s_.size() || s_[pos_] != '"') Fail("expected a key");
-      std::string key = ParseString();
-      SkipSpace();
-      if (pos_ >= s_.size() || s_[pos_] != ':') Fail("expected ':'");
-      pos_++;
-      o.Set(key, ParseValue());
-      SkipSpace();
-      if (pos_ < s_.size() && s_[pos_] == ',') {
-        pos_++;
-        continue;
-      }
-      if (pos_ < s_.size() && s_[pos_] == '}') {
-        pos_++;
-        return o;
-      }
-      Fail("expected ',' or '}'");
-    }
+    default:
+      ThrowBadInput("malformed JSON: binary values are not JSON");
   }
+}
 
-  const std::string& s_;
-  size_t pos_ = 0;
-};
+// nlohmann's messages look like "[json.exception.parse_error.101] parse error at line 1,
+// column 3: syntax error while parsing value - invalid literal; last read: 'nan'": keep what
+// follows the tag, and keep it short.
+std::string ShortReason(const std::string& what) {
+  std::string s = what;
+  const size_t tag = s.find("] ");
+  if (tag != std::string::npos) s = s.substr(tag + 2);
+  if (s.size() > 200) s = s.substr(0, 200) + "...";
+  return s;
+}
 
 void DumpString(std::string& out, const std::string& s) {
   out += '"';
@@ -213,7 +106,22 @@ std::string FormatNumber(double d) {
 }
 
 Json Json::Parse(const std::string& text) {
-  return Parser(text).ParseDocument();
+  // The callback sees every nesting level as it opens; refusing one past the limit keeps both
+  // the parser and the conversion below shallow.
+  const Nl::parser_callback_t limit = [](int depth, Nl::parse_event_t event, Nl&) {
+    if ((event == Nl::parse_event_t::object_start || event == Nl::parse_event_t::array_start) &&
+        depth >= kMaxDepth)
+      ThrowBadInput("malformed JSON: nested more than " + std::to_string(kMaxDepth) +
+                    " levels deep");
+    return true;
+  };
+  Nl v;
+  try {
+    v = Nl::parse(text, limit, /*allow_exceptions=*/true, /*ignore_comments=*/false);
+  } catch (const nlohmann::json::exception& e) {
+    ThrowBadInput("malformed JSON: " + ShortReason(e.what()));
+  }
+  return FromNlohmann(v);
 }
 
 bool Json::AsBool() const {
@@ -223,6 +131,25 @@ bool Json::AsBool() const {
 double Json::AsNumber() const {
   if (type_ != Type::kNumber) ThrowBadInput("JSON value is not a number");
   return number_;
+}
+long long Json::AsInt64() const {
+  if (type_ != Type::kNumber) ThrowBadInput("JSON value is not a number");
+  if (integer_ == Integer::kSigned) return int_;
+  if (integer_ == Integer::kUnsigned && uint_ <= 9223372036854775807ULL)
+    return static_cast<long long>(uint_);
+  if (integer_ == Integer::kNone && number_ == std::floor(number_) &&
+      std::fabs(number_) <= 9007199254740992.0)
+    return static_cast<long long>(number_);
+  ThrowBadInput("JSON number " + FormatNumber(number_) + " is not a 64-bit integer");
+}
+unsigned long long Json::AsUint64() const {
+  if (type_ != Type::kNumber) ThrowBadInput("JSON value is not a number");
+  if (integer_ == Integer::kUnsigned) return uint_;
+  if (integer_ == Integer::kSigned && int_ >= 0) return static_cast<unsigned long long>(int_);
+  if (integer_ == Integer::kNone && number_ == std::floor(number_) && number_ >= 0 &&
+      number_ <= 9007199254740992.0)
+    return static_cast<unsigned long long>(number_);
+  ThrowBadInput("JSON number " + FormatNumber(number_) + " is not an unsigned 64-bit integer");
 }
 const std::string& Json::AsString() const {
   if (type_ != Type::kString) ThrowBadInput("JSON value is not a string");
@@ -294,7 +221,12 @@ void Json::DumpTo(std::string& out, int indent, int depth) const {
       out += bool_ ? "true" : "false";
       break;
     case Type::kNumber:
-      out += FormatNumber(number_);
+      if (integer_ == Integer::kSigned)
+        out += std::to_string(int_);
+      else if (integer_ == Integer::kUnsigned)
+        out += std::to_string(uint_);
+      else
+        out += FormatNumber(number_);
       break;
     case Type::kString:
       DumpString(out, string_);

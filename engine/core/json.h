@@ -1,5 +1,6 @@
-// A small JSON value: enough to write the program's --json output, JSONL sidecars and
-// checkpoint headers, and to read them back in tests. Numbers are doubles; object keys keep
+// A small JSON value: the program's --json output, JSONL sidecars, settings and checkpoint
+// headers. Parsing is nlohmann::json's strict reader (Debian's nlohmann-json3-dev) with a
+// nesting limit; integers stay exact in 64 bits, other numbers are doubles; object keys keep
 // insertion order so that output is stable and readable.
 #pragma once
 
@@ -19,11 +20,19 @@ class Json {
   Json(std::nullptr_t) {}
   Json(bool b) : type_(Type::kBool), bool_(b) {}
   Json(double d) : type_(Type::kNumber), number_(d) {}
-  Json(int i) : type_(Type::kNumber), number_(i) {}
-  Json(long i) : type_(Type::kNumber), number_(static_cast<double>(i)) {}
-  Json(long long i) : type_(Type::kNumber), number_(static_cast<double>(i)) {}
-  Json(unsigned long i) : type_(Type::kNumber), number_(static_cast<double>(i)) {}
-  Json(unsigned long long i) : type_(Type::kNumber), number_(static_cast<double>(i)) {}
+  Json(int i) : Json(static_cast<long long>(i)) {}
+  Json(long i) : Json(static_cast<long long>(i)) {}
+  Json(long long i)
+      : type_(Type::kNumber),
+        number_(static_cast<double>(i)),
+        integer_(Integer::kSigned),
+        int_(i) {}
+  Json(unsigned long i) : Json(static_cast<unsigned long long>(i)) {}
+  Json(unsigned long long i)
+      : type_(Type::kNumber),
+        number_(static_cast<double>(i)),
+        integer_(Integer::kUnsigned),
+        uint_(i) {}
   Json(const char* s) : type_(Type::kString), string_(s) {}
   Json(std::string s) : type_(Type::kString), string_(std::move(s)) {}
   template <typename T>
@@ -41,7 +50,10 @@ class Json {
     j.type_ = Type::kObject;
     return j;
   }
-  // Throws semdp::Error (bad input) with the offset of the problem.
+  // Strict JSON (no NaN, Infinity, hex, leading zeros or plus signs; valid UTF-8 and escapes),
+  // nested at most kMaxDepth deep, numbers finite. Throws semdp::Error (bad input) with where
+  // and what went wrong.
+  static constexpr int kMaxDepth = 64;
   static Json Parse(const std::string& text);
 
   Type type() const { return type_; }
@@ -54,6 +66,10 @@ class Json {
   // Accessors throw semdp::Error when the type does not match.
   bool AsBool() const;
   double AsNumber() const;
+  // Integers, exact in 64 bits: a number written as an integer in range, or a double that is
+  // integral and at most 2^53 in size. Throw semdp::Error (bad input) otherwise.
+  long long AsInt64() const;
+  unsigned long long AsUint64() const;
   const std::string& AsString() const;
   const std::vector<Json>& AsArray() const;
   size_t size() const;
@@ -74,9 +90,14 @@ class Json {
  private:
   void DumpTo(std::string& out, int indent, int depth) const;
 
+  enum class Integer : unsigned char { kNone, kSigned, kUnsigned };
+
   Type type_ = Type::kNull;
   bool bool_ = false;
-  double number_ = 0.0;
+  double number_ = 0.0;  // always set for numbers; exact below when integer_ says so
+  Integer integer_ = Integer::kNone;
+  long long int_ = 0;
+  unsigned long long uint_ = 0;
   std::string string_;
   std::vector<Json> array_;
   std::vector<std::pair<std::string, Json>> object_;

@@ -1,5 +1,6 @@
 #include "engine/learn/checkpoint.h"
 
+#include <cmath>
 #include <cstring>
 
 #include "engine/core/error.h"
@@ -12,6 +13,32 @@ namespace {
 
 constexpr char kMagic[] = "SEMDPCKPT\n";
 constexpr size_t kMagicLen = 10;
+
+// A header number as an integer within [lo, hi], else a one-line bad-input error naming it.
+long long IntIn(const Json& j, const std::string& key, long long lo, long long hi) {
+  if (!j.Has(key) || !j.Get(key).is_number())
+    ThrowBadInput("checkpoint header: '" + key + "' is missing or not a number");
+  long long v = 0;
+  try {
+    v = j.Get(key).AsInt64();
+  } catch (const Error&) {
+    ThrowBadInput("checkpoint header: '" + key + "' is not an integer");
+  }
+  if (v < lo || v > hi)
+    ThrowBadInput("checkpoint header: '" + key + "' is " + std::to_string(v) +
+                  ", outside its limits " + std::to_string(lo) + ".." + std::to_string(hi));
+  return v;
+}
+
+double RealIn(const Json& j, const std::string& key, double lo, double hi) {
+  if (!j.Has(key) || !j.Get(key).is_number())
+    ThrowBadInput("checkpoint header: '" + key + "' is missing or not a number");
+  const double v = j.Get(key).AsNumber();
+  if (!(v >= lo && v <= hi))
+    ThrowBadInput("checkpoint header: '" + key + "' is " + FormatNumber(v) +
+                  ", outside its limits " + FormatNumber(lo) + ".." + FormatNumber(hi));
+  return v;
+}
 
 template <typename V>
 void Append(std::string* out, const V& v) {
@@ -37,6 +64,60 @@ struct Parsed {
   size_t payload_pos = 0;
 };
 
+// Every header field against hard limits, before anything is allocated from it: the
+// configuration, the method and environment, the counters, and tensor shapes whose sizes add
+// up to exactly the payload that follows.
+void ValidateHeader(const Json& h, size_t payload_bytes) {
+  if (!h.is_object()) ThrowBadInput("checkpoint header is not a JSON object");
+  if (IntIn(h, "format_version", 0, 1000) != kCheckpointVersion)
+    ThrowBadInput("checkpoint header: format_version is not " + std::to_string(kCheckpointVersion));
+  for (const char* key : {"env", "method"})
+    if (!h.Has(key) || !h.Get(key).is_string())
+      ThrowBadInput(std::string("checkpoint header: '") + key + "' is missing or not a string");
+  const std::string method = h.Get("method").AsString();
+  if (method != "semdp" && method != "sac" && method != "sac-lagrangian" && method != "follower")
+    ThrowBadInput("checkpoint header: unknown method '" + method.substr(0, 40) + "'");
+  ParseEnvName(h.Get("env").AsString());  // bad input for an unknown environment
+  if (!h.Has("seed") || !h.Get("seed").is_number())
+    ThrowBadInput("checkpoint header: 'seed' is missing or not a number");
+  try {
+    h.Get("seed").AsUint64();
+  } catch (const Error&) {
+    ThrowBadInput("checkpoint header: 'seed' is not an unsigned 64-bit integer");
+  }
+  for (const char* key : {"env_steps", "high_steps", "episodes"}) IntIn(h, key, 0, 1000000000000LL);
+  const SacConfig c = SacConfigFromJson(h.Has("config") ? h.Get("config") : Json());
+  (void)c;
+  const long long scalars = IntIn(h, "scalars", 0, 64), counters = IntIn(h, "counters", 0, 64);
+  if (!h.Has("tensors") || !h.Get("tensors").is_array() || h.Get("tensors").size() > 256)
+    ThrowBadInput("checkpoint header: 'tensors' is not a list of at most 256 shapes");
+  unsigned long long bytes = 8ULL * static_cast<unsigned long long>(scalars + counters);
+  for (const Json& shape : h.Get("tensors").AsArray()) {
+    if (!shape.is_array() || shape.size() != 2)
+      ThrowBadInput("checkpoint header: a tensor shape is not [rows, cols]");
+    long long dims[2];
+    for (int d = 0; d < 2; ++d) {
+      const Json& n = shape[d];
+      if (!n.is_number()) ThrowBadInput("checkpoint header: a tensor shape is not numbers");
+      try {
+        dims[d] = n.AsInt64();
+      } catch (const Error&) {
+        ThrowBadInput("checkpoint header: a tensor dimension is not an integer");
+      }
+      if (dims[d] < 1 || dims[d] > kMaxTensorDim)
+        ThrowBadInput("checkpoint header: a tensor dimension is outside 1.." +
+                      std::to_string(kMaxTensorDim));
+    }
+    bytes += 4ULL * static_cast<unsigned long long>(dims[0] * dims[1]);
+    if (bytes > payload_bytes) break;
+  }
+  if (bytes != payload_bytes)
+    ThrowBadInput("checkpoint header: its tensors do not match the " +
+                  std::to_string(payload_bytes) + " bytes that follow");
+  if (!h.Has("extra") || !h.Get("extra").is_object())
+    ThrowBadInput("checkpoint header: 'extra' is missing or not an object");
+}
+
 Parsed Parse(const std::string& data, const std::string& path) {
   if (data.size() < kMagicLen + 12 + 8 || std::memcmp(data.data(), kMagic, kMagicLen) != 0)
     ThrowBadInput(path + ": not a semdp checkpoint");
@@ -55,8 +136,13 @@ Parsed Parse(const std::string& data, const std::string& path) {
   const uint64_t len = r.Read<uint64_t>();
   if (r.pos + len > data.size() - 8) ThrowBadInput(path + ": truncated checkpoint header");
   Parsed p;
-  p.header = Json::Parse(data.substr(r.pos, len));
-  p.payload_pos = r.pos + len;
+  try {
+    p.header = Json::Parse(data.substr(r.pos, len));
+    p.payload_pos = r.pos + len;
+    ValidateHeader(p.header, data.size() - 8 - p.payload_pos);
+  } catch (const Error& e) {
+    ThrowBadInput(path + ": " + e.what());
+  }
   return p;
 }
 
@@ -79,18 +165,19 @@ Json SacConfigToJson(const SacConfig& c) {
 }
 
 SacConfig SacConfigFromJson(const Json& j) {
+  if (!j.is_object()) ThrowBadInput("checkpoint header: 'config' is not an object");
   SacConfig c;
-  c.obs_dim = static_cast<int>(j.Get("obs_dim").AsNumber());
-  c.act_dim = static_cast<int>(j.Get("act_dim").AsNumber());
-  c.hidden = static_cast<int>(j.Get("hidden").AsNumber());
-  c.gamma = j.Get("gamma").AsNumber();
-  c.tau = j.Get("tau").AsNumber();
-  c.lr = j.Get("lr").AsNumber();
-  c.initial_alpha = j.Get("initial_alpha").AsNumber();
-  c.target_entropy = j.Get("target_entropy").AsNumber();
-  c.batch = static_cast<int>(j.Get("batch").AsNumber());
-  c.replay_capacity = static_cast<int>(j.Get("replay_capacity").AsNumber());
-  c.random_steps = static_cast<int>(j.Get("random_steps").AsNumber());
+  c.obs_dim = static_cast<int>(IntIn(j, "obs_dim", 1, kMaxObsDim));
+  c.act_dim = static_cast<int>(IntIn(j, "act_dim", 1, kMaxActDim));
+  c.hidden = static_cast<int>(IntIn(j, "hidden", 1, kMaxHidden));
+  c.gamma = RealIn(j, "gamma", 0, 1);
+  c.tau = RealIn(j, "tau", 0, 1);
+  c.lr = RealIn(j, "lr", 0, 1);
+  c.initial_alpha = RealIn(j, "initial_alpha", 0, 1e3);
+  c.target_entropy = RealIn(j, "target_entropy", -1e3, 1e3);
+  c.batch = static_cast<int>(IntIn(j, "batch", 1, kMaxBatch));
+  c.replay_capacity = static_cast<int>(IntIn(j, "replay_capacity", 1, kMaxReplay));
+  c.random_steps = static_cast<int>(IntIn(j, "random_steps", 0, 2000000000));
   return c;
 }
 
@@ -133,12 +220,12 @@ void SaveCheckpoint(const std::string& path, SacAgent* agent, const CheckpointIn
 }
 
 Json ReadCheckpointHeader(const std::string& path) {
-  const std::string data = ReadFile(path);
+  const std::string data = ReadUserFile(path);
   return Parse(data, path).header;
 }
 
 CheckpointInfo LoadCheckpoint(const std::string& path, SacAgent* agent) {
-  const std::string data = ReadFile(path);
+  const std::string data = ReadUserFile(path);
   const Parsed p = Parse(data, path);
   const Json& h = p.header;
   const SacConfig file_cfg = SacConfigFromJson(h.Get("config"));
@@ -154,21 +241,23 @@ CheckpointInfo LoadCheckpoint(const std::string& path, SacAgent* agent) {
   const std::vector<long long*> counters = agent->StateCounters();
   const std::vector<Json>& shapes = h.Get("tensors").AsArray();
   if (shapes.size() != mats.size() + vecs.size() ||
-      static_cast<size_t>(h.Get("scalars").AsNumber()) != scalars.size() ||
-      static_cast<size_t>(h.Get("counters").AsNumber()) != counters.size())
+      static_cast<size_t>(h.Get("scalars").AsInt64()) != scalars.size() ||
+      static_cast<size_t>(h.Get("counters").AsInt64()) != counters.size())
     ThrowBadInput(path + ": checkpoint holds a different set of tensors");
   Reader r{data, p.payload_pos, path};
   size_t k = 0;
   auto read_floats = [&](float* dst, long long n, long long rows, long long cols) {
     const auto& s = shapes[k++].AsArray();
-    if (static_cast<long long>(s[0].AsNumber()) != rows ||
-        static_cast<long long>(s[1].AsNumber()) != cols)
+    if (s[0].AsInt64() != rows || s[1].AsInt64() != cols)
       ThrowBadInput(path + ": tensor " + std::to_string(k - 1) + " has the wrong shape");
     for (long long i = 0; i < n; ++i) dst[i] = r.Read<float>();
   };
   for (Mat<float>* m : mats) read_floats(m->data(), m->size(), m->rows(), m->cols());
   for (Vec<float>* v : vecs) read_floats(v->data(), v->size(), v->size(), 1);
-  for (double* s : scalars) *s = r.Read<double>();
+  for (double* s : scalars) {
+    *s = r.Read<double>();
+    if (!std::isfinite(*s)) ThrowBadInput(path + ": checkpoint holds a non-finite scalar");
+  }
   for (long long* c2 : counters) *c2 = r.Read<int64_t>();
   if (r.pos != data.size() - 8) ThrowBadInput(path + ": checkpoint has trailing data");
   for (const Mat<float>* m : mats)
@@ -178,10 +267,10 @@ CheckpointInfo LoadCheckpoint(const std::string& path, SacAgent* agent) {
   CheckpointInfo info;
   info.env = h.Get("env").AsString();
   info.method = h.Get("method").AsString();
-  info.seed = static_cast<uint64_t>(h.Get("seed").AsNumber());
-  info.env_steps = static_cast<long long>(h.Get("env_steps").AsNumber());
-  info.high_steps = static_cast<long long>(h.Get("high_steps").AsNumber());
-  info.episodes = static_cast<long long>(h.Get("episodes").AsNumber());
+  info.seed = h.Get("seed").AsUint64();
+  info.env_steps = h.Get("env_steps").AsInt64();
+  info.high_steps = h.Get("high_steps").AsInt64();
+  info.episodes = h.Get("episodes").AsInt64();
   info.extra = h.Get("extra");
   return info;
 }

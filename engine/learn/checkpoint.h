@@ -21,6 +21,10 @@ namespace semdp::learn {
 
 constexpr uint32_t kCheckpointVersion = 1;
 
+// Hard limits a checkpoint header is checked against before anything is allocated from it.
+constexpr long long kMaxObsDim = 1024, kMaxActDim = 64, kMaxHidden = 4096, kMaxBatch = 65536;
+constexpr long long kMaxReplay = 20000000, kMaxTensorDim = 1 << 20;
+
 struct CheckpointInfo {
   std::string env, method;
   uint64_t seed = 0;
@@ -33,7 +37,8 @@ SacConfig SacConfigFromJson(const Json& j);  // throws on missing fields
 
 void SaveCheckpoint(const std::string& path, SacAgent* agent, const CheckpointInfo& info);
 
-// Reads only the header (to build the agent before loading its weights).
+// Reads only the header (to build the agent before loading its weights), validated against the
+// limits above. Throws semdp::Error (bad input) for anything out of bounds.
 Json ReadCheckpointHeader(const std::string& path);
 
 // The dynamics a checkpoint was trained on: its extra.physics, or "" for checkpoints written

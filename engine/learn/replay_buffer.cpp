@@ -41,7 +41,7 @@ void ReplayBuffer::Save(const std::string& path, long long tag) const {
 }
 
 long long ReplayBuffer::Load(const std::string& path) {
-  const std::string data = ReadFile(path);
+  const std::string data = ReadUserFile(path, 16LL << 30);  // 1e6 transitions: about 0.6 GB
   if (data.size() < kMagicLen + 4 + 20 + 8 + 8 || std::memcmp(data.data(), kMagic, kMagicLen) != 0)
     ThrowBadInput(path + ": not a semdp replay buffer");
   uint64_t stored;

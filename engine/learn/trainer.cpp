@@ -216,7 +216,7 @@ struct Trainer::Impl {
                   "exactly as an uninterrupted one");
       }
       // Keep the log rows up to the checkpoint; later ones belonged to the interrupted run.
-      std::stringstream ss(ReadFile(log_path));
+      std::stringstream ss(ReadUserFile(log_path));
       std::string line;
       std::getline(ss, line);
       if (line + "\n" != kLogHeader) ThrowBadInput(log_path + ": not a semdp training log");

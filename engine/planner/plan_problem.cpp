@@ -58,6 +58,12 @@ void ValidatePlanInput(const PlanProblem& p, const PlannerSettings& s) {
     ThrowBadInput("the start pose is not finite");
   if (p.waypoints < 2)
     ThrowBadInput("the plan needs at least 2 waypoints, got " + std::to_string(p.waypoints));
+  if (p.waypoints > kMaxWaypoints)
+    ThrowBadInput("the plan takes at most " + std::to_string(kMaxWaypoints) + " waypoints, got " +
+                  std::to_string(p.waypoints));
+  if (p.obstacles.size() > kMaxObstaclePoints)
+    ThrowBadInput("the plan takes at most " + std::to_string(kMaxObstaclePoints) +
+                  " obstacle points, got " + std::to_string(p.obstacles.size()));
   if (!(p.eps_m > 0) || !std::isfinite(p.eps_m))
     ThrowBadInput("eps' must be a positive distance, got " + std::to_string(p.eps_m));
   if (!(p.horizon_s > 0) || !std::isfinite(p.horizon_s))
@@ -77,6 +83,9 @@ void ValidatePlanInput(const PlanProblem& p, const PlannerSettings& s) {
   if (!(s.escalation > 1) || !std::isfinite(s.escalation))
     ThrowBadInput("the escalation factor must be above 1, got " + std::to_string(s.escalation));
   if (s.max_iterations < 1) ThrowBadInput("the planner needs at least 1 iteration");
+  if (s.max_iterations > kMaxPlannerIterations)
+    ThrowBadInput("the planner takes at most " + std::to_string(kMaxPlannerIterations) +
+                  " iterations per round, got " + std::to_string(s.max_iterations));
   if (!(s.hinge_margin_m >= 0) || !std::isfinite(s.hinge_margin_m))
     ThrowBadInput("the hinge margin must be >= 0");
   if (!(s.damping >= 0) || !std::isfinite(s.damping)) ThrowBadInput("the damping must be >= 0");

@@ -23,6 +23,11 @@ struct RobotPose2 {
   double x_m = 0, y_m = 0, yaw_rad = 0;  // world frame
 };
 
+// Hard upper limits (a plan's memory and time grow with them; beyond these nothing is useful).
+constexpr int kMaxWaypoints = 500;
+constexpr int kMaxPlannerIterations = 1000;
+constexpr size_t kMaxObstaclePoints = 10000;
+
 // The geometry of one plan.
 struct PlanProblem {
   RobotPose2 start_world;        // where the robot is; the plan starts at the ego origin

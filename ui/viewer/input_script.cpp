@@ -1,6 +1,7 @@
 #include "ui/viewer/input_script.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "app/cli.h"
@@ -26,13 +27,19 @@ std::vector<InputEvent> ParseInputScript(const std::string& text, const std::str
     InputEvent e;
     e.line = number;
     if (w.size() < 2) bad("expected '<frame> <event> ...'");
-    e.frame = static_cast<int>(cli::ParseInt(w[0], where + " frame"));
-    if (e.frame < 0) bad("frame must be >= 0");
+    const long long frame = cli::ParseInt(w[0], where + " frame");
+    if (frame < 0 || frame > kMaxScriptFrame)
+      bad("frame must be within 0.." + std::to_string(kMaxScriptFrame));
+    e.frame = static_cast<int>(frame);
     e.kind = w[1];
     if (e.kind == "down" || e.kind == "move" || e.kind == "up") {
       if (w.size() != 4) bad(e.kind + " takes x y");
       e.x = cli::ParseDouble(w[2], where + " x", false);
       e.y = cli::ParseDouble(w[3], where + " y", false);
+      // Window pixels: anything beyond the largest window is a mistake, not a position.
+      if (std::fabs(e.x) > kMaxWindowSide || std::fabs(e.y) > kMaxWindowSide)
+        bad("x and y are window pixels within +-" +
+            std::to_string(static_cast<int>(kMaxWindowSide)));
     } else if (e.kind == "key") {
       if (w.size() != 3) bad("key takes a name");
       e.name = w[2];

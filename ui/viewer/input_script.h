@@ -18,6 +18,10 @@
 
 namespace semdp::ui {
 
+// Hard limits of a script: frames (about 4.6 hours at 60 frames/s) and pointer coordinates.
+constexpr long long kMaxScriptFrame = 1000000;
+constexpr double kMaxWindowSide = 8192;
+
 struct InputEvent {
   int frame = 0;
   std::string kind;  // down | move | up | key | set

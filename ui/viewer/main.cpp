@@ -101,7 +101,7 @@ int Run(int argc, char** argv) {
     cli::ParseSize(cmd.Get("size"), "--size", &settings.window_w, &settings.window_h);
   std::vector<ui::InputEvent> script;
   if (cmd.Has("script"))
-    script = ui::ParseInputScript(ReadFile(cmd.Get("script")), cmd.Get("script"));
+    script = ui::ParseInputScript(ReadUserFile(cmd.Get("script")), cmd.Get("script"));
   const int frames = cmd.Has("frames") ? cmd.GetInt("frames", 1) : -1;
   const std::string shot = cmd.Get("screenshot");
   if (!shot.empty()) ui::CheckWritable(shot);

@@ -31,7 +31,7 @@ PersistedSettings PersistedSettings::Load() {
   PersistedSettings s;
   if (!std::filesystem::exists(Path())) return s;
   try {
-    const Json j = Json::Parse(ReadFile(Path()));
+    const Json j = Json::Parse(ReadUserFile(Path()));
     s.overlays = j.Get("overlays").AsString();
     s.camera = j.Get("camera").AsString();
     s.policy = j.Get("policy").AsString();
@@ -167,6 +167,10 @@ PersistedSettings ViewerApp::settings() const {
 // ---- input ----
 
 bool ViewerApp::FloorPoint(double x, double y, Vec2* world) {
+  // Off the window there is no floor to point at; before the first frame the scene has no
+  // camera yet (mjv_select would stop MuJoCo on a zero frustum).
+  if (!(x >= 0 && x <= width_ && y >= 0 && y <= height_)) return false;
+  if (!(renderer_->scene().camera[0].frustum_near > 0)) return false;
   mjtNum sel[3];
   int geom = -1, skin = -1;
   const mjrRect vp = renderer_->viewport();
@@ -263,6 +267,14 @@ void ViewerApp::Key(const std::string& k) {
 
 void ViewerApp::Set(const std::string& name, const std::string& value) {
   auto number = [&]() { return cli::ParseDouble(value, name, false); };
+  // Counts and indices: integers within hard limits, checked before anything is sized by them.
+  auto integer = [&](long long lo, long long hi) {
+    const long long v = cli::ParseInt(value, name);
+    if (v < lo || v > hi)
+      ThrowBadInput(name + ": " + std::to_string(v) + " is outside " + std::to_string(lo) + ".." +
+                    std::to_string(hi));
+    return static_cast<int>(v);
+  };
   if (name == "eps")
     loop_.eps_m = number();
   else if (name == "lambda0")
@@ -274,11 +286,11 @@ void ViewerApp::Set(const std::string& name, const std::string& value) {
   else if (name == "margin")
     loop_.planner.hinge_margin_m = number();
   else if (name == "iterations")
-    loop_.planner.max_iterations = static_cast<int>(number());
+    loop_.planner.max_iterations = integer(1, kMaxPlannerIterations);
   else if (name == "waypoints")
-    loop_.waypoints = static_cast<int>(number());
+    loop_.waypoints = integer(2, kMaxWaypoints);
   else if (name == "speed")
-    speed_ = std::max(1, static_cast<int>(number()));
+    speed_ = integer(1, 1000);
   else if (name == "solver")
     loop_.solver = ParseSolverName(value);
   else if (name == "policy") {
@@ -288,10 +300,10 @@ void ViewerApp::Set(const std::string& name, const std::string& value) {
     SwitchEnv(value);
     return;
   } else if (name == "round" || name == "iterate") {
-    (name == "round" ? sel_round_ : sel_iter_) = static_cast<int>(number());
+    (name == "round" ? sel_round_ : sel_iter_) = integer(0, 1000000);
     return;
   } else if (name == "scrub") {
-    ScrubTo(static_cast<int>(number()));
+    ScrubTo(integer(0, 1000000));
     return;
   } else if (name == "compare") {
     CompareSolvers();
