@@ -121,6 +121,8 @@ int RunRecord(const Args& args) {
   if (choice.width % 2 || choice.height % 2)
     ThrowBadInput("--size: width and height must be even for H.264");
   RenderSession session(spec, choice, planner);
+  // Ctrl-C or SIGTERM: stop at the next frame; the unfinished video is removed (exit 130).
+  InstallStopHandlers("\nrecord: stopping; the unfinished video is removed\n");
   ui::VideoWriter video(out, choice.width, choice.height, fps);
   const int total = frames_wanted > 0 ? frames_wanted : episodes * kEpisodeSteps;
   std::ostringstream lines;
@@ -128,6 +130,7 @@ int RunRecord(const Args& args) {
   const double t0 = NowSeconds();
   int frame = 0, episode = 0;
   while (frame < total) {
+    ThrowIfStopRequested();
     if (session.done()) {
       if (frames_wanted < 0 && ++episode >= episodes) break;
       session.Reset(choice.seed + static_cast<uint64_t>(episode));

@@ -5,6 +5,7 @@
 #include <cctype>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 
 #include "app/cli.h"
 #include "app/commands.h"
@@ -31,20 +32,20 @@ std::string Duration(double s) {
 }
 
 // Ctrl-C or SIGTERM: finish the episode, checkpoint, exit. A second one kills at once.
-volatile std::sig_atomic_t g_stop = 0;
-
-void OnStopSignal(int) {
-  g_stop = 1;
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
-  const char msg[] = "\ntrain: stopping at the end of this episode (again to quit at once)\n";
-  [[maybe_unused]] const ssize_t n = write(STDERR_FILENO, msg, sizeof(msg) - 1);
+void StopOnSignal(learn::TrainOptions* o) {
+  InstallStopHandlers("\ntrain: stopping at the end of this episode (again to quit at once)\n");
+  o->stop_requested = [] { return StopRequested(); };
 }
 
-void StopOnSignal(learn::TrainOptions* o) {
-  std::signal(SIGINT, OnStopSignal);
-  std::signal(SIGTERM, OnStopSignal);
-  o->stop_requested = [] { return g_stop != 0; };
+// The run directory's bad input, before anything is printed or built: a path that is not a
+// directory, or --resume with nothing to resume.
+void CheckRunDirectory(const learn::TrainOptions& o) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::exists(o.out_dir, ec) && !fs::is_directory(o.out_dir, ec))
+    ThrowBadInput("--out: " + o.out_dir + " exists and is not a directory");
+  if (o.resume && !fs::is_regular_file(o.out_dir + "/checkpoint.bin", ec))
+    ThrowBadInput("--resume: no checkpoint at " + o.out_dir + "/checkpoint.bin");
 }
 
 // Ends the progress line; says how to continue a run stopped by a signal.
@@ -114,12 +115,22 @@ int RunTrain(const Args& args) {
   PlannerChoice planner = ParsePlannerOptions(cmd);
   ParseLoopOptions(cmd, &planner);
   o.loop = LoopSettingsFrom(planner);
+  CheckRunDirectory(o);
   StopOnSignal(&o);
   learn::Trainer trainer(o);
-  std::fprintf(stderr, "train: %s, method %s, seed %llu, to %lld env steps, run in %s (%s)\n",
-               o.env.c_str(), learn::MethodName(o.method), static_cast<unsigned long long>(o.seed),
-               o.env_steps, o.out_dir.c_str(), learn::BlasSummary().c_str());
+  // The banner waits for the first progress report: a bad checkpoint or run directory found
+  // while the run is set up is then the only line.
+  bool banner = false;
+  auto print_banner = [&] {
+    if (banner) return;
+    banner = true;
+    std::fprintf(stderr, "train: %s, method %s, seed %llu, to %lld env steps, run in %s (%s)\n",
+                 o.env.c_str(), learn::MethodName(o.method),
+                 static_cast<unsigned long long>(o.seed), o.env_steps, o.out_dir.c_str(),
+                 learn::BlasSummary().c_str());
+  };
   const bool finished = trainer.Run([&](const learn::TrainProgress& p) {
+    print_banner();
     if (!p.notice.empty()) return (void)std::fprintf(stderr, "train: note: %s\n", p.notice.c_str());
     std::fprintf(stderr,
                  "\rtrain: %lld/%lld env steps (%lld high-level), %lld episodes, %.0f env "
@@ -127,6 +138,7 @@ int RunTrain(const Args& args) {
                  p.env_steps, o.env_steps, p.high_steps, p.episodes, p.env_steps_per_s,
                  p.updates_per_s, p.recent_reward, p.recent_cost, Duration(p.eta_s).c_str());
   });
+  print_banner();
   ReportEnd(finished, o, "train");
   std::printf("wrote log.csv, checkpoint.bin%s and curves.png in %s\n",
               o.save_replay ? ", replay.bin" : "", o.out_dir.c_str());
@@ -165,12 +177,19 @@ int RunTrainFollower(const Args& args) {
   ReadRunOptions(cmd, &o);
   o.out_dir =
       cmd.Has("out") ? cmd.Get("out") : "runs/follower-" + robot + "-" + std::to_string(o.seed);
+  CheckRunDirectory(o);
   StopOnSignal(&o);
   learn::Trainer trainer(o);
-  std::fprintf(stderr, "train-follower: %s, seed %llu, to %lld env steps, run in %s (%s)\n",
-               robot.c_str(), static_cast<unsigned long long>(o.seed), o.env_steps,
-               o.out_dir.c_str(), learn::BlasSummary().c_str());
+  bool banner = false;  // printed with the first progress report, as in train
+  auto print_banner = [&] {
+    if (banner) return;
+    banner = true;
+    std::fprintf(stderr, "train-follower: %s, seed %llu, to %lld env steps, run in %s (%s)\n",
+                 robot.c_str(), static_cast<unsigned long long>(o.seed), o.env_steps,
+                 o.out_dir.c_str(), learn::BlasSummary().c_str());
+  };
   const bool finished = trainer.Run([&](const learn::TrainProgress& p) {
+    print_banner();
     if (!p.notice.empty())
       return (void)std::fprintf(stderr, "train-follower: note: %s\n", p.notice.c_str());
     std::fprintf(stderr,
@@ -179,6 +198,7 @@ int RunTrainFollower(const Args& args) {
                  p.env_steps, o.env_steps, p.episodes, p.env_steps_per_s, p.updates_per_s,
                  p.recent_reward, Duration(p.eta_s).c_str());
   });
+  print_banner();
   ReportEnd(finished, o, "train-follower");
   std::printf("wrote %s/checkpoint.bin (use it with --follower), log.csv and curves.png\n",
               o.out_dir.c_str());

@@ -60,11 +60,7 @@ int main(int argc, char** argv) {
     for (const app::CommandEntry& c : app::AllCommands()) valid += std::string(" ") + c.name;
     std::fprintf(stderr, "semdp: unknown command '%s' (valid:%s)\n", name.c_str(), valid.c_str());
     return 2;
-  } catch (const Error& e) {
-    std::fprintf(stderr, "semdp %s: error: %s\n", name.c_str(), e.what());
-    return e.kind() == ErrorKind::kBadInput ? 2 : 1;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "semdp %s: error: %s\n", name.c_str(), e.what());
-    return 1;
+    return ReportError("semdp " + name, e);
   }
 }

@@ -76,7 +76,24 @@ std::string ReadUserFile(const std::string& path, long long max_bytes) {
   return ReadRegular(path, max_bytes, ErrorKind::kBadInput);
 }
 
+void CheckOutputPath(const std::string& path) {
+  if (path.empty() || path.back() == '/') ThrowBadInput("'" + path + "' is not a file name");
+  const size_t slash = path.rfind('/');
+  const std::string dir = slash == std::string::npos ? "."
+                          : slash == 0               ? "/"
+                                                     : path.substr(0, slash);
+  struct stat st {};
+  if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
+    ThrowBadInput("cannot write " + path + ": no directory " + dir);
+  if (::access(dir.c_str(), W_OK) != 0)
+    ThrowBadInput("cannot write " + path + ": " + std::strerror(errno));
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+    ThrowBadInput("will not write " + path + ": it is " + FileKind(st.st_mode) +
+                  " (only regular files are replaced)");
+}
+
 void WriteFileAtomic(const std::string& path, const std::string& contents) {
+  CheckOutputPath(path);
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   FILE* f = std::fopen(tmp.c_str(), "wb");
   if (f == nullptr) ThrowRuntime("cannot write " + path + ": " + std::strerror(errno));

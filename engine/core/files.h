@@ -19,6 +19,11 @@ std::string ReadFile(const std::string& path, long long max_bytes = kMaxUserFile
 // A file the user named: throws semdp::Error (bad input) for a missing, special, oversized or
 // unreadable file, with the path and the reason in one line.
 std::string ReadUserFile(const std::string& path, long long max_bytes = kMaxUserFileBytes);
+// An output path: a file name in an existing, writable directory, and nothing there yet or a
+// regular file (never a device, FIFO, socket or directory, which would be replaced). Throws
+// semdp::Error (bad input) naming the path and the reason.
+void CheckOutputPath(const std::string& path);
+// Writes a temporary file beside `path`, then renames it over `path` (checked as above).
 void WriteFileAtomic(const std::string& path, const std::string& contents);
 
 }  // namespace semdp

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 
 #include "engine/core/error.h"
 #include "engine/core/files.h"
@@ -65,21 +66,73 @@ std::string FindOnPath(const std::string& program) {
   return "";
 }
 
+namespace {
+
+// An MP4 that ffmpeg finished: top-level boxes that tile the file exactly, with "ftyp" and the
+// index "moov" among them (a full disk or a killed ffmpeg leaves no moov, or a torn box).
+bool Mp4IsComplete(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (f == nullptr) return false;
+  bool ftyp = false, moov = false, ok = true;
+  unsigned char h[16];
+  for (;;) {
+    const size_t n = std::fread(h, 1, 8, f);
+    if (n == 0) break;
+    if (n != 8) {
+      ok = false;
+      break;
+    }
+    uint64_t size = (uint64_t(h[0]) << 24) | (uint64_t(h[1]) << 16) | (uint64_t(h[2]) << 8) | h[3];
+    const std::string type(reinterpret_cast<char*>(h + 4), 4);
+    uint64_t header = 8;
+    if (size == 1) {  // a 64-bit size follows
+      if (std::fread(h + 8, 1, 8, f) != 8) {
+        ok = false;
+        break;
+      }
+      size = 0;
+      for (int i = 8; i < 16; ++i) size = (size << 8) | h[i];
+      header = 16;
+    }
+    if (size < header) {
+      ok = false;
+      break;
+    }
+    ftyp = ftyp || type == "ftyp";
+    moov = moov || type == "moov";
+    if (std::fseek(f, static_cast<long>(size - header), SEEK_CUR) != 0) {
+      ok = false;
+      break;
+    }
+    const long at = std::ftell(f);
+    std::fseek(f, 0, SEEK_END);
+    const long end = std::ftell(f);
+    if (at > end) {
+      ok = false;
+      break;
+    }
+    std::fseek(f, at, SEEK_SET);
+  }
+  std::fclose(f);
+  return ok && ftyp && moov;
+}
+
+}  // namespace
+
 void CheckWritable(const std::string& path) {
-  namespace fs = std::filesystem;
-  const fs::path p(path);
-  if (p.filename().empty()) ThrowBadInput("'" + path + "' is not a file name");
-  const fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec))
-    ThrowBadInput("cannot write " + path + ": no directory " + dir.string());
-  if (access(dir.c_str(), W_OK) != 0)
-    ThrowBadInput("cannot write " + path + ": " + std::strerror(errno));
-  if (fs::is_directory(p, ec)) ThrowBadInput("cannot write " + path + ": it is a directory");
+  CheckOutputPath(path);
 }
 
 VideoWriter::VideoWriter(const std::string& path, int w, int h, int fps)
-    : path_(path), tmp_path_(path + ".partial"), width_(w), height_(h) {
+    : path_(path),
+      tmp_path_(path + ".partial"),
+      // ffmpeg's own messages go to a file (in the temporary directory, not beside a video
+      // that may be on a full disk) and into our one error line when it fails.
+      ffmpeg_log_((std::filesystem::temp_directory_path() /
+                   ("semdp-ffmpeg-" + std::to_string(::getpid()) + ".log"))
+                      .string()),
+      width_(w),
+      height_(h) {
   if (w % 2 != 0 || h % 2 != 0)
     ThrowBadInput("video width and height must be even (H.264 yuv420p)");
   if (fps < 1 || fps > 240) ThrowBadInput("--fps must be within 1..240");
@@ -90,7 +143,7 @@ VideoWriter::VideoWriter(const std::string& path, int w, int h, int fps)
                           " -pix_fmt rgb24 -s " + std::to_string(w) + "x" + std::to_string(h) +
                           " -r " + std::to_string(fps) + " -i - -vf vflip -c:v libx264" +
                           " -preset veryfast -crf 23 -pix_fmt yuv420p -movflags +faststart" +
-                          " -f mp4 " + Quote(tmp_path_);
+                          " -f mp4 " + Quote(tmp_path_) + " 2>" + Quote(ffmpeg_log_);
   std::signal(SIGPIPE, SIG_IGN);  // a dying ffmpeg is reported by fwrite, not a signal
   pipe_ = popen(cmd.c_str(), "w");
   if (pipe_ == nullptr) ThrowRuntime("cannot start ffmpeg: " + std::string(std::strerror(errno)));
@@ -101,13 +154,22 @@ VideoWriter::~VideoWriter() {
     pclose(pipe_);
     std::remove(tmp_path_.c_str());
   }
+  std::remove(ffmpeg_log_.c_str());
+}
+
+std::string VideoWriter::FfmpegSaid() const {
+  std::ifstream in(ffmpeg_log_);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  return last.empty() ? "" : " (ffmpeg: " + last.substr(0, 200) + ")";
 }
 
 void VideoWriter::AddFrame(const std::vector<uint8_t>& rgb) {
   if (rgb.size() != 3 * static_cast<size_t>(width_) * height_)
     ThrowRuntime("video frame has the wrong size");
   if (std::fwrite(rgb.data(), 1, rgb.size(), pipe_) != rgb.size())
-    ThrowRuntime("ffmpeg stopped taking frames (see its message above)");
+    ThrowRuntime("ffmpeg stopped taking frames" + FfmpegSaid());
   ++frames_;
 }
 
@@ -116,10 +178,18 @@ void VideoWriter::Finish() {
   pipe_ = nullptr;
   if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     std::remove(tmp_path_.c_str());
-    ThrowRuntime("ffmpeg failed writing " + path_);
+    ThrowRuntime("ffmpeg failed writing " + path_ + FfmpegSaid());
   }
-  if (std::rename(tmp_path_.c_str(), path_.c_str()) != 0)
-    ThrowRuntime("cannot rename " + tmp_path_ + " to " + path_ + ": " + std::strerror(errno));
+  if (!Mp4IsComplete(tmp_path_)) {
+    std::remove(tmp_path_.c_str());
+    ThrowRuntime("ffmpeg left an incomplete video; nothing written at " + path_ + FfmpegSaid());
+  }
+  CheckOutputPath(path_);  // still nothing but a regular file there
+  if (std::rename(tmp_path_.c_str(), path_.c_str()) != 0) {
+    const std::string why = std::strerror(errno);
+    std::remove(tmp_path_.c_str());
+    ThrowRuntime("cannot rename " + tmp_path_ + " to " + path_ + ": " + why);
+  }
 }
 
 }  // namespace semdp::ui

@@ -32,12 +32,15 @@ class VideoWriter {
   VideoWriter& operator=(const VideoWriter&) = delete;
 
   void AddFrame(const std::vector<uint8_t>& rgb_bottom_up);
-  // Waits for ffmpeg and renames the file into place. Throws if ffmpeg failed.
+  // Waits for ffmpeg, checks that the MP4 is complete (its index written) and renames it into
+  // place. Throws, leaving nothing at `path`, if ffmpeg failed or the file is incomplete.
   void Finish();
   int frames() const { return frames_; }
 
  private:
-  std::string path_, tmp_path_;
+  std::string FfmpegSaid() const;  // " (ffmpeg: its last message)" or ""
+
+  std::string path_, tmp_path_, ffmpeg_log_;
   int width_, height_;
   FILE* pipe_ = nullptr;
   int frames_ = 0;

@@ -66,7 +66,7 @@ int Run(int argc, char** argv) {
        "who picks subgoals: mouse|scripted|random or a train checkpoint (default: last used)", ""},
       {"size", "WxH", "window size (default: last used, else 1280x720)", ""},
       {"script", "FILE", "replay timed input events (format in the README)", ""},
-      {"frames", "N", "quit after N frames", ""},
+      {"frames", "N", "quit after N frames (1..1000000)", ""},
       {"screenshot", "OUT.png", "write the last frame as a PNG", ""},
       {"log", "FILE", "one JSON line per frame (subgoal, eps, lambda, clearance, plans)", ""},
       {"camera", "NAME", "follow|fixednear|fixedfar|top (default: last used)", ""},
@@ -102,7 +102,8 @@ int Run(int argc, char** argv) {
   std::vector<ui::InputEvent> script;
   if (cmd.Has("script"))
     script = ui::ParseInputScript(ReadUserFile(cmd.Get("script")), cmd.Get("script"));
-  const int frames = cmd.Has("frames") ? cmd.GetInt("frames", 1) : -1;
+  const int frames =
+      cmd.Has("frames") ? cmd.GetInt("frames", 1, static_cast<int>(ui::kMaxScriptFrame)) : -1;
   const std::string shot = cmd.Get("screenshot");
   if (!shot.empty()) ui::CheckWritable(shot);
 
@@ -137,7 +138,11 @@ int Run(int argc, char** argv) {
     size_t next_event = 0;
     const double t0 = glfwGetTime();
     int frame = 0;
-    for (frame = 0; !glfwWindowShouldClose(window) && (frames < 0 || frame < frames); ++frame) {
+    // Ctrl-C or SIGTERM: stop after this frame; no log or screenshot is left (exit 130).
+    InstallStopHandlers("\nsemdp view: stopping\n");
+    for (frame = 0;
+         !glfwWindowShouldClose(window) && !StopRequested() && (frames < 0 || frame < frames);
+         ++frame) {
       glfwPollEvents();
       for (; next_event < script.size() && script[next_event].frame <= frame; ++next_event) {
         const ui::InputEvent& e = script[next_event];
@@ -175,6 +180,7 @@ int Run(int argc, char** argv) {
     const double secs = glfwGetTime() - t0;
     std::fprintf(stderr, "semdp view: %d frames in %.1f s, %.1f frames/s at %dx%d\n", frame, secs,
                  frame / std::max(secs, 1e-9), fw, fh);
+    if (!StopRequested()) app.FinishLog();
     if (!fresh) app.settings().Save();
     ImGui_ImplOpenGL2_Shutdown();
     ImGui_ImplGlfw_Shutdown();
@@ -183,6 +189,7 @@ int Run(int argc, char** argv) {
   }
   glfwDestroyWindow(window);
   glfwTerminate();
+  ThrowIfStopRequested();
   return 0;
 }
 
@@ -191,11 +198,7 @@ int Run(int argc, char** argv) {
 int main(int argc, char** argv) {
   try {
     return Run(argc, argv);
-  } catch (const semdp::Error& e) {
-    std::fprintf(stderr, "semdp view: error: %s\n", e.what());
-    return e.kind() == semdp::ErrorKind::kBadInput ? 2 : 1;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "semdp view: error: %s\n", e.what());
-    return 1;
+    return semdp::ReportError("semdp view", e);
   }
 }

@@ -104,14 +104,32 @@ ViewerApp::ViewerApp(const ViewerConfig& config, const PersistedSettings& settin
   renderer_ = std::make_unique<SceneRenderer>(env_->model(), rc);
   renderer_->SetCamera(settings.camera, env_->robot_body());
   if (!config.log_path.empty()) {
-    log_ = std::fopen(config.log_path.c_str(), "w");
+    // Written beside, renamed into place by FinishLog: a stopped run leaves no partial log.
+    CheckOutputPath(config.log_path);
+    log_path_ = config.log_path;
+    log_ = std::fopen((log_path_ + ".partial").c_str(), "w");
     if (log_ == nullptr) ThrowBadInput("cannot write the log " + config.log_path);
   }
   ResetEpisode();
 }
 
 ViewerApp::~ViewerApp() {
-  if (log_ != nullptr) std::fclose(log_);
+  if (log_ != nullptr) {
+    std::fclose(log_);
+    std::remove((log_path_ + ".partial").c_str());
+  }
+}
+
+void ViewerApp::FinishLog() {
+  if (log_ == nullptr) return;
+  const bool ok = std::fflush(log_) == 0 && std::ferror(log_) == 0;
+  std::fclose(log_);
+  log_ = nullptr;
+  const std::string partial = log_path_ + ".partial";
+  if (!ok || std::rename(partial.c_str(), log_path_.c_str()) != 0) {
+    std::remove(partial.c_str());
+    ThrowRuntime("cannot write the log " + log_path_);
+  }
 }
 
 void ViewerApp::SwitchPolicy(const std::string& name) {

@@ -63,6 +63,8 @@ class ViewerApp {
   void Update();    // advances the simulation when running
   void Render();    // scene into the window's framebuffer (before BuildGui)
   void BuildGui();  // ImGui widgets (inside an ImGui frame)
+  // Puts the --log file in place (until then it is LOG.partial, removed if the run fails).
+  void FinishLog();
   void LogFrame(int frame);
 
   bool paused() const { return paused_; }
@@ -104,7 +106,8 @@ class ViewerApp {
   SubgoalDrag drag_;
   bool rotating_ = false, panning_ = false;
   double last_x_ = 0, last_y_ = 0;
-  FILE* log_ = nullptr;
+  FILE* log_ = nullptr;  // writes log_path_ + ".partial" until FinishLog
+  std::string log_path_;
   uint64_t seed_ = 0;
   // Debugger selections: a lambda round and iterate, a hovered constraint, a comparison.
   int sel_round_ = -1, sel_iter_ = -1, hover_wp_ = -1, hover_ob_ = -1;
