@@ -161,7 +161,7 @@ int BenchRender(const Args& args) {
                    "panels if asked): the scene alone as the baseline, then overlays, then the\n"
                    "whole recording frame (env step + plan + render + read-back).",
                    {},
-                   {{"size", "WxH", "frame size", "640x360"},
+                   {{"size", "WxH", "frame size, each side 16..8192", "640x360"},
                     {"frames", "F", "frames per measurement (10..100000)", "200"},
                     {"ui", "", "include the panels", ""},
                     {"json", "", "print {fps, size} and the parts as JSON", ""}});

@@ -14,7 +14,7 @@ std::vector<cli::Option> RenderOptions(const std::string& default_size) {
   return {{"policy", "NAME|PATH", "who picks subgoals: scripted | random | a train checkpoint",
            "scripted"},
           {"seed", "S", "reset seed", "0"},
-          {"size", "WxH", "image size in pixels", default_size},
+          {"size", "WxH", "image size in pixels, each side 16..8192", default_size},
           {"camera", "NAME", cameras, "follow"},
           {"ui", "", "draw the debugger's panels (the viewer's ImGui code)", ""},
           {"quality", "", "shadows, reflections and 4x MSAA (about 5x slower)", ""},

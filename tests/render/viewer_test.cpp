@@ -132,5 +132,39 @@ TEST(Viewer, BadScriptIsAClearError) {
   std::remove(script.c_str());
 }
 
+// Hostile scripts and signals: a press on frame 0 (before any frame drew a camera), an absurd
+// pointer, frame numbers past the limit, a directory or nothing as the script, oversized
+// settings; each is one line and exit 2 (or a clean run), with no --log left behind. SIGTERM
+// ends the viewer with exit 130 and neither a log nor a .partial.
+TEST(Viewer, HostileScriptsAndSignalsLeaveNothingHalfWritten) {
+  const std::string script = Temp("hostile.txt"), log = Temp("hostile.jsonl");
+  const std::string viewer = "xvfb-run -a " + std::string(SEMDP_VIEWER) + " PointGoal1 --fresh ";
+  WriteFileAtomic(script, "0 down 100 100\n1 move 120 110\n2 up 120 110\n");
+  auto r = testing::RunShell(viewer + "--frames 4 --script " + script + " --log " + log);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(testing::CountLines(testing::RunShell("cat " + log).out), 4);
+  std::remove(log.c_str());
+  for (const std::string& bad :
+       {std::string("0 move 1e308 5\n"), std::string("4294967296 key space\n"),
+        std::string("1 set waypoints 1000000000\n"), std::string("1 set iterations -3\n")}) {
+    WriteFileAtomic(script, bad);
+    r = testing::RunShell(viewer + "--frames 4 --script " + script + " --log " + log);
+    EXPECT_EQ(r.exit_code, 2) << bad << r.err;
+    EXPECT_EQ(testing::CountLines(r.err), 1) << bad << r.err;
+    EXPECT_FALSE(std::filesystem::exists(log)) << bad;
+    EXPECT_FALSE(std::filesystem::exists(log + ".partial")) << bad;
+  }
+  for (const std::string& path : {Temp("missing.txt"), std::string("/tmp")}) {
+    r = testing::RunShell(viewer + "--frames 2 --script " + path);
+    EXPECT_EQ(r.exit_code, 2) << path << r.err;
+  }
+  r = testing::RunShell("(" + viewer + "--log " + log + " & pid=$!; sleep 4; " +
+                        "pkill -TERM -P $pid -x semdp-view; wait $pid; " + "echo rc=$?)");
+  EXPECT_NE(r.out.find("rc=130"), std::string::npos) << r.out << r.err;
+  EXPECT_FALSE(std::filesystem::exists(log));
+  EXPECT_FALSE(std::filesystem::exists(log + ".partial"));
+  std::remove(script.c_str());
+}
+
 }  // namespace
 }  // namespace semdp

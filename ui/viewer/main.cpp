@@ -64,7 +64,7 @@ int Run(int argc, char** argv) {
       {"seed", "S", "reset seed", "0"},
       {"policy", "NAME|PATH",
        "who picks subgoals: mouse|scripted|random or a train checkpoint (default: last used)", ""},
-      {"size", "WxH", "window size (default: last used, else 1280x720)", ""},
+      {"size", "WxH", "window size, each side 16..8192 (default: last used, else 1280x720)", ""},
       {"script", "FILE", "replay timed input events (format in the README)", ""},
       {"frames", "N", "quit after N frames (1..1000000)", ""},
       {"screenshot", "OUT.png", "write the last frame as a PNG", ""},
