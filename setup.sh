@@ -17,6 +17,7 @@ PACKAGES=(
   libmujoco-dev libqhull-dev libeigen3-dev coinor-libipopt-dev
   libglfw3-dev libimgui-dev libosmesa6-dev libgl-dev libstb-dev
   libgtest-dev libopenblas-dev nlohmann-json3-dev
+  pybind11-dev python3-dev python3-numpy python3-pytest
   ffmpeg xvfb xauth
 )
 

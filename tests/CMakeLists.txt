@@ -23,3 +23,12 @@ gtest_discover_tests(semdp_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 
 add_test(NAME clang_format
          COMMAND ${CMAKE_SOURCE_DIR}/tests/check-format.sh
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+
+# The Python module (pytest): against the command line and against itself.
+if(TARGET semdp_python)
+  add_test(NAME python_module
+           COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_module PROPERTIES
+                       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;SEMDP_BINARY=$<TARGET_FILE:semdp>"
+                       TIMEOUT 600)
+endif()
