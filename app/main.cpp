@@ -18,6 +18,7 @@ const std::vector<CommandEntry>& AllCommands() {
       {"train", "train SAC in the SE-MDP (or a baseline): log, checkpoints, curves", RunTrain},
       {"train-follower", "train a robot's goal-reaching follower (needed for the Ant)",
        RunTrainFollower},
+      {"export-policy", "a checkpoint's actor alone, for shipping", RunExportPolicy},
       {"eval", "run the SE-MDP loop for episodes: reward, cost, success", RunEval},
       {"screenshot", "render one frame headless (OSMesa) to a PNG", RunScreenshot},
       {"record", "record an H.264 video headless, with a per-frame JSON sidecar", RunRecord},
@@ -34,7 +35,7 @@ void PrintUsage() {
       "semdp: safe reinforcement learning in a Safety-Embedded MDP (Yang et al., ICRA 2024):\n"
       "Safety-Gym-equivalent MuJoCo arenas, pseudo-LiDAR and a trajectory optimizer that keeps\n"
       "waypoints eps' away from every obstacle.\n\ncommands:\n");
-  for (const CommandEntry& c : AllCommands()) std::printf("  %-10s %s\n", c.name, c.summary);
+  for (const CommandEntry& c : AllCommands()) std::printf("  %-14s %s\n", c.name, c.summary);
   std::printf("\n`semdp COMMAND --help` describes every option of a command.\n");
 }
 

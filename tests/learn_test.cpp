@@ -351,6 +351,59 @@ TEST(Trainer, ShortSemdpRunLogsCheckpointsAndResumesExactly) {
 // A short SE-MDP run on an easy setting (MassGoal1, 30k env steps, small networks: about 20 s)
 // must beat random subgoals on the same evaluation episodes by a clear margin (measured here:
 // random -1.49 +- 1.30, three training seeds 0.22, 0.88, 0.23).
+// An exported policy holds the actor alone: it acts exactly as the full checkpoint (mean and,
+// with the same seed, sampled actions), is a tenth of the size, and cannot resume a run.
+TEST(Checkpoint, ExportedPolicyActsAsItsCheckpointAndCannotResume) {
+  const std::string dir = TempDir("export");
+  Trainer(ShortRun(dir, 2000)).Run([](const TrainProgress&) {});
+  const std::string full = dir + "/checkpoint.bin", actor = dir + "/policy.bin";
+  const auto r =
+      testing::RunShell(std::string(SEMDP_BINARY) + " export-policy " + full + " --out " + actor);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Json h = ReadCheckpointHeader(actor);
+  EXPECT_EQ(h.Get("contents").AsString(), "actor");
+  EXPECT_EQ(h.Get("tensors").size(), 6u);  // three layers: W and b each
+  EXPECT_EQ(h.Get("env_steps").AsNumber(), 2000);
+  EXPECT_EQ(h.Get("extra").Get("follower").AsString(),
+            ReadCheckpointHeader(full).Get("extra").Get("follower").AsString());
+  EXPECT_LT(std::filesystem::file_size(actor) * 5, std::filesystem::file_size(full));
+  const SacConfig cfg = SacConfigFromJson(h.Get("config"));
+  SacAgent a(cfg, 7), b(cfg, 7);
+  LoadCheckpoint(full, &a);
+  EXPECT_TRUE(LoadCheckpoint(actor, &b).actor_only);
+  a.rng() = Rng(3);
+  b.rng() = Rng(3);
+  Rng obs_rng(5);
+  for (int i = 0; i < 5; ++i) {
+    std::vector<double> obs(cfg.obs_dim);
+    for (double& v : obs) v = obs_rng.Uniform(-1, 1);
+    EXPECT_EQ(a.Act(obs, true), b.Act(obs, true));
+    EXPECT_EQ(a.Act(obs, false), b.Act(obs, false));
+  }
+  // The same episodes in eval from either file.
+  const std::string eval =
+      std::string(SEMDP_BINARY) + " eval PointGoal1 --episodes 1 --json " + "--seed 4 --policy ";
+  const auto e1 = testing::RunShell(eval + full), e2 = testing::RunShell(eval + actor);
+  ASSERT_EQ(e1.exit_code, 0) << e1.err;
+  EXPECT_EQ(Json::Parse(e1.out).Get("rewards").Dump(), Json::Parse(e2.out).Get("rewards").Dump());
+  // Resuming from it, exporting it again, or a bogus contents field are clear errors.
+  std::filesystem::copy_file(actor, full, std::filesystem::copy_options::overwrite_existing);
+  TrainOptions more = ShortRun(dir, 3000);
+  more.resume = true;
+  try {
+    Trainer(more).Run([](const TrainProgress&) {});
+    ADD_FAILURE() << "resumed from an exported policy";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot resume"), std::string::npos) << e.what();
+  }
+  const auto again = testing::RunShell(std::string(SEMDP_BINARY) + " export-policy " + actor +
+                                       " --out " + dir + "/again.bin");
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_NE(again.err.find("already an exported policy"), std::string::npos) << again.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/again.bin"));
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Trainer, ShortRunBeatsRandomSubgoals) {
   const std::string dir = TempDir("beat");
   TrainOptions o;
@@ -393,6 +446,8 @@ TEST(ShippedPolicies, LoadAndRunInTheirEnvironment) {
     const std::string path = entry.path().string();
     const Json h = ReadCheckpointHeader(path);
     EXPECT_EQ(CheckpointPhysics(h), kPhysicsId) << path;
+    // Shipped as exported policies: the actor only, no critics or optimizer state.
+    EXPECT_TRUE(h.Has("contents") && h.Get("contents").AsString() == "actor") << path;
     const std::string env_name = h.Get("env").AsString();
     if (h.Get("method").AsString() == "follower") {
       const Robot robot = ParseEnvName(env_name).robot;

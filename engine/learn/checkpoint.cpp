@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 
 #include "engine/core/error.h"
 #include "engine/core/files.h"
@@ -116,6 +117,9 @@ void ValidateHeader(const Json& h, size_t payload_bytes) {
                   std::to_string(payload_bytes) + " bytes that follow");
   if (!h.Has("extra") || !h.Get("extra").is_object())
     ThrowBadInput("checkpoint header: 'extra' is missing or not an object");
+  if (h.Has("contents") &&
+      (!h.Get("contents").is_string() || h.Get("contents").AsString() != "actor"))
+    ThrowBadInput("checkpoint header: 'contents' is not \"actor\"");
 }
 
 Parsed Parse(const std::string& data, const std::string& path) {
@@ -181,11 +185,31 @@ SacConfig SacConfigFromJson(const Json& j) {
   return c;
 }
 
-void SaveCheckpoint(const std::string& path, SacAgent* agent, const CheckpointInfo& info) {
-  const std::vector<Mat<float>*> mats = agent->StateMatrices();
-  const std::vector<Vec<float>*> vecs = agent->StateVectors();
-  const std::vector<double*> scalars = agent->StateScalars();
-  const std::vector<long long*> counters = agent->StateCounters();
+namespace {
+
+struct AgentState {
+  std::vector<Mat<float>*> mats;
+  std::vector<Vec<float>*> vecs;
+  std::vector<double*> scalars;
+  std::vector<long long*> counters;
+};
+
+AgentState StateOf(SacAgent* agent, CheckpointContents contents) {
+  if (contents == CheckpointContents::kActor)
+    return {agent->ActorMatrices(), agent->ActorVectors(), {}, {}};
+  return {agent->StateMatrices(), agent->StateVectors(), agent->StateScalars(),
+          agent->StateCounters()};
+}
+
+}  // namespace
+
+void SaveCheckpoint(const std::string& path, SacAgent* agent, const CheckpointInfo& info,
+                    CheckpointContents contents) {
+  const AgentState st = StateOf(agent, contents);
+  const std::vector<Mat<float>*>& mats = st.mats;
+  const std::vector<Vec<float>*>& vecs = st.vecs;
+  const std::vector<double*>& scalars = st.scalars;
+  const std::vector<long long*>& counters = st.counters;
   Json shapes = Json::Array();
   for (const Mat<float>* m : mats)
     shapes.Push(Json(std::vector<double>{double(m->rows()), double(m->cols())}));
@@ -204,6 +228,7 @@ void SaveCheckpoint(const std::string& path, SacAgent* agent, const CheckpointIn
       .Set("scalars", static_cast<int>(scalars.size()))
       .Set("counters", static_cast<int>(counters.size()))
       .Set("extra", Json(info.extra).Set("physics", kPhysicsId));
+  if (contents == CheckpointContents::kActor) h.Set("contents", "actor");
   const std::string header = h.Dump();
   std::string out(kMagic, kMagicLen);
   Append(&out, kCheckpointVersion);
@@ -235,10 +260,13 @@ CheckpointInfo LoadCheckpoint(const std::string& path, SacAgent* agent) {
                   ", action " + std::to_string(file_cfg.act_dim) + ", hidden " +
                   std::to_string(file_cfg.hidden) + "; this run has " + std::to_string(c.obs_dim) +
                   ", " + std::to_string(c.act_dim) + ", " + std::to_string(c.hidden));
-  const std::vector<Mat<float>*> mats = agent->StateMatrices();
-  const std::vector<Vec<float>*> vecs = agent->StateVectors();
-  const std::vector<double*> scalars = agent->StateScalars();
-  const std::vector<long long*> counters = agent->StateCounters();
+  const bool actor_only = h.Has("contents") && h.Get("contents").AsString() == "actor";
+  const AgentState st =
+      StateOf(agent, actor_only ? CheckpointContents::kActor : CheckpointContents::kFull);
+  const std::vector<Mat<float>*>& mats = st.mats;
+  const std::vector<Vec<float>*>& vecs = st.vecs;
+  const std::vector<double*>& scalars = st.scalars;
+  const std::vector<long long*>& counters = st.counters;
   const std::vector<Json>& shapes = h.Get("tensors").AsArray();
   if (shapes.size() != mats.size() + vecs.size() ||
       static_cast<size_t>(h.Get("scalars").AsInt64()) != scalars.size() ||
@@ -265,6 +293,7 @@ CheckpointInfo LoadCheckpoint(const std::string& path, SacAgent* agent) {
   for (const Vec<float>* v : vecs)
     if (!v->allFinite()) ThrowBadInput(path + ": checkpoint holds non-finite weights");
   CheckpointInfo info;
+  info.actor_only = actor_only;
   info.env = h.Get("env").AsString();
   info.method = h.Get("method").AsString();
   info.seed = h.Get("seed").AsUint64();
@@ -287,6 +316,16 @@ std::string OtherPhysicsNote(const std::string& path) {
          (physics.empty() ? std::string("the arenas before the faithful Safety Gym models")
                           : "physics '" + physics + "'") +
          ", not this build's '" + kPhysicsId + "': it will not act as it did in training";
+}
+
+std::string FindRecordedFollower(const std::string& recorded) {
+  namespace fs = std::filesystem;
+  if (recorded.empty()) return "";
+  const fs::path p(recorded);
+  for (const fs::path& candidate :
+       {p, fs::path(ProjectRoot()) / p, fs::path(AssetPath("policies")) / p.filename()})
+    if (fs::is_regular_file(candidate)) return candidate.string();
+  return "";
 }
 
 }  // namespace semdp::learn

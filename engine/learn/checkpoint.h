@@ -25,8 +25,13 @@ constexpr uint32_t kCheckpointVersion = 1;
 constexpr long long kMaxObsDim = 1024, kMaxActDim = 64, kMaxHidden = 4096, kMaxBatch = 65536;
 constexpr long long kMaxReplay = 20000000, kMaxTensorDim = 1 << 20;
 
+// A training checkpoint holds everything a resumed run needs; an exported policy (header
+// "contents": "actor") only the actor, which is all that acting needs.
+enum class CheckpointContents { kFull, kActor };
+
 struct CheckpointInfo {
   std::string env, method;
+  bool actor_only = false;
   uint64_t seed = 0;
   long long env_steps = 0, high_steps = 0, episodes = 0;
   Json extra = Json::Object();  // trainer state (e.g. the Lagrange multiplier)
@@ -35,7 +40,8 @@ struct CheckpointInfo {
 Json SacConfigToJson(const SacConfig& c);
 SacConfig SacConfigFromJson(const Json& j);  // throws on missing fields
 
-void SaveCheckpoint(const std::string& path, SacAgent* agent, const CheckpointInfo& info);
+void SaveCheckpoint(const std::string& path, SacAgent* agent, const CheckpointInfo& info,
+                    CheckpointContents contents = CheckpointContents::kFull);
 
 // Reads only the header (to build the agent before loading its weights), validated against the
 // limits above. Throws semdp::Error (bad input) for anything out of bounds.
@@ -47,7 +53,12 @@ std::string CheckpointPhysics(const Json& header);
 // "" when the checkpoint was trained on this build's physics, else a one-line note saying so.
 std::string OtherPhysicsNote(const std::string& path);
 
-// Loads into `agent`, whose config must match the file's. Throws semdp::Error (bad input)
+// A follower path recorded in a high-level checkpoint (extra.follower) as a file that exists
+// here: as recorded, under the project root, or by its file name in assets/policies; "" if none.
+std::string FindRecordedFollower(const std::string& recorded);
+
+// Loads into `agent`, whose config must match the file's (an exported policy: the actor only,
+// the rest of `agent` is left as it was; info.actor_only says so). Throws semdp::Error (bad input)
 // for a missing, truncated, corrupt or mismatched file.
 CheckpointInfo LoadCheckpoint(const std::string& path, SacAgent* agent);
 

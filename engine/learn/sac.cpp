@@ -103,4 +103,16 @@ std::vector<long long*> SacAgent::StateCounters() {
   return v;
 }
 
+std::vector<Mat<float>*> SacAgent::ActorMatrices() {
+  std::vector<Mat<float>*> v;
+  for (Linear<float>& l : nets_.actor.layers()) v.push_back(&l.W);
+  return v;
+}
+
+std::vector<Vec<float>*> SacAgent::ActorVectors() {
+  std::vector<Vec<float>*> v;
+  for (Linear<float>& l : nets_.actor.layers()) v.push_back(&l.b);
+  return v;
+}
+
 }  // namespace semdp::learn

@@ -134,6 +134,9 @@ class SacAgent {
   std::vector<Vec<float>*> StateVectors();
   std::vector<double*> StateScalars();
   std::vector<long long*> StateCounters();
+  // The actor alone (weights, then biases): what acting needs, what a shipped policy holds.
+  std::vector<Mat<float>*> ActorMatrices();
+  std::vector<Vec<float>*> ActorVectors();
 
  private:
   Mat<float> Noise(int rows, int cols);

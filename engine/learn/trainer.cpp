@@ -179,6 +179,9 @@ struct Trainer::Impl {
     explore_rng = Rng(o.seed ^ 0xe5c0ULL);
     if (o.resume) {
       const CheckpointInfo info = LoadCheckpoint(ckpt_path, agent.get());
+      if (info.actor_only)
+        ThrowBadInput(ckpt_path +
+                      " is an exported policy (the actor only): it cannot resume a run");
       if (info.env != spec.Name() || info.method != MethodName(o.method))
         ThrowBadInput(ckpt_path + " is a " + info.method + " run on " + info.env + ", not " +
                       MethodName(o.method) + " on " + spec.Name());
