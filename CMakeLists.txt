@@ -40,18 +40,6 @@ target_compile_definitions(semdp_engine PUBLIC SEMDP_SOURCE_ROOT="${SEMDP_SOURCE
 target_link_libraries(semdp_engine PUBLIC mujoco::mujoco Eigen3::Eigen PkgConfig::IPOPT
                       PkgConfig::OPENBLAS PkgConfig::STB)
 
-# ---- python: the `semdp` module (pybind11) for Debian's python3, over the engine only ----
-if(NOT SEMDP_SANITIZE AND EXISTS /usr/bin/python3)
-  set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python the module is built for")
-  set(PYBIND11_FINDPYTHON ON)
-  find_package(pybind11 CONFIG REQUIRED)
-  set_target_properties(semdp_engine PROPERTIES POSITION_INDEPENDENT_CODE ON)
-  pybind11_add_module(semdp_python app/python/semdp_module.cpp)
-  set_target_properties(semdp_python PROPERTIES OUTPUT_NAME semdp
-                        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
-  target_link_libraries(semdp_python PRIVATE semdp_engine)
-endif()
-
 # ---- ui: scene, overlays, heat map and panels. Calls GL but links no GL library: the
 # executable brings the provider (OSMesa headless, libGL in the window), never both. ----
 file(GLOB SEMDP_UI_SOURCES CONFIGURE_DEPENDS ui/render/*.cpp ui/panels/*.cpp ui/io/*.cpp)
@@ -67,6 +55,24 @@ target_link_libraries(semdp_headless PUBLIC semdp_ui PkgConfig::OSMESA)
 file(GLOB SEMDP_APP_SOURCES CONFIGURE_DEPENDS app/*.cpp)
 add_executable(semdp ${SEMDP_APP_SOURCES})
 target_link_libraries(semdp PRIVATE semdp_headless)
+
+# ---- python: the `semdp` package (pybind11 module `_semdp` and semdp/__init__.py) for
+# Debian's python3, over the engine and the headless renderer (OSMesa, as the CLI) ----
+if(NOT SEMDP_SANITIZE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python the module is built for")
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 CONFIG REQUIRED)
+  set_target_properties(semdp_engine semdp_ui semdp_headless PROPERTIES
+                        POSITION_INDEPENDENT_CODE ON)
+  file(GLOB SEMDP_PYTHON_SOURCES CONFIGURE_DEPENDS app/python/*.cpp)
+  pybind11_add_module(semdp_python ${SEMDP_PYTHON_SOURCES})
+  set_target_properties(semdp_python PROPERTIES OUTPUT_NAME _semdp
+                        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/semdp)
+  target_link_libraries(semdp_python PRIVATE semdp_headless)
+  configure_file(app/python/semdp/__init__.py ${CMAKE_BINARY_DIR}/python/semdp/__init__.py
+                 COPYONLY)
+  add_dependencies(semdp semdp_python)
+endif()
 
 # ---- viewer: the same renderer and panels in a GLFW window (libGL, never OSMesa) ----
 find_package(glfw3 REQUIRED)

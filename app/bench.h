@@ -6,6 +6,7 @@
 namespace semdp::app {
 
 int BenchPlan(const Args& args);
+int BenchPython(const Args& args);
 int BenchRender(const Args& args);
 int BenchSac(const Args& args);
 

@@ -84,9 +84,10 @@ int BenchEnv(const Args& args) {
 int RunBench(const Args& args) {
   if (args.empty() || args[0] == "--help" || args[0] == "-h") {
     std::printf(
-        "usage: semdp bench env|plan|render|sac [options]\n\n"
+        "usage: semdp bench env|plan|python|render|sac [options]\n\n"
         "  env    env steps per second per robot on Push1\n"
         "  plan   planner time per plan, rounds and feasibility, lm and ipopt\n"
+        "  python steps per second from Python against the C++ loop\n"
         "  render headless frames per second with every overlay\n"
         "  sac    SAC updates per second at batch 256, hidden 256\n\n"
         "`semdp bench WHAT --help` describes the options.\n");
@@ -95,9 +96,10 @@ int RunBench(const Args& args) {
   const Args rest(args.begin() + 1, args.end());
   if (args[0] == "env") return BenchEnv(rest);
   if (args[0] == "plan") return BenchPlan(rest);
+  if (args[0] == "python") return BenchPython(rest);
   if (args[0] == "render") return BenchRender(rest);
   if (args[0] == "sac") return BenchSac(rest);
-  ThrowBadInput("unknown benchmark '" + args[0] + "' (valid: env, plan, render, sac)");
+  ThrowBadInput("unknown benchmark '" + args[0] + "' (valid: env, plan, python, render, sac)");
 }
 
 }  // namespace semdp::app

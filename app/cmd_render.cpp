@@ -13,6 +13,7 @@
 #include "engine/core/files.h"
 #include "engine/core/json.h"
 #include "engine/learn/learned_follower.h"
+#include "engine/loop/frame_record.h"
 #include "ui/io/image_io.h"
 
 namespace semdp::app {
@@ -21,32 +22,6 @@ namespace {
 std::vector<cli::Option> Merge(std::vector<cli::Option> a, const std::vector<cli::Option>& b) {
   a.insert(a.end(), b.begin(), b.end());
   return a;
-}
-
-// One sidecar line: what the frame shows, in numbers.
-std::string FrameLine(int frame, RenderSession& s) {
-  SemdpRunner& r = s.runner();
-  Json j = Json::Object();
-  j.Set("frame", frame)
-      .Set("episode_seed", static_cast<unsigned long long>(r.env().seed()))
-      .Set("step", r.env().step_count())
-      .Set("reward", r.last_step().env.reward)
-      .Set("cost", r.last_step().env.cost)
-      .Set("episode_reward", r.episode_reward())
-      .Set("episode_cost", r.episode_cost());
-  if (r.has_plan()) {
-    const PlanResult& p = r.plan();
-    j.Set("lambda", p.lambda)
-        .Set("rounds", static_cast<int>(p.trace.rounds.size()))
-        .Set("min_clearance", p.clearance.min_m)
-        .Set("feasible", p.feasible)
-        .Set("plan_ms", p.trace.ms_total)
-        .Set("planned", r.last_step().planned)
-        .Set("subgoal", Json(std::vector<double>{p.subgoal_world.x(), p.subgoal_world.y()}));
-  } else {
-    j.Set("lambda", nullptr).Set("rounds", 0).Set("min_clearance", nullptr).Set("plan_ms", nullptr);
-  }
-  return j.Dump();
 }
 
 }  // namespace
@@ -138,7 +113,7 @@ int RunRecord(const Args& args) {
     session.Step();
     session.RenderFrame(&rgb);
     video.AddFrame(rgb);
-    lines << FrameLine(frame, session) << "\n";
+    lines << LoopFrameRecord(frame, session.runner()).Dump() << "\n";
     ++frame;
     if (frame % 25 == 0 || frame == total) {
       const double rate = frame / (NowSeconds() - t0);

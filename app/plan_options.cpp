@@ -80,20 +80,6 @@ void NoteOtherPhysics(const std::string& path) {
   if (!note.empty()) std::fprintf(stderr, "note: %s\n", note.c_str());
 }
 
-namespace {
-
-// The recorded follower as a file that exists here, or "".
-std::string FindRecordedFollower(const std::string& recorded) {
-  namespace fs = std::filesystem;
-  const fs::path p(recorded);
-  for (const fs::path& candidate :
-       {p, fs::path(ProjectRoot()) / p, fs::path(AssetPath("policies")) / p.filename()})
-    if (fs::is_regular_file(candidate)) return candidate.string();
-  return "";
-}
-
-}  // namespace
-
 void UseCheckpointFollower(const std::string& policy, PlannerChoice* choice) {
   if (policy.empty() || !std::filesystem::is_regular_file(policy)) return;
   const Json h = learn::ReadCheckpointHeader(policy);
@@ -102,7 +88,7 @@ void UseCheckpointFollower(const std::string& policy, PlannerChoice* choice) {
   const std::string recorded = h.Get("extra").Get("follower").AsString();
   const bool analytic = recorded == "analytic";
   if (!choice->follower_path.empty()) {
-    const std::string found = analytic ? "" : FindRecordedFollower(recorded);
+    const std::string found = analytic ? "" : learn::FindRecordedFollower(recorded);
     std::error_code ec;
     if (analytic || found.empty() || !std::filesystem::equivalent(found, choice->follower_path, ec))
       std::fprintf(stderr, "note: %s was trained with follower %s; using --follower %s\n",
@@ -110,7 +96,7 @@ void UseCheckpointFollower(const std::string& policy, PlannerChoice* choice) {
     return;
   }
   if (analytic) return;
-  const std::string found = FindRecordedFollower(recorded);
+  const std::string found = learn::FindRecordedFollower(recorded);
   if (found.empty())
     ThrowBadInput(policy + " was trained with follower " + recorded +
                   ", which is not here (nor in assets/policies): pass --follower PATH");

@@ -113,3 +113,165 @@ def test_bad_input_raises_value_error_with_the_cli_message():
         semdp.Planner(waypoints=100000).plan(np.zeros((0, 2)), np.array([1.0, 0.0]))
     with pytest.raises(ValueError, match="unknown solver"):
         semdp.Planner(solver="sqp")
+
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+SHIPPED = os.path.join(ROOT, "assets", "policies", "superseded", "PointPush1-semdp-9M-seed0.bin")
+
+
+def test_make_semdp_steps_like_the_loop_and_reports_the_plan():
+    env = semdp.make_semdp("PointPush1", seed=2)
+    assert env.action_space.shape == (2,) and env.observation_space.shape == (76,)
+    obs, info = env.reset()
+    assert info["seed"] == 2
+    obs, reward, cost, terminated, truncated, info = env.step(np.array([0.5, 0.25]))
+    assert info["env_steps"] == 10 and info["step"] == 10
+    plan = info["plan"]
+    np.testing.assert_allclose(plan["subgoal"], [1.0, 0.5])
+    assert plan["waypoints"].shape == (30, 2) and plan["rounds"]
+    assert plan["lambda"] == plan["rounds"][-1]["lambda"]
+    assert "iterates" not in plan["rounds"][0]
+    full = semdp.make_semdp("PointPush1", seed=2, iterates=True)
+    full.reset()
+    assert full.step(np.array([0.5, 0.25]))[5]["plan"]["rounds"][0]["iterates"]
+    # The first plan is the one `semdp plan` makes from the same state and subgoal.
+    cli = cli_json("plan", "PointPush1", "--seed", "2", "--subgoal", "1,0.5")
+    np.testing.assert_allclose(plan["waypoints"], np.array(cli["waypoints_ego"]), atol=1e-9)
+    # Out-of-range a' is clipped; NaN and a wrong shape are bad input.
+    env.step(np.array([3.0, -7.0]))
+    with pytest.raises(ValueError, match="not finite"):
+        env.step(np.array([np.nan, 0.0]))
+    with pytest.raises(ValueError, match=r"shape \(2,\)"):
+        env.step(np.zeros(3))
+
+
+def test_a_shipped_policy_in_make_semdp_earns_what_semdp_eval_reports():
+    policy = semdp.Policy(SHIPPED)
+    assert policy.env_name == "PointPush1" and policy.method == "semdp"
+    assert policy.obs_dim == 76 and policy.act_dim == 2
+    assert "before the faithful" in policy.physics_note
+    env = semdp.make_semdp("PointPush1")
+    obs, _ = env.reset(seed=3)
+    total, done, steps = 0.0, False, 0
+    while not done:
+        obs, reward, cost, terminated, truncated, _ = env.step(policy.act(obs))
+        total += reward
+        steps += 1
+        done = terminated or truncated
+    assert steps == 100
+    cli = cli_json("eval", "PointPush1", "--policy", SHIPPED, "--episodes", "1", "--seed", "3")
+    assert total == pytest.approx(cli["rewards"][0], abs=1e-9)
+    assert env.episode_reward == pytest.approx(total, abs=1e-9)
+    # Batched acting gives the same mean actions; sampling differs from the mean but is seeded.
+    batch = np.stack([obs, obs])
+    np.testing.assert_array_equal(policy.act(batch), np.stack([policy.act(obs)] * 2))
+    policy.seed(7)
+    a = policy.act(obs, deterministic=False)
+    policy.seed(7)
+    np.testing.assert_array_equal(a, policy.act(obs, deterministic=False))
+    assert not np.array_equal(a, policy.act(obs))
+    with pytest.raises(ValueError, match="76 values"):
+        policy.act(np.zeros(5))
+
+
+def test_render_gives_rgb_and_the_overlays_change_it():
+    env = semdp.make_semdp("PointGoal1", seed=0)
+    env.reset()
+    env.step(np.array([0.8, 0.3]))
+    full = env.render(width=160, height=90, camera="top")
+    bare = env.render(width=160, height=90, camera="top", overlays="none")
+    assert full.shape == (90, 160, 3) and full.dtype == np.uint8
+    changed = np.any(full != bare, axis=2).mean()
+    assert changed > 0.5, changed  # the clearance heat map tints the whole floor
+    # Only the waypoints: a few pixels differ from the bare scene, fewer than with all overlays.
+    plan_only = env.render(width=160, height=90, camera="top", overlays="waypoints")
+    few = np.any(plan_only != bare, axis=2).mean()
+    assert 0 < few < changed
+    # Rendering does not change the state, and the same state renders the same image.
+    np.testing.assert_array_equal(env.render(width=160, height=90, camera="top"), full)
+    plain = semdp.make("CarGoal1", seed=1)
+    plain.reset()
+    assert plain.render(width=64, height=48).shape == (48, 64, 3)
+    with pytest.raises(ValueError, match="unknown overlay"):
+        env.render(overlays="rays")
+    with pytest.raises(ValueError, match="unknown camera"):
+        env.render(camera="side")
+    with pytest.raises(ValueError, match="16..8192"):
+        env.render(width=4)
+
+
+def test_recorder_writes_the_mp4_and_the_sidecar_of_semdp_record(tmp_path):
+    out = str(tmp_path / "run.mp4")
+    env = semdp.make_semdp("PointGoal1", seed=0)
+    with semdp.Recorder(out, width=160, height=96) as rec:
+        env.record_to(rec)
+        env.reset()
+        for _ in range(3):
+            env.step(np.array([0.5, 0.0]))
+    env.record_to(None)
+    assert rec.frames == 30
+    lines = [json.loads(x) for x in open(str(tmp_path / "run.jsonl"))]
+    assert [x["frame"] for x in lines] == list(range(30))
+    assert [x["step"] for x in lines] == list(range(1, 31))
+    assert sum(x["planned"] for x in lines) == 3
+    with open(out, "rb") as f:
+        assert b"moov" in f.read()
+    # `semdp record` of the same run writes the same sidecar (plan times aside).
+    ref = str(tmp_path / "ref.mp4")
+    subprocess.run([SEMDP, "record", "PointGoal1", "--out", ref, "--frames", "30", "--size",
+                    "160x96", "--policy", "random"], check=True, capture_output=True)
+    ref_lines = [json.loads(x) for x in open(str(tmp_path / "ref.jsonl"))]
+    assert [sorted(x) for x in ref_lines] == [sorted(x) for x in lines]
+    # An exception inside the block leaves nothing behind.
+    broken = str(tmp_path / "broken.mp4")
+    with pytest.raises(RuntimeError):
+        with semdp.Recorder(broken, width=160, height=96) as rec2:
+            rec2.capture(semdp.make("PointGoal0", seed=0))
+            raise RuntimeError("stop")
+    assert sorted(os.listdir(tmp_path)) == ["ref.jsonl", "ref.mp4", "run.jsonl", "run.mp4"]
+    with pytest.raises(ValueError, match="even"):
+        semdp.Recorder(str(tmp_path / "odd.mp4"), width=161, height=96)
+
+
+def test_gymnasium_wrapper_gives_the_five_tuple():
+    env = semdp.GymnasiumEnv(semdp.make("PointGoal1"), render_mode="rgb_array", width=64,
+                             height=48)
+    obs, info = env.reset(seed=1)
+    result = env.step(env.action_space.sample())
+    assert len(result) == 5 and "cost" in result[4]
+    assert env.render().shape == (48, 64, 3)
+    with pytest.raises(ValueError, match="render_mode"):
+        semdp.GymnasiumEnv(semdp.make("PointGoal1"), render_mode="human")
+
+
+def test_planner_takes_every_cli_setting():
+    obstacles = np.array([[1.0, 0.05], [1.4, -0.3]])
+    goal = np.array([2.0, 0.0])
+    py = semdp.Planner(preset="paper", eps=0.4, waypoints=12, lambda0=2, escalation=3,
+                       margin=0.02, iterations=7, init="straight").plan(obstacles, goal)
+    env = semdp.make("PointGoal1")
+    assert py["preset"] == "paper+custom" and py["waypoints"].shape == (12, 2)
+    assert py["rounds"][0]["lambda"] == 2 and all(r["iterations"] <= 7 for r in py["rounds"])
+    fixed = semdp.Planner(fixed_lambda=True, lambda0=0.001).plan(obstacles, goal)
+    assert len(fixed["rounds"]) == 1
+    with pytest.raises(ValueError, match="iterations must be within"):
+        semdp.Planner(iterations=0)
+    with pytest.raises(ValueError, match="warm"):
+        semdp.Planner(init="warm")
+    with pytest.raises(ValueError, match="semdp.Planner"):
+        semdp.make_semdp("PointGoal1", planner="lm")
+    assert env.name == "PointGoal1"
+
+
+def test_bench_python_reports_rates_and_ratios():
+    out = subprocess.run([SEMDP, "bench", "python", "--steps", "200", "--semdp-steps", "5",
+                          "--repeats", "1", "--json"], check=True, capture_output=True, text=True)
+    j = json.loads(out.stdout)
+    for key in ("cpp_env_steps_per_s", "python_env_steps_per_s", "python_vector2_env_steps_per_s",
+                "cpp_semdp_steps_per_s", "python_semdp_steps_per_s"):
+        assert j[key] > 0, key
+    assert j["python_over_cpp"] == pytest.approx(
+        j["python_env_steps_per_s"] / j["cpp_env_steps_per_s"])
+    bad = subprocess.run([SEMDP, "bench", "python", "--env", "PointPush9"], capture_output=True,
+                         text=True)
+    assert bad.returncode == 2 and "unknown environment" in bad.stderr

@@ -24,6 +24,14 @@ OsMesaContext::OsMesaContext(int width, int height) {
     ThrowRuntime("OSMesa could not make its context current");
   }
   context_ = ctx;
+  width_ = width;
+  height_ = height;
+}
+
+void OsMesaContext::MakeCurrent() {
+  if (!OSMesaMakeCurrent(static_cast<OSMesaContext>(context_), buffer_.data(), GL_UNSIGNED_BYTE,
+                         width_, height_))
+    ThrowRuntime("OSMesa could not make its context current");
 }
 
 OsMesaContext::~OsMesaContext() {

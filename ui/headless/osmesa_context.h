@@ -13,9 +13,13 @@ class OsMesaContext {
   ~OsMesaContext();
   OsMesaContext(const OsMesaContext&) = delete;
   OsMesaContext& operator=(const OsMesaContext&) = delete;
+  // Makes this context current on the calling thread (several contexts, or a caller that moves
+  // between threads, as a Python program may). Throws semdp::Error (runtime) if OSMesa cannot.
+  void MakeCurrent();
 
  private:
   void* context_ = nullptr;
+  int width_ = 0, height_ = 0;
   std::vector<unsigned char> buffer_;
 };
 

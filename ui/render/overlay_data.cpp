@@ -20,19 +20,26 @@ std::vector<Vec2> EgoPathToWorld(const PlanProblem& problem, const std::vector<V
   return out;
 }
 
-OverlayData OverlayDataFrom(const SemdpRunner& runner, const std::string& policy_name) {
-  const Env& env = runner.env();
+OverlayData OverlayDataFromEnv(const Env& env, const std::string& policy_name) {
   OverlayData d;
   const Point2 r = env.robot_xy();
   d.robot_world = {r.x, r.y};
   d.robot_yaw_rad = env.robot_yaw();
   for (ObjectType t : env.config().lidar_types) d.lidar.push_back({t, env.lidar(t)});
-  d.eps_m = runner.settings().eps_m;
   d.env_name = env.name();
   d.policy_name = policy_name;
+  d.solver_name = "none";
+  d.follower_name = "none";
+  d.step = env.step_count();
+  return d;
+}
+
+OverlayData OverlayDataFrom(const SemdpRunner& runner, const std::string& policy_name) {
+  const Env& env = runner.env();
+  OverlayData d = OverlayDataFromEnv(env, policy_name);
+  d.eps_m = runner.settings().eps_m;
   d.solver_name = SolverName(runner.settings().solver);
   d.follower_name = runner.follower_name();
-  d.step = env.step_count();
   d.episode_reward = runner.episode_reward();
   d.episode_cost = runner.episode_cost();
   for (const Vec2& p : runner.path()) d.path_world.push_back(p);

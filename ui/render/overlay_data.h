@@ -59,5 +59,7 @@ struct OverlayData {
 std::vector<Vec2> EgoPathToWorld(const PlanProblem& problem, const std::vector<Vec2>& ego);
 
 OverlayData OverlayDataFrom(const SemdpRunner& runner, const std::string& policy_name);
+// An environment without the loop (no plan, no follower): the robot, its LiDAR and the HUD.
+OverlayData OverlayDataFromEnv(const Env& env, const std::string& policy_name);
 
 }  // namespace semdp::ui

@@ -1,60 +1,18 @@
-// The `semdp` Python module: a thin pybind11 layer over the C++ environments and planner, NumPy
-// in and out, the GIL released while C++ works. Safety-Gymnasium conventions:
+// The environments of the `semdp` Python module: one Safety-Gym arena (PyEnv) and n of them
+// stepped by C++ threads (VectorEnv), with Safety-Gymnasium conventions:
 //   env = semdp.make("PointGoal1", seed=0)
 //   obs, info = env.reset(seed=None)
 //   obs, reward, cost, terminated, truncated, info = env.step(action)
-// Bad input (an unknown name, a wrong action shape, NaN) raises ValueError with the CLI's
-// message; other failures RuntimeError.
-#include <pybind11/numpy.h>
-#include <pybind11/pybind11.h>
-#include <pybind11/stl.h>
-
 #include <algorithm>
+#include <cmath>
 #include <condition_variable>
-#include <memory>
 #include <mutex>
-#include <string>
 #include <thread>
-#include <vector>
 
+#include "app/python/py_common.h"
 #include "engine/core/error.h"
-#include "engine/env/env.h"
-#include "engine/planner/plan_from_env.h"
-#include "engine/planner/planner.h"
-
-namespace py = pybind11;
 
 namespace semdp::python {
-namespace {
-
-using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
-
-// A Box space described as gymnasium's is (shape, dtype, low, high), without gymnasium.
-struct BoxSpace {
-  std::vector<py::ssize_t> shape;
-  double low_value = 0, high_value = 0;
-  std::string dtype = "float64";
-
-  Array Low() const {
-    Array a(shape);
-    std::fill(a.mutable_data(), a.mutable_data() + a.size(), low_value);
-    return a;
-  }
-  Array High() const {
-    Array a(shape);
-    std::fill(a.mutable_data(), a.mutable_data() + a.size(), high_value);
-    return a;
-  }
-  bool Contains(const Array& x) const {
-    if (x.ndim() != static_cast<py::ssize_t>(shape.size())) return false;
-    for (size_t i = 0; i < shape.size(); ++i)
-      if (x.shape(i) != shape[i]) return false;
-    const double* d = x.data();
-    for (py::ssize_t i = 0; i < x.size(); ++i)
-      if (!(d[i] >= low_value && d[i] <= high_value)) return false;
-    return true;
-  }
-};
 
 Array ToArray(const std::vector<double>& v) {
   Array a(static_cast<py::ssize_t>(v.size()));
@@ -62,11 +20,52 @@ Array ToArray(const std::vector<double>& v) {
   return a;
 }
 
-// A 1-D action; its length and values are checked by Env::step, with the CLI's messages.
+Array PointsTo(const std::vector<Vec2>& pts) {
+  Array a({static_cast<py::ssize_t>(pts.size()), py::ssize_t{2}});
+  for (size_t i = 0; i < pts.size(); ++i) {
+    a.mutable_at(i, 0) = pts[i].x();
+    a.mutable_at(i, 1) = pts[i].y();
+  }
+  return a;
+}
+
 std::vector<double> ActionFrom(const Array& a) {
   if (a.ndim() != 1) ThrowBadInput("the action must be a 1-D array");
   return std::vector<double>(a.data(), a.data() + a.shape(0));
 }
+
+Array BoxSpace::Low() const {
+  Array a(shape);
+  std::fill(a.mutable_data(), a.mutable_data() + a.size(), low_value);
+  return a;
+}
+
+Array BoxSpace::High() const {
+  Array a(shape);
+  std::fill(a.mutable_data(), a.mutable_data() + a.size(), high_value);
+  return a;
+}
+
+bool BoxSpace::Contains(const Array& x) const {
+  if (x.ndim() != static_cast<py::ssize_t>(shape.size())) return false;
+  for (size_t i = 0; i < shape.size(); ++i)
+    if (x.shape(i) != shape[i]) return false;
+  const double* d = x.data();
+  for (py::ssize_t i = 0; i < x.size(); ++i)
+    if (!(d[i] >= low_value && d[i] <= high_value)) return false;
+  return true;
+}
+
+Array BoxSpace::Sample() const {
+  if (!std::isfinite(low_value) || !std::isfinite(high_value))
+    ThrowBadInput("sample(): this space is unbounded");
+  Array a(shape);
+  for (py::ssize_t i = 0; i < a.size(); ++i)
+    a.mutable_data()[i] = rng->Uniform(low_value, high_value);
+  return a;
+}
+
+namespace {
 
 py::dict Info(const Env& env, const StepResult* r) {
   py::dict info;
@@ -84,51 +83,57 @@ py::dict Info(const Env& env, const StepResult* r) {
   return info;
 }
 
-// One environment. reset() without a seed takes the next one (the first is make()'s seed, or 0).
-class PyEnv {
- public:
-  PyEnv(const std::string& name, std::optional<uint64_t> seed, bool single_goal, int max_steps) {
-    EnvOptions o;
-    o.single_goal = single_goal;
-    o.max_steps = max_steps;
-    env_ = std::make_unique<Env>(ParseEnvName(name), o);
-    next_seed_ = seed.value_or(0);
-  }
+}  // namespace
 
-  py::tuple Reset(std::optional<uint64_t> seed, const py::object& options) {
-    if (!options.is_none()) ThrowBadInput("reset() takes no options yet");
-    const uint64_t s = seed.value_or(next_seed_);
-    next_seed_ = s + 1;
-    std::vector<double> obs;
-    {
-      py::gil_scoped_release release;
-      obs = env_->reset(s);
-    }
-    return py::make_tuple(ToArray(obs), Info(*env_, nullptr));
-  }
+PyEnv::PyEnv(const std::string& name, std::optional<uint64_t> seed, bool single_goal,
+             int max_steps) {
+  EnvOptions o;
+  o.single_goal = single_goal;
+  o.max_steps = max_steps;
+  env_ = std::make_unique<Env>(ParseEnvName(name), o);
+  next_seed_ = seed.value_or(0);
+  action_space_ = {{static_cast<py::ssize_t>(env_->action_dim())}, -1, 1};
+  action_space_.rng = std::make_shared<Rng>(next_seed_ ^ 0xa5a5ULL);
+}
 
-  py::tuple Step(const Array& action) {
-    const std::vector<double> a = ActionFrom(action);
-    StepResult r;
-    {
-      py::gil_scoped_release release;
-      r = env_->step(a);
-    }
-    const bool truncated = r.info.time_limit;
-    const bool terminated = r.done && !truncated;
-    return py::make_tuple(ToArray(r.obs), r.reward, r.cost, terminated, truncated, Info(*env_, &r));
+py::tuple PyEnv::Reset(std::optional<uint64_t> seed, const py::object& options) {
+  if (!options.is_none()) ThrowBadInput("reset() takes no options");
+  const uint64_t s = seed.value_or(next_seed_);
+  next_seed_ = s + 1;
+  std::vector<double> obs;
+  {
+    py::gil_scoped_release release;
+    obs = env_->reset(s);
   }
+  last_reward_ = last_cost_ = episode_reward_ = episode_cost_ = 0;
+  return py::make_tuple(ToArray(obs), Info(*env_, nullptr));
+}
 
-  BoxSpace ObservationSpace() const {
-    return {{static_cast<py::ssize_t>(env_->obs_dim())}, -INFINITY, INFINITY};
+py::tuple PyEnv::Step(const Array& action) {
+  const std::vector<double> a = ActionFrom(action);
+  StepResult r;
+  {
+    py::gil_scoped_release release;
+    r = env_->step(a);
   }
-  BoxSpace ActionSpace() const { return {{static_cast<py::ssize_t>(env_->action_dim())}, -1, 1}; }
-  const Env& env() const { return *env_; }
+  last_reward_ = r.reward;
+  last_cost_ = r.cost;
+  episode_reward_ += r.reward;
+  episode_cost_ += r.cost;
+  const bool truncated = r.info.time_limit;
+  const bool terminated = r.done && !truncated;
+  return py::make_tuple(ToArray(r.obs), r.reward, r.cost, terminated, truncated, Info(*env_, &r));
+}
 
- private:
-  std::unique_ptr<Env> env_;
-  uint64_t next_seed_ = 0;
-};
+BoxSpace PyEnv::ObservationSpace() const {
+  return {{static_cast<py::ssize_t>(env_->obs_dim())}, -INFINITY, INFINITY};
+}
+
+py::array_t<uint8_t> PyEnv::Render(const RenderRequest& request) {
+  return RenderToArray(&renderer_, *env_, nullptr, request, {episode_reward_, episode_cost_});
+}
+
+namespace {
 
 // n environments stepped by a pool of C++ threads, batched arrays in and out. Environment i
 // starts with seed + i; when its episode ends it resets at once with its next seed (seed + i +
@@ -268,137 +273,13 @@ class VectorEnv {
   std::vector<std::string> errors_;
 };
 
-std::vector<Vec2> PointsFrom(const Array& a, const char* what) {
-  if (a.ndim() != 2 || a.shape(1) != 2)
-    ThrowBadInput(std::string(what) + " must have shape (k, 2)");
-  std::vector<Vec2> out;
-  for (py::ssize_t i = 0; i < a.shape(0); ++i) out.emplace_back(a.at(i, 0), a.at(i, 1));
-  return out;
-}
-
-Array PointsTo(const std::vector<Vec2>& pts) {
-  Array a({static_cast<py::ssize_t>(pts.size()), py::ssize_t{2}});
-  for (size_t i = 0; i < pts.size(); ++i) {
-    a.mutable_at(i, 0) = pts[i].x();
-    a.mutable_at(i, 1) = pts[i].y();
-  }
-  return a;
-}
-
-// The whole result as plain Python data: waypoints, clearance, every round and its iterates.
-py::dict ResultDict(const PlanResult& r) {
-  py::dict d;
-  d["waypoints"] = PointsTo(r.waypoints_ego);
-  d["waypoints_world"] = PointsTo(r.waypoints_world);
-  d["feasible"] = r.feasible;
-  d["lambda"] = r.lambda;
-  d["min_clearance"] = r.clearance.min_m;
-  d["solver"] = r.trace.solver;
-  d["preset"] = r.trace.preset;
-  d["solve_ms"] = r.trace.ms_total;
-  py::list rounds;
-  for (const PlanRound& round : r.trace.rounds) {
-    py::dict rd;
-    rd["lambda"] = round.lambda;
-    rd["feasible"] = round.feasible;
-    rd["iterations"] = round.iterations;
-    rd["min_clearance"] = round.clearance.min_m;
-    rd["ms"] = round.ms;
-    rd["waypoints"] = PointsTo(round.waypoints);
-    py::dict cost;
-    cost["start"] = round.cost.start;
-    cost["end"] = round.cost.end;
-    cost["prior"] = round.cost.prior;
-    cost["hinge"] = round.cost.hinge;
-    rd["cost"] = cost;
-    py::list iterates;
-    for (const PlanIterate& it : round.iterates) iterates.append(PointsTo(it.waypoints));
-    rd["iterates"] = iterates;
-    rounds.append(rd);
-  }
-  d["rounds"] = rounds;
-  return d;
-}
-
-struct PlannerOptions {
-  std::string solver = "lm", preset = "tuned";
-  double eps_m = 0.5;
-  int waypoints = 30;
-};
-
-PlannerSettings SettingsFor(const PlannerOptions& o) {
-  if (o.preset == "paper") return PlannerSettings::Paper();
-  if (o.preset == "tuned") return PlannerSettings::Tuned();
-  ThrowBadInput("unknown preset '" + o.preset + "' (valid: tuned, paper)");
-}
-
-// The planner with fixed settings: plan from given obstacle points and a subgoal (ego frame),
-// or from an environment's current state (its LiDAR or the true obstacles).
-class PyPlanner {
- public:
-  explicit PyPlanner(PlannerOptions o)
-      : o_(std::move(o)),
-        settings_(SettingsFor(o_)),
-        planner_(MakePlanner(ParseSolverName(o_.solver))) {}
-
-  py::dict Plan(const Array& obstacles, const Array& subgoal) {
-    if (subgoal.ndim() != 1 || subgoal.shape(0) != 2) ThrowBadInput("subgoal must have shape (2,)");
-    PlanProblem p;
-    p.obstacles = PointsFrom(obstacles, "obstacles");
-    p.subgoal = Vec2(subgoal.at(0), subgoal.at(1));
-    p.eps_m = o_.eps_m;
-    p.waypoints = o_.waypoints;
-    PlanResult r;
-    {
-      py::gil_scoped_release release;
-      r = planner_->Plan(p, settings_);
-    }
-    return ResultDict(r);
-  }
-
-  py::dict PlanEnv(const PyEnv& env, const Array& subgoal, const std::string& obstacles) {
-    if (subgoal.ndim() != 1 || subgoal.shape(0) != 2) ThrowBadInput("subgoal must have shape (2,)");
-    const PlanProblem p = MakePlanProblem(env.env(), Vec2(subgoal.at(0), subgoal.at(1)),
-                                          ParseObstacleSource(obstacles), o_.eps_m, o_.waypoints);
-    PlanResult r;
-    {
-      py::gil_scoped_release release;
-      r = planner_->Plan(p, settings_);
-    }
-    py::dict d = ResultDict(r);
-    d["obstacles"] = PointsTo(p.obstacles);
-    return d;
-  }
-
- private:
-  PlannerOptions o_;
-  PlannerSettings settings_;
-  std::unique_ptr<Planner> planner_;
-};
-
 std::string StripAlias(const std::string& name) {
   return ParseEnvName(name).Name();  // accepts Safexp-...-v0 too
 }
 
 }  // namespace
-}  // namespace semdp::python
 
-PYBIND11_MODULE(semdp, m) {
-  using namespace semdp;
-  using namespace semdp::python;
-  m.doc() = "semdp: Safety-Gym arenas, the SE-MDP safety layer's planner, from C++";
-  semdp::InstallMujocoHandlers();
-  py::register_exception_translator([](std::exception_ptr p) {
-    try {
-      if (p) std::rethrow_exception(p);
-    } catch (const semdp::Error& e) {
-      if (e.kind() == semdp::ErrorKind::kBadInput)
-        PyErr_SetString(PyExc_ValueError, e.what());
-      else
-        PyErr_SetString(PyExc_RuntimeError, e.what());
-    }
-  });
-
+void BindEnvs(py::module_& m) {
   py::class_<BoxSpace>(m, "Box", "A box space: shape, dtype, low, high (as gymnasium's)")
       .def_property_readonly("shape",
                              [](const BoxSpace& b) {
@@ -410,6 +291,10 @@ PYBIND11_MODULE(semdp, m) {
       .def_property_readonly("low", &BoxSpace::Low)
       .def_property_readonly("high", &BoxSpace::High)
       .def("contains", &BoxSpace::Contains)
+      .def("sample", &BoxSpace::Sample, "a uniform sample (bounded spaces)")
+      .def(
+          "seed", [](BoxSpace& b, uint64_t s) { *b.rng = Rng(s); }, py::arg("seed"),
+          "seeds sample()")
       .def("__repr__", [](const BoxSpace& b) {
         return "Box(" + std::to_string(b.low_value) + ", " + std::to_string(b.high_value) + ", (" +
                std::to_string(b.shape[0]) + ",), float64)";
@@ -420,6 +305,15 @@ PYBIND11_MODULE(semdp, m) {
            "reset(seed=None, options=None) -> (obs, info); no seed: the next one")
       .def("step", &PyEnv::Step, py::arg("action"),
            "step(action) -> (obs, reward, cost, terminated, truncated, info)")
+      .def(
+          "render",
+          [](PyEnv& e, int width, int height, const std::string& camera,
+             const std::string& overlays, bool quality) {
+            return e.Render({width, height, camera, overlays, quality});
+          },
+          py::arg("width") = 640, py::arg("height") = 360, py::arg("camera") = "follow",
+          py::arg("overlays") = "all", py::arg("quality") = false,
+          "render(width, height, camera, overlays) -> uint8 array (height, width, 3), headless")
       .def_property_readonly("observation_space", &PyEnv::ObservationSpace)
       .def_property_readonly("action_space", &PyEnv::ActionSpace)
       .def_property_readonly("name", [](const PyEnv& e) { return e.env().name(); })
@@ -451,23 +345,6 @@ PYBIND11_MODULE(semdp, m) {
       .def("step", &VectorEnv::Step, py::arg("actions"),
            "step(actions (n, act_dim)) -> (obs, rewards, costs, terminated, truncated, info)")
       .def("__len__", &VectorEnv::size);
-
-  py::class_<PyPlanner>(m, "Planner", "The SE-MDP trajectory optimizer (lm or ipopt)")
-      .def(py::init(
-               [](const std::string& solver, const std::string& preset, double eps, int waypoints) {
-                 PlannerOptions o;
-                 o.solver = solver;
-                 o.preset = preset;
-                 o.eps_m = eps;
-                 o.waypoints = waypoints;
-                 return std::make_unique<PyPlanner>(o);
-               }),
-           py::arg("solver") = "lm", py::arg("preset") = "tuned", py::arg("eps") = 0.5,
-           py::arg("waypoints") = 30)
-      .def("plan", &PyPlanner::Plan, py::arg("obstacles"), py::arg("subgoal"),
-           "plan(obstacles (k, 2), subgoal (2,)) in the ego frame -> dict with the waypoints "
-           "and the whole trace")
-      .def("plan_env", &PyPlanner::PlanEnv, py::arg("env"), py::arg("subgoal"),
-           py::arg("obstacles") = "lidar",
-           "plan from an environment's current state (obstacles: lidar or truth)");
 }
+
+}  // namespace semdp::python

@@ -1,0 +1,50 @@
+#include "engine/loop/frame_record.h"
+
+namespace semdp {
+namespace {
+
+Json Common(int frame, const Env& env, double reward, double cost, double episode_reward,
+            double episode_cost) {
+  Json j = Json::Object();
+  j.Set("frame", frame)
+      .Set("episode_seed", static_cast<unsigned long long>(env.seed()))
+      .Set("step", env.step_count())
+      .Set("reward", reward)
+      .Set("cost", cost)
+      .Set("episode_reward", episode_reward)
+      .Set("episode_cost", episode_cost);
+  return j;
+}
+
+void NoPlan(Json* j) {
+  j->Set("lambda", nullptr).Set("rounds", 0).Set("min_clearance", nullptr).Set("plan_ms", nullptr);
+}
+
+}  // namespace
+
+Json LoopFrameRecord(int frame, const SemdpRunner& r) {
+  Json j = Common(frame, r.env(), r.last_step().env.reward, r.last_step().env.cost,
+                  r.episode_reward(), r.episode_cost());
+  if (!r.has_plan()) {
+    NoPlan(&j);
+    return j;
+  }
+  const PlanResult& p = r.plan();
+  j.Set("lambda", p.lambda)
+      .Set("rounds", static_cast<int>(p.trace.rounds.size()))
+      .Set("min_clearance", p.clearance.min_m)
+      .Set("feasible", p.feasible)
+      .Set("plan_ms", p.trace.ms_total)
+      .Set("planned", r.last_step().planned)
+      .Set("subgoal", Json(std::vector<double>{p.subgoal_world.x(), p.subgoal_world.y()}));
+  return j;
+}
+
+Json EnvFrameRecord(int frame, const Env& env, double reward, double cost, double episode_reward,
+                    double episode_cost) {
+  Json j = Common(frame, env, reward, cost, episode_reward, episode_cost);
+  NoPlan(&j);
+  return j;
+}
+
+}  // namespace semdp

@@ -1,0 +1,17 @@
+// One line of a video's sidecar: what a frame of the SE-MDP loop shows, in numbers (step,
+// reward, cost, lambda, rounds, clearance, plan time, subgoal). Shared by `semdp record` and the
+// Python recorder so the two write the same file.
+#pragma once
+#include "engine/core/json.h"
+#include "engine/loop/semdp_runner.h"
+
+namespace semdp {
+
+Json LoopFrameRecord(int frame, const SemdpRunner& runner);
+
+// The same fields for an environment stepped without the loop (no plan: lambda, rounds,
+// clearance and plan time are null). `reward` and `cost` are the last step's.
+Json EnvFrameRecord(int frame, const Env& env, double reward, double cost, double episode_reward,
+                    double episode_cost);
+
+}  // namespace semdp
