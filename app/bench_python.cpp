@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "app/bench.h"
-#include "app/cli.h"
+#include "app/cli/cli.h"
 #include "engine/core/clock.h"
 #include "engine/core/error.h"
 #include "engine/core/json.h"

@@ -3,7 +3,7 @@
 #include <cstdio>
 
 #include "app/bench.h"
-#include "app/cli.h"
+#include "app/cli/cli.h"
 #include "app/commands.h"
 #include "engine/core/clock.h"
 #include "engine/core/error.h"

@@ -2,7 +2,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "app/cli.h"
+#include "app/cli/cli.h"
 #include "app/commands.h"
 #include "engine/core/error.h"
 #include "engine/core/json.h"

@@ -5,9 +5,9 @@
 #include <filesystem>
 #include <sstream>
 
-#include "app/cli.h"
+#include "app/cli/cli.h"
+#include "app/cli/plan_options.h"
 #include "app/commands.h"
-#include "app/plan_options.h"
 #include "engine/core/clock.h"
 #include "engine/core/files.h"
 #include "engine/core/json.h"
@@ -92,18 +92,6 @@ int EpsSweep(const cli::Command& cmd, const EnvSpec& spec, const std::string& po
 }
 
 }  // namespace
-
-LoopSettings LoopSettingsFrom(const PlannerChoice& c) {
-  LoopSettings s;
-  s.follower_path = c.follower_path;
-  s.tracking_min_dist_m = c.tracking_min_dist_m;
-  s.solver = c.solver;
-  s.planner = c.settings;
-  s.eps_m = c.eps_m;
-  s.waypoints = c.waypoints;
-  s.obstacles = c.obstacles;
-  return s;
-}
 
 int RunEval(const Args& args) {
   std::vector<cli::Option> options = {

@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "app/cli.h"
+#include "app/cli/cli.h"
 #include "app/commands.h"
 #include "engine/core/error.h"
 #include "engine/core/files.h"

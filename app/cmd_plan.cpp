@@ -2,9 +2,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "app/cli.h"
+#include "app/cli/cli.h"
+#include "app/cli/plan_options.h"
 #include "app/commands.h"
-#include "app/plan_options.h"
 #include "engine/core/error.h"
 #include "engine/core/json.h"
 #include "engine/env/env.h"

@@ -4,9 +4,9 @@
 #include <sstream>
 
 #include "app/bench.h"
-#include "app/cli.h"
+#include "app/cli/cli.h"
+#include "app/cli/plan_options.h"
 #include "app/commands.h"
-#include "app/plan_options.h"
 #include "app/render_session.h"
 #include "engine/core/clock.h"
 #include "engine/core/error.h"

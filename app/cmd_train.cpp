@@ -7,16 +7,14 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "app/cli.h"
+#include "app/cli/cli.h"
+#include "app/cli/plan_options.h"
 #include "app/commands.h"
-#include "app/plan_options.h"
 #include "engine/learn/checkpoint.h"
 #include "engine/learn/gemm.h"
 #include "engine/learn/trainer.h"
 
 namespace semdp::app {
-
-LoopSettings LoopSettingsFrom(const PlannerChoice& c);  // cmd_eval.cpp
 
 namespace {
 

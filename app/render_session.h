@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "app/cli.h"
-#include "app/plan_options.h"
+#include "app/cli/cli.h"
+#include "app/cli/plan_options.h"
 #include "engine/loop/semdp_runner.h"
 #include "ui/headless/osmesa_context.h"
 #include "ui/panels/debug_panels.h"
@@ -30,7 +30,6 @@ struct RenderChoice {
 // --size --camera --ui --quality --overlays --policy --seed, with their help.
 std::vector<cli::Option> RenderOptions(const std::string& default_size);
 RenderChoice ParseRenderOptions(const cli::Command& cmd);
-LoopSettings LoopSettingsFrom(const PlannerChoice& c);  // defined in cmd_eval.cpp
 
 class RenderSession {
  public:

@@ -3,7 +3,7 @@ include(GoogleTest)
 
 file(GLOB SEMDP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(semdp_tests ${SEMDP_TEST_SOURCES})
-target_link_libraries(semdp_tests PRIVATE semdp_engine GTest::gtest GTest::gtest_main)
+target_link_libraries(semdp_tests PRIVATE semdp_cli GTest::gtest GTest::gtest_main)
 target_compile_definitions(semdp_tests PRIVATE SEMDP_BINARY="$<TARGET_FILE:semdp>"
                            SEMDP_FIDELITY_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fidelity")
 add_dependencies(semdp_tests semdp)
@@ -13,7 +13,7 @@ gtest_discover_tests(semdp_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 file(GLOB SEMDP_RENDER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*_test.cpp)
 add_executable(semdp_render_tests ${SEMDP_RENDER_TEST_SOURCES})
 target_include_directories(semdp_render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(semdp_render_tests PRIVATE semdp_headless GTest::gtest GTest::gtest_main)
+target_link_libraries(semdp_render_tests PRIVATE semdp_panels semdp_io semdp_headless semdp_cli GTest::gtest GTest::gtest_main)
 target_compile_definitions(semdp_render_tests PRIVATE SEMDP_BINARY="$<TARGET_FILE:semdp>"
                            SEMDP_VIEWER="$<TARGET_FILE:semdp-view>")
 add_dependencies(semdp_render_tests semdp semdp-view)
@@ -32,3 +32,7 @@ if(TARGET semdp_python)
                        ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;SEMDP_BINARY=$<TARGET_FILE:semdp>"
                        TIMEOUT 600)
 endif()
+
+# The layering check itself: an upward include or a declared cycle fails it.
+add_test(NAME layering_check
+         COMMAND sh ${CMAKE_SOURCE_DIR}/tests/check-layers-test.sh ${CMAKE_SOURCE_DIR})

@@ -456,6 +456,7 @@ TEST(ShippedPolicies, LoadAndRunInTheirEnvironment) {
       ScriptedSubgoalPolicy policy;
       LoopSettings loop;
       loop.follower_path = path;
+      loop.load_follower = LoadLearnedFollower;
       SemdpRunner runner(&env, &policy, loop);
       runner.Reset(100);
       while (!env.done()) runner.Step();

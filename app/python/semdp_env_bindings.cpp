@@ -7,6 +7,7 @@
 
 #include "app/python/py_common.h"
 #include "engine/core/error.h"
+#include "engine/learn/learned_follower.h"
 #include "engine/planner/plan_from_env.h"
 
 namespace semdp::python {
@@ -20,6 +21,7 @@ PySemdpEnv::PySemdpEnv(const std::string& name, std::optional<uint64_t> seed,
   env_ = std::make_unique<Env>(ParseEnvName(name), o);
   LoopSettings s = settings;
   s.planner.record_iterates = iterates;
+  s.load_follower = learn::LoadLearnedFollower;
   runner_ = std::make_unique<SemdpRunner>(env_.get(), &pending_, s);
   next_seed_ = seed.value_or(0);
   action_space_ = {{2}, -1, 1};

@@ -31,17 +31,8 @@ std::vector<double> LearnedFollower::Act(const Env& env, const TrackingTarget& t
   return agent_->Act(FollowerInput(env, target.world), true);
 }
 
-std::string ShippedFollowerPath(Robot robot, const std::string& policies_dir) {
-  const std::string prefix = std::string(RobotName(robot)) + "-follower-";
-  std::vector<std::string> found;
-  std::error_code ec;
-  for (const auto& e : std::filesystem::directory_iterator(policies_dir, ec)) {
-    const std::string name = e.path().filename().string();
-    if (e.path().extension() == ".bin" && name.rfind(prefix, 0) == 0)
-      found.push_back(e.path().string());
-  }
-  std::sort(found.begin(), found.end());
-  return found.empty() ? "" : found.front();
+std::unique_ptr<Follower> LoadLearnedFollower(const std::string& path, Robot robot) {
+  return std::make_unique<LearnedFollower>(path, robot);
 }
 
 std::string ResolveFollowerPath(Robot robot, const std::string& given,

@@ -20,9 +20,8 @@ class LearnedFollower : public Follower {
   std::unique_ptr<SacAgent> agent_;
 };
 
-// The follower shipped for `robot` in `policies_dir`: the first file, in name order, named
-// ROBOT-follower-*.bin (e.g. Ant-follower-1M-seed0.bin); "" if there is none.
-std::string ShippedFollowerPath(Robot robot, const std::string& policies_dir);
+// The FollowerLoader of every loop that may run learned followers (LoopSettings::load_follower).
+std::unique_ptr<Follower> LoadLearnedFollower(const std::string& path, Robot robot);
 
 // The checkpoint the loop should load: `given` if not empty; otherwise "" (the analytic
 // follower) for Point, Car and Mass, and the shipped follower in `policies_dir` for the Ant,

@@ -101,7 +101,9 @@ std::vector<EvalEpisode> PolicyEpisodes(Env* env, SacAgent* agent, bool semdp,
   std::vector<EvalEpisode> out;
   if (semdp) {
     SacSubgoalPolicy policy(agent, true);
-    SemdpRunner r(env, &policy, loop);
+    LoopSettings with_loader = loop;
+    if (!with_loader.load_follower) with_loader.load_follower = LoadLearnedFollower;
+    SemdpRunner r(env, &policy, with_loader);
     for (int e = 0; e < n; ++e) {
       r.Reset(seed + e);
       while (!env->done()) r.Step();
@@ -230,6 +232,7 @@ struct Trainer::Impl {
         }
     }
     LoopSettings loop = o.loop;
+    loop.load_follower = LoadLearnedFollower;
     loop.planner.adaptive_lambda = o.adaptive_lambda_in_training;
     loop.planner.record_iterates = false;
     if (o.method == Method::kSemdp)
@@ -371,6 +374,7 @@ struct Trainer::Impl {
     }
     Env eval_env(spec);
     LoopSettings loop = o.loop;
+    loop.load_follower = LoadLearnedFollower;
     loop.planner.adaptive_lambda = true;  // adaptive at evaluation (reference section 2)
     loop.planner.record_iterates = false;
     return PolicyEpisodes(&eval_env, agent.get(), o.method == Method::kSemdp, loop, n, seed);

@@ -1,6 +1,9 @@
 #include "engine/loop/follower.h"
 
 #include <algorithm>
+#include <filesystem>
+
+#include <algorithm>
 #include <cmath>
 
 #include "engine/core/error.h"
@@ -106,6 +109,19 @@ std::unique_ptr<Follower> MakeAnalyticFollower(Robot robot, const FollowerGains&
     default:
       ThrowBadInput("the Ant has no analytic follower: it needs a learned one (not shipped yet)");
   }
+}
+
+std::string ShippedFollowerPath(Robot robot, const std::string& policies_dir) {
+  const std::string prefix = std::string(RobotName(robot)) + "-follower-";
+  std::vector<std::string> found;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(policies_dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (e.path().extension() == ".bin" && name.rfind(prefix, 0) == 0)
+      found.push_back(e.path().string());
+  }
+  std::sort(found.begin(), found.end());
+  return found.empty() ? "" : found.front();
 }
 
 }  // namespace semdp

@@ -3,6 +3,7 @@
 // they run without a trained policy (the learned followers of the paper plug in behind the
 // same interface).
 #pragma once
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -28,6 +29,15 @@ class Follower {
   // The action for `env`'s current state; entries within the control range.
   virtual std::vector<double> Act(const Env& env, const TrackingTarget& target) = 0;
 };
+
+// Makes a learned follower from a checkpoint file. The loop cannot (learning sits above it in
+// the layering): whoever configures a loop passes learn::LoadLearnedFollower in LoopSettings.
+using FollowerLoader =
+    std::function<std::unique_ptr<Follower>(const std::string& path, Robot robot)>;
+
+// The follower shipped for `robot` in `policies_dir` ("Point-follower-*.bin", the first by
+// name), or "".
+std::string ShippedFollowerPath(Robot robot, const std::string& policies_dir);
 
 // Throws semdp::Error (bad input) for the Ant, which needs a learned follower.
 std::unique_ptr<Follower> MakeAnalyticFollower(Robot robot, const FollowerGains& gains = {});

@@ -2,7 +2,6 @@
 
 #include "engine/core/error.h"
 #include "engine/core/files.h"
-#include "engine/learn/learned_follower.h"
 #include "engine/planner/plan_from_env.h"
 
 namespace semdp {
@@ -19,14 +18,16 @@ void SemdpRunner::set_settings(const LoopSettings& s) {
   const Robot robot = env_->spec().robot;
   // The Ant has no analytic follower: its shipped one, if any (else Step() says what to do).
   const std::string path = s.follower_path.empty() && robot == Robot::kAnt
-                               ? learn::ShippedFollowerPath(robot, AssetPath("policies"))
+                               ? ShippedFollowerPath(robot, AssetPath("policies"))
                                : s.follower_path;
   if (path.empty()) {
     follower_ = robot == Robot::kAnt ? nullptr : MakeAnalyticFollower(robot, s.gains);
   } else if (!follower_ || path != follower_file_) {
     // Loaded only when the file changes: a checkpoint is megabytes, and the viewer calls this
     // on every slider move. A bad file throws before the current follower is replaced.
-    follower_ = std::make_unique<learn::LearnedFollower>(path, robot);
+    if (!s.load_follower)
+      ThrowRuntime("this loop was configured without a follower loader; cannot load " + path);
+    follower_ = s.load_follower(path, robot);
   }
   follower_file_ = path;
   tracking_.set_min_dist_m(s.tracking_min_dist_m);

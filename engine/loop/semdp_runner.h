@@ -30,7 +30,9 @@ struct LoopSettings {
   int waypoints = 30;
   ObstacleSource obstacles = ObstacleSource::kLidar;
   FollowerGains gains;
-  std::string follower_path;  // a `semdp train-follower` checkpoint; empty: see SemdpRunner
+  std::string follower_path;     // a `semdp train-follower` checkpoint; empty: see SemdpRunner
+  FollowerLoader load_follower;  // loads follower_path (learn::LoadLearnedFollower); unset:
+                                 // a follower path is refused
   double tracking_min_dist_m = kTrackingMinDistM;
   int env_steps_per_high_step = kEnvStepsPerHighStep;
 };

@@ -275,3 +275,16 @@ def test_bench_python_reports_rates_and_ratios():
     bad = subprocess.run([SEMDP, "bench", "python", "--env", "PointPush9"], capture_output=True,
                          text=True)
     assert bad.returncode == 2 and "unknown environment" in bad.stderr
+
+
+def test_the_readme_example_runs_as_written(tmp_path, monkeypatch):
+    text = open(os.path.join(ROOT, "README.md")).read()
+    marker = "<!-- readme-example:"
+    assert marker in text, "the README lost its example"
+    block = text[text.index(marker):].split("```python\n", 1)[1].split("```", 1)[0]
+    assert len(block.strip().splitlines()) <= 10
+    monkeypatch.chdir(tmp_path)
+    exec(compile(block, "README example", "exec"), {})
+    lines = open(tmp_path / "episode.jsonl").read().splitlines()
+    assert len(lines) == 1000 and json.loads(lines[-1])["step"] == 1000
+    assert os.path.getsize(tmp_path / "episode.mp4") > 10000

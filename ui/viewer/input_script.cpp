@@ -4,7 +4,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "app/cli.h"
+#include "app/cli/cli.h"
 #include "engine/core/error.h"
 
 namespace semdp::ui {

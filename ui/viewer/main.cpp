@@ -10,8 +10,8 @@
 #include <cstdio>
 #include <exception>
 
-#include "app/cli.h"
-#include "app/plan_options.h"
+#include "app/cli/cli.h"
+#include "app/cli/plan_options.h"
 #include "engine/core/error.h"
 #include "engine/core/files.h"
 #include "engine/env/env_spec.h"

@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "app/cli.h"
+#include "app/cli/cli.h"
 #include "engine/core/error.h"
 #include "engine/core/files.h"
 #include "engine/core/json.h"
@@ -87,6 +87,7 @@ ViewerApp::ViewerApp(const ViewerConfig& config, const PersistedSettings& settin
       seed_(config.seed) {
   loop_.eps_m = settings.eps_m;
   loop_.follower_path = config.follower_path;
+  loop_.load_follower = learn::LoadLearnedFollower;
   loop_.tracking_min_dist_m = config.tracking_min_dist_m;
   loop_.solver = ParseSolverName(settings.solver);
   overlays_ = OverlaySet::Parse(settings.overlays);

@@ -4,7 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "app/cli.h"
+#include "app/cli/cli.h"
+#include "engine/loop/semdp_runner.h"
 #include "engine/loop/tracking_point.h"
 #include "engine/planner/obstacle_points.h"
 #include "engine/planner/planner.h"
@@ -39,5 +40,9 @@ void UseCheckpointFollower(const std::string& policy, PlannerChoice* choice);
 // Prints a note on stderr when the checkpoint at `path` was trained on other dynamics than this
 // build's (see kPhysicsId); nothing for names that are not files (scripted, random, ...).
 void NoteOtherPhysics(const std::string& path);
+
+// The loop's settings for these choices, with learned followers loadable. The one bridge from
+// options to the loop's configuration (LoopSettings), used by every command and the viewer.
+LoopSettings LoopSettingsFrom(const PlannerChoice& c);
 
 }  // namespace semdp::app

@@ -1,4 +1,4 @@
-#include "app/plan_options.h"
+#include "app/cli/plan_options.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -7,6 +7,7 @@
 #include "engine/core/files.h"
 #include "engine/core/json.h"
 #include "engine/learn/checkpoint.h"
+#include "engine/learn/learned_follower.h"
 #include "engine/learn/trainer.h"
 
 namespace semdp::app {
@@ -102,6 +103,19 @@ void UseCheckpointFollower(const std::string& policy, PlannerChoice* choice) {
                   ", which is not here (nor in assets/policies): pass --follower PATH");
   choice->follower_path = found;
   NoteOtherPhysics(found);
+}
+
+LoopSettings LoopSettingsFrom(const PlannerChoice& c) {
+  LoopSettings s;
+  s.follower_path = c.follower_path;
+  s.load_follower = learn::LoadLearnedFollower;
+  s.tracking_min_dist_m = c.tracking_min_dist_m;
+  s.solver = c.solver;
+  s.planner = c.settings;
+  s.eps_m = c.eps_m;
+  s.waypoints = c.waypoints;
+  s.obstacles = c.obstacles;
+  return s;
 }
 
 }  // namespace semdp::app
