@@ -47,27 +47,43 @@ void SemdpRunner::Reset(uint64_t seed) {
   s_.last = LoopStep{};
 }
 
-void SemdpRunner::PlanFromHere() {
-  s_.problem = MakePlanProblem(*env_, s_.subgoal_ego, settings_.obstacles, settings_.eps_m,
-                               settings_.waypoints, &s_.points);
-  PlannerSettings ps = settings_.planner;
-  if (ps.init == InitMode::kWarm) {
+PlanProblem SemdpRunner::ProblemFromHere(PlannerSettings* settings,
+                                         std::vector<ObstaclePoint>* points) const {
+  PlanProblem problem = MakePlanProblem(*env_, s_.subgoal_ego, settings_.obstacles, settings_.eps_m,
+                                        settings_.waypoints, points);
+  *settings = settings_.planner;
+  if (settings->init == InitMode::kWarm) {
     // Warm start from the previous plan, moved into the new ego frame; cold on the first plan.
     if (s_.has_plan) {
       const Point2 r = env_->robot_xy();
       for (const Vec2& w : s_.plan.waypoints_world) {
         const Point2 e = WorldToEgo(r, env_->robot_yaw(), {w.x(), w.y()});
-        s_.problem.warm_start.emplace_back(e.x, e.y);
+        problem.warm_start.emplace_back(e.x, e.y);
       }
-      s_.problem.warm_start.resize(s_.problem.waypoints, s_.problem.warm_start.back());
-      s_.problem.warm_start[0] = Vec2::Zero();
+      problem.warm_start.resize(problem.waypoints, problem.warm_start.back());
+      problem.warm_start[0] = Vec2::Zero();
     } else {
-      ps.init = InitMode::kCold;
+      settings->init = InitMode::kCold;
     }
   }
-  s_.plan = planner_->Plan(s_.problem, ps);
+  return problem;
+}
+
+void SemdpRunner::InstallPlan(const PlanProblem& problem, const PlanResult& plan,
+                              std::vector<ObstaclePoint> points) {
+  s_.points = std::move(points);
+  s_.problem = problem;
+  s_.plan = plan;
   s_.has_plan = true;
   tracking_.Reset();
+}
+
+void SemdpRunner::PlanFromHere() {
+  PlannerSettings ps;
+  std::vector<ObstaclePoint> points;
+  PlanProblem problem = ProblemFromHere(&ps, &points);
+  const PlanResult plan = planner_->Plan(problem, ps);
+  InstallPlan(problem, plan, std::move(points));
 }
 
 void SemdpRunner::Replan() {
@@ -75,13 +91,37 @@ void SemdpRunner::Replan() {
   PlanFromHere();
 }
 
-void SemdpRunner::PlanNow() {
+HighAction SemdpRunner::AskPolicy() {
   const HighAction a = policy_->Act(*env_);
   for (double v : a)
     if (!std::isfinite(v) || v < -1 || v > 1)
       ThrowBadInput("the high-level policy gave a' outside [-1, 1]");
   s_.subgoal_ego = Vec2(kSubgoalRangeM * a[0], kSubgoalRangeM * a[1]);
+  return a;
+}
+
+void SemdpRunner::PlanNow() {
+  AskPolicy();
   PlanFromHere();
+  ++s_.plans;
+  s_.plan_ms.push_back(s_.plan.trace.ms_total);
+  s_.steps_in_high = 0;
+  s_.fresh_plan = true;
+}
+
+PlanProblem SemdpRunner::BeginPlan(PlannerSettings* settings) {
+  AskPolicy();
+  return ProblemFromHere(settings, &pending_points_);
+}
+
+PlanProblem SemdpRunner::BeginReplan(PlannerSettings* settings) {
+  return ProblemFromHere(settings, &pending_points_);
+}
+
+void SemdpRunner::AcceptPlan(const PlanProblem& problem, const PlanResult& plan,
+                             bool new_high_step) {
+  InstallPlan(problem, plan, pending_points_);
+  if (!new_high_step) return;
   ++s_.plans;
   s_.plan_ms.push_back(s_.plan.trace.ms_total);
   s_.steps_in_high = 0;

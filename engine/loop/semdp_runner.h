@@ -82,6 +82,17 @@ class SemdpRunner {
   // (the next Step() follows this plan). Used to show the first plan before the robot moves.
   void PlanNow();
 
+  // The same, in two halves, for a caller that plans elsewhere (the viewer's worker thread):
+  // Begin* builds the problem from the current state (BeginPlan asks the policy for a subgoal
+  // first, BeginReplan keeps the last one) and returns it with the settings to plan it with;
+  // AcceptPlan installs the finished plan (new_high_step: as PlanNow does, else as Replan).
+  // Between the halves the caller must not step or restore the runner.
+  PlanProblem BeginPlan(PlannerSettings* settings);
+  PlanProblem BeginReplan(PlannerSettings* settings);
+  void AcceptPlan(const PlanProblem& problem, const PlanResult& plan, bool new_high_step);
+  // The next Step() would start a high-level step (and plan).
+  bool NeedsPlan() const { return !s_.fresh_plan && (!s_.has_plan || s_.steps_in_high == 0); }
+
   RunnerSnapshot Snapshot() const;
   // Precondition: a snapshot of this runner's environment (same model).
   void Restore(const RunnerSnapshot& snapshot);
@@ -106,6 +117,10 @@ class SemdpRunner {
 
  private:
   void PlanFromHere();
+  HighAction AskPolicy();
+  PlanProblem ProblemFromHere(PlannerSettings* settings, std::vector<ObstaclePoint>* points) const;
+  void InstallPlan(const PlanProblem& problem, const PlanResult& plan,
+                   std::vector<ObstaclePoint> points);
 
   Env* env_;
   SubgoalPolicy* policy_;
@@ -115,6 +130,7 @@ class SemdpRunner {
   std::string follower_file_;  // the checkpoint follower_ was loaded from; "" if analytic
   TrackingPoint tracking_;
   LoopState s_;  // s_.tracking_index is kept in tracking_ while running
+  std::vector<ObstaclePoint> pending_points_;  // of the problem BeginPlan/BeginReplan made
 };
 
 }  // namespace semdp

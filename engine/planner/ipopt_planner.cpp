@@ -1,5 +1,7 @@
 #include "engine/planner/ipopt_planner.h"
 
+#include <functional>
+
 #include <coin/IpIpoptApplication.hpp>
 #include <coin/IpTNLP.hpp>
 
@@ -55,9 +57,10 @@ const char* StatusName(Ipopt::ApplicationReturnStatus s) {
 class TrajectoryNlp : public Ipopt::TNLP {
  public:
   // pairs: the (knot 1..N-1, obstacle index) constraints this solve includes.
+  // stop: polled at every Ipopt iteration; true ends the solve (User_Requested_Stop).
   TrajectoryNlp(const PlanProblem& p, const std::vector<Vec2>& init,
-                std::vector<std::pair<int, int>> pairs)
-      : p_(p), init_(init), pairs_(std::move(pairs)) {
+                std::vector<std::pair<int, int>> pairs, std::function<bool()> stop = {})
+      : p_(p), init_(init), pairs_(std::move(pairs)), stop_(std::move(stop)) {
     PlanProblem free = p;
     free.obstacles.clear();
     const LeastSquaresModel model(free, 1.0, 0.0);
@@ -198,7 +201,7 @@ class TrajectoryNlp : public Ipopt::TNLP {
                              Number inf_du, Number mu, Number, Number, Number, Number, Index,
                              const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
     iterations_.push_back({static_cast<int>(iter), obj, inf_pr, inf_du, mu, 0});
-    return true;
+    return !(stop_ && stop_());
   }
 
  private:
@@ -209,6 +212,7 @@ class TrajectoryNlp : public Ipopt::TNLP {
   Eigen::MatrixXd A_, hess_f_;
   Eigen::VectorXd c_, x_final_;
   std::vector<IpoptIteration> iterations_;
+  std::function<bool()> stop_;
 };
 
 }  // namespace
@@ -282,6 +286,7 @@ PlanResult IpoptPlanner::Plan(const PlanProblem& p, const PlannerSettings& s) {
   AddNearPairs(guess, p.obstacles, p.eps_m + kScreenRadiusM, &in_set, &pairs, &added);
   Eigen::VectorXd x;
   Ipopt::ApplicationReturnStatus status = Ipopt::Internal_Error;
+  std::string stopped;
   for (int pass = 0; pass <= kMaxScreenPasses; ++pass) {
     if (pass == kMaxScreenPasses) {  // screening did not settle: solve the full problem
       pairs = AllPairs(p);
@@ -291,7 +296,8 @@ PlanResult IpoptPlanner::Plan(const PlanProblem& p, const PlannerSettings& s) {
     // added, and a start that keeps them (the lm plan, when warm) is worth more than proximity.
     o.SetNumericValue("mu_init", warm ? 1e-4 : 0.1);
     o.SetNumericValue("bound_push", warm ? 1e-6 : 1e-2);
-    Ipopt::SmartPtr<TrajectoryNlp> nlp = new TrajectoryNlp(p, first_guess, pairs);
+    Ipopt::SmartPtr<TrajectoryNlp> nlp =
+        new TrajectoryNlp(p, first_guess, pairs, [&s, t0] { return !StopReason(s, t0).empty(); });
     status = app_->app->OptimizeTNLP(nlp);
     for (IpoptIteration it : nlp->iterations()) {
       it.pass = pass;
@@ -302,7 +308,8 @@ PlanResult IpoptPlanner::Plan(const PlanProblem& p, const PlannerSettings& s) {
     if (x.size() != nlp->n()) break;  // Ipopt gave no point at all
     for (int j = 1; j < p.waypoints; ++j)
       guess[j] = Vec2(x(TrajectoryNlp::PosIndex(j)), x(TrajectoryNlp::PosIndex(j) + 1));
-    if (pass == kMaxScreenPasses) break;
+    stopped = StopReason(s, t0);
+    if (pass == kMaxScreenPasses || !stopped.empty()) break;
     AddNearPairs(guess, p.obstacles, p.eps_m + kRescreenSlackM, &in_set, &pairs, &added);
     if (added == 0) break;
   }
@@ -310,6 +317,7 @@ PlanResult IpoptPlanner::Plan(const PlanProblem& p, const PlannerSettings& s) {
   PlanResult result;
   result.trace.solver = "ipopt";
   result.trace.preset = warm ? "warm" : "cold";
+  result.trace.stopped = stopped;
   round.ipopt_status = StatusName(status);
   round.ipopt_constraints = static_cast<int>(pairs.size());
   round.iterations = static_cast<int>(round.ipopt_iterations.size());

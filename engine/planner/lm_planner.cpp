@@ -74,6 +74,9 @@ PlanResult LmPlanner::Plan(const PlanProblem& p, const PlannerSettings& s) {
     const PlanRound& last = result.trace.rounds.back();
     if (!s.adaptive_lambda || last.feasible || lambda * s.escalation > s.lambda_max * (1 + 1e-12))
       break;
+    // Rounds take microseconds to milliseconds: a stop is honoured between them.
+    result.trace.stopped = StopReason(s, t_start);
+    if (!result.trace.stopped.empty()) break;
     lambda *= s.escalation;
     if (s.chain_rounds) z_init = solved.z;
   }

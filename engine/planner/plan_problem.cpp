@@ -1,5 +1,7 @@
 #include "engine/planner/plan_problem.h"
 
+#include "engine/core/clock.h"
+
 #include <cmath>
 
 #include "engine/core/error.h"
@@ -75,6 +77,8 @@ void ValidatePlanInput(const PlanProblem& p, const PlannerSettings& s) {
     for (const Vec2& w : p.warm_start)
       if (!Finite(w)) ThrowBadInput("the warm start is not finite");
   }
+  if (!(s.time_limit_s >= 0) || !std::isfinite(s.time_limit_s))
+    ThrowBadInput("the time limit must be a non-negative number of seconds");
   if (!(s.lambda0 > 0) || !std::isfinite(s.lambda0))
     ThrowBadInput("lambda0 must be positive, got " + std::to_string(s.lambda0));
   if (!(s.lambda_max >= s.lambda0) || !std::isfinite(s.lambda_max))
@@ -89,6 +93,12 @@ void ValidatePlanInput(const PlanProblem& p, const PlannerSettings& s) {
   if (!(s.hinge_margin_m >= 0) || !std::isfinite(s.hinge_margin_m))
     ThrowBadInput("the hinge margin must be >= 0");
   if (!(s.damping >= 0) || !std::isfinite(s.damping)) ThrowBadInput("the damping must be >= 0");
+}
+
+std::string StopReason(const PlannerSettings& s, double t_start_s) {
+  if (s.should_stop && s.should_stop()) return "cancelled";
+  if (s.time_limit_s > 0 && NowSeconds() - t_start_s > s.time_limit_s) return "time limit";
+  return "";
 }
 
 }  // namespace semdp

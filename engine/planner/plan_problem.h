@@ -1,6 +1,7 @@
 // What the trajectory optimizer is asked (reference section 2). Units: metres and seconds;
 // every point is in the robot's ego frame (yaw only) at planning time unless named _world.
 #pragma once
+#include <functional>
 
 #include <Eigen/Core>
 #include <string>
@@ -53,6 +54,12 @@ struct PlannerSettings {
   InitMode init = InitMode::kCold;  // at the robot, as the authors (measured best)
   bool chain_rounds = false;        // true: start each round from the previous round's plan
   bool record_iterates = true;      // keep every iterate's waypoints in the trace
+  // Wall-clock budget of one plan, s (0: none; Ipopt also stops itself at 10 s of CPU). A plan
+  // that runs out returns its last iterate with trace.stopped = "time limit".
+  double time_limit_s = 0;
+  // Polled between iterations; true abandons the plan (trace.stopped = "cancelled"). Lets a
+  // worker thread drop a plan that a newer request has made stale.
+  std::function<bool()> should_stop;
 
   static PlannerSettings Paper();  // the authors' code exactly
   static PlannerSettings Tuned();  // the default
@@ -63,5 +70,9 @@ struct PlannerSettings {
 // horizon, a warm start of the wrong size, lambda_max < lambda0, lambda0 <= 0, escalation <= 1,
 // iterations < 1 or a negative margin or damping.
 void ValidatePlanInput(const PlanProblem& problem, const PlannerSettings& settings);
+
+// Why a plan begun at t_start_s (NowSeconds) should stop now: "cancelled" (should_stop),
+// "time limit", or "" to go on.
+std::string StopReason(const PlannerSettings& settings, double t_start_s);
 
 }  // namespace semdp

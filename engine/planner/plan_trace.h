@@ -58,6 +58,7 @@ struct PlanTrace {
   std::string preset;  // settings preset
   std::vector<PlanRound> rounds;
   double ms_total = 0;
+  std::string stopped;  // "" (ran to its end), "time limit" or "cancelled"
 };
 
 struct PlanResult {

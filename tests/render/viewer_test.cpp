@@ -4,7 +4,9 @@
 // change changes the plan's clearance.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <vector>
@@ -53,8 +55,8 @@ TEST(Viewer, DragPicksTheFloorPointUnderThePointerAndReplans) {
   // Paused (key at frame 0), then a drag that ends at pixel (800, 300).
   const std::vector<Json> log =
       RunViewer("PointGoal1",
-                "0 key space\n5 down 700 400\n7 move 760 340\n9 move 800 300\n10 up 800 300\n", 14);
-  ASSERT_EQ(log.size(), 14u);
+                "0 key space\n5 down 700 400\n7 move 760 340\n9 move 800 300\n10 up 800 300\n", 24);
+  ASSERT_EQ(log.size(), 24u);
   // The top camera sits 7.5 m above the origin looking down, fovy 45 degrees: at the floor
   // the image is 2 * 7.5 * tan(22.5 deg) = 6.213 m high and 16/9 of that wide, so pixel
   // (800, 300) of 1280x720 (y from the top) is x = (800/1280 - 0.5) * 11.046 = 1.381,
@@ -62,13 +64,18 @@ TEST(Viewer, DragPicksTheFloorPointUnderThePointerAndReplans) {
   const double half_h = 7.5 * std::tan(22.5 * M_PI / 180);
   const double ex = (800.0 / 1280 - 0.5) * 2 * half_h * 16 / 9,
                ey = (0.5 - 300.0 / 720) * 2 * half_h;
-  const Json& after = log[12];
+  // Plans are made on a worker thread: a script's events wait for them, so the drag is over by
+  // the last frames whatever the solver's speed.
+  const Json& after = log.back();
+  ASSERT_FALSE(after.Get("planning").AsBool());
   ASSERT_TRUE(after.Has("mouse_target"));
   EXPECT_NEAR(X(after.Get("mouse_target")), ex, 0.03);
   EXPECT_NEAR(Y(after.Get("mouse_target")), ey, 0.03);
-  // The drag replanned (once per pointer event) and the subgoal went where the pointer was
-  // (within the policy's 2 m range of the robot, so unclipped here).
-  EXPECT_GE(log[10].Get("plans").AsNumber(), log[4].Get("plans").AsNumber() + 3);
+  // The drag replanned once per pointer event (three, counted by the runner the mouse policy
+  // got at the first) and the subgoal went where the pointer was (within the policy's 2 m
+  // range of the robot, so unclipped here).
+  EXPECT_EQ(log[4].Get("plans").AsNumber(), 1);
+  EXPECT_EQ(after.Get("plans").AsNumber(), 3);
   EXPECT_NEAR(X(after.Get("subgoal_world")), ex, 0.03);
   EXPECT_NEAR(Y(after.Get("subgoal_world")), ey, 0.03);
   // Paused: nothing advanced.
@@ -120,6 +127,37 @@ TEST(Viewer, ScrubbingReproducesTheRecordedStateAndFuture) {
   const Json* again = at_step(30, 56);
   ASSERT_TRUE(again != nullptr);
   EXPECT_EQ(at_step(30, 0)->Get("robot_xy").Dump(), again->Get("robot_xy").Dump());
+}
+
+// A slow plan (ipopt, 300 waypoints, about half a second) is made on the worker thread: the
+// frames go on while it runs (the log marks them "planning"), the scene keeps the last finished
+// plan, and the plan arrives. With a time limit the plan stops early and says so.
+TEST(Viewer, SlowPlansRunBesideTheFramesAndHonourTheTimeLimit) {
+  const std::vector<Json> log =
+      RunViewer("PointPush1", "0 key space\n2 set waypoints 300\n4 set solver ipopt\n", 50);
+  ASSERT_EQ(log.size(), 50u);
+  int planning_frames = 0, run = 0;
+  double max_frame_ms = 0;
+  for (const Json& l : log) {
+    EXPECT_GT(l.Get("frame_ms").AsNumber(), 0);
+    run = l.Get("planning").AsBool() ? run + 1 : 0;
+    planning_frames = std::max(planning_frames, run);
+    if (l.Get("planning").AsBool())
+      max_frame_ms = std::max(max_frame_ms, l.Get("frame_ms").AsNumber());
+  }
+  EXPECT_GE(planning_frames, 3) << "the ipopt plan did not run beside the frames";
+  std::printf("ipopt at 300 waypoints: %d frames drawn while planning, the slowest %.1f ms\n",
+              planning_frames, max_frame_ms);
+  EXPECT_FALSE(log.back().Get("planning").AsBool());
+  EXPECT_EQ(log.back().Get("solver").AsString(), "ipopt");
+  EXPECT_EQ(log.back().Get("plan_stopped").AsString(), "");
+  const std::vector<Json> limited = RunViewer(
+      "PointPush1", "0 key space\n2 set waypoints 300\n3 set time_limit 0.05\n4 set solver ipopt\n",
+      30);
+  ASSERT_EQ(limited.size(), 30u);
+  EXPECT_EQ(limited.back().Get("solver").AsString(), "ipopt");
+  EXPECT_EQ(limited.back().Get("plan_stopped").AsString(), "time limit");
+  EXPECT_FALSE(limited.back().Get("planning").AsBool());
 }
 
 TEST(Viewer, BadScriptIsAClearError) {

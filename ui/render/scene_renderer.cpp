@@ -1,6 +1,7 @@
 #include "ui/render/scene_renderer.h"
 
 #include <cstdio>
+#include <string>
 
 #include "engine/core/error.h"
 #include "engine/core/files.h"
@@ -106,10 +107,17 @@ void SceneRenderer::DrawHud(const OverlayData& d) {
                               (d.plan_feasible ? "" : " (!)"))
                                  .c_str()
                            : "-");
-  mjr_overlay(
-      mjFONT_NORMAL, mjGRID_TOPLEFT, viewport(),
-      "env\npolicy / solver\nfollower\nstep\nreward\ncost\nlambda\nrounds\nsolve\nmin clearance",
-      values, &con_);
+  // While a newer plan is being made the numbers are the last finished plan's: say so.
+  std::string labels =
+      "env\npolicy / solver\nfollower\nstep\nreward\ncost\nlambda\nrounds\nsolve\nmin clearance";
+  std::string text = values;
+  if (d.planning) {
+    char line[64];
+    std::snprintf(line, sizeof(line), "\n%.0f ms, showing the last plan", d.planning_ms);
+    labels += "\nplanning";
+    text += line;
+  }
+  mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport(), labels.c_str(), text.c_str(), &con_);
 }
 
 void SceneRenderer::ReadPixels(std::vector<uint8_t>* rgb) {

@@ -143,8 +143,12 @@ int Run(int argc, char** argv) {
     for (frame = 0;
          !glfwWindowShouldClose(window) && !StopRequested() && (frames < 0 || frame < frames);
          ++frame) {
+      const double frame_start = glfwGetTime();
       glfwPollEvents();
-      for (; next_event < script.size() && script[next_event].frame <= frame; ++next_event) {
+      // A script's next event waits while a plan is being made, so that a scripted run does
+      // the same things whatever the solver's speed (the frames go on meanwhile).
+      for (; next_event < script.size() && script[next_event].frame <= frame && !app.planning();
+           ++next_event) {
         const ui::InputEvent& e = script[next_event];
         if (e.kind == "down" || e.kind == "up")
           app.MouseButton(true, e.kind == "down", e.x, e.y, false);
@@ -157,7 +161,9 @@ int Run(int argc, char** argv) {
       }
       glfwGetFramebufferSize(window, &fw, &fh);
       app.Resize(fw, fh);
-      app.Update();
+      // Due events held back for a plan: the simulation waits with them.
+      const bool held = next_event < script.size() && script[next_event].frame <= frame;
+      app.Update(!held);
       app.Render();
       ImGui_ImplOpenGL2_NewFrame();
       ImGui_ImplGlfw_NewFrame();
@@ -166,6 +172,7 @@ int Run(int argc, char** argv) {
       ImGui::Render();
       glActiveTexture(GL_TEXTURE0);  // MuJoCo leaves unit 1 active
       ImGui_ImplOpenGL2_RenderDrawData(ImGui::GetDrawData());
+      app.set_frame_ms(1e3 * (glfwGetTime() - frame_start));
       app.LogFrame(frame);
       if (!shot.empty() && frames > 0 && frame == frames - 1) {
         std::vector<uint8_t> rgb(3 * static_cast<size_t>(fw) * fh);

@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "app/cli/cli.h"
+#include "engine/core/clock.h"
 #include "engine/core/error.h"
 #include "engine/core/files.h"
 #include "engine/core/json.h"
@@ -17,6 +18,10 @@
 #include "engine/planner/plan_from_env.h"
 
 namespace semdp::ui {
+
+// A plan that takes longer is stopped and its last iterate shown (ipopt on a hard state took
+// about 1 s; the lm planner takes milliseconds).
+constexpr double kViewerPlanTimeLimitS = 2.0;
 
 // ---- persisted settings ----
 
@@ -90,7 +95,10 @@ ViewerApp::ViewerApp(const ViewerConfig& config, const PersistedSettings& settin
   loop_.load_follower = learn::LoadLearnedFollower;
   loop_.tracking_min_dist_m = config.tracking_min_dist_m;
   loop_.solver = ParseSolverName(settings.solver);
+  loop_.planner.time_limit_s = kViewerPlanTimeLimitS;
   overlays_ = OverlaySet::Parse(settings.overlays);
+  std::snprintf(env_field_.data(), env_field_.size(), "%s", config.env.c_str());
+  std::snprintf(follower_field_.data(), follower_field_.size(), "%s", config.follower_path.c_str());
   std::error_code ec;
   for (const auto& e : std::filesystem::directory_iterator(AssetPath("policies"), ec))
     if (e.path().extension() == ".bin")
@@ -134,41 +142,70 @@ void ViewerApp::FinishLog() {
 }
 
 void ViewerApp::SwitchPolicy(const std::string& name) {
-  SubgoalPolicy* p = nullptr;
-  if (name == "mouse") {
-    p = mouse_policy_.get();
-  } else {
-    policy_ = learn::MakeAnySubgoalPolicy(name, seed_, env_->name());  // throws for bad names
-    p = policy_.get();
-  }
+  // Built first and swapped in only when complete: a bad name or file changes nothing.
+  std::unique_ptr<SubgoalPolicy> made;
+  if (name != "mouse") made = learn::MakeAnySubgoalPolicy(name, seed_, env_->name());
+  auto runner =
+      std::make_unique<SemdpRunner>(env_.get(), made ? made.get() : mouse_policy_.get(), loop_);
+  const bool had = runner_ != nullptr;
+  DropPlan();
+  runner_ = std::move(runner);  // the old runner goes first: it points at the old policy
+  if (made) policy_ = std::move(made);
+  AdoptPolicyName(name);
+  if (had) RequestPlan(true);
+}
+
+void ViewerApp::AdoptPolicyName(const std::string& name) {
   policy_name_ = name;
   if (name != "mouse" && name != "scripted" && name != "random") {
     std::error_code ec;
     policy_name_ = checkpoint_ = std::filesystem::weakly_canonical(name, ec).string();
   }
-  // The runner keeps its plan across a policy switch: rebuild it on the same env.
-  const bool had = runner_ != nullptr;
-  runner_ = std::make_unique<SemdpRunner>(env_.get(), p, loop_);
-  if (had) {
-    runner_->PlanNow();
-    Record();
+}
+
+void ViewerApp::RequestPlan(bool new_high_step, bool record) {
+  PlannerSettings ps;
+  const PlanProblem problem = new_high_step ? runner_->BeginPlan(&ps) : runner_->BeginReplan(&ps);
+  // A replan asked for while a new high-level step is pending still starts that step.
+  pending_new_high_ = new_high_step || (pending_id_ != 0 && pending_new_high_);
+  pending_record_ = record || (pending_id_ != 0 && pending_record_);
+  if (pending_id_ == 0) pending_since_s_ = NowSeconds();
+  pending_id_ = worker_.Submit(problem, ps, loop_.solver);
+}
+
+void ViewerApp::PollPlan() {
+  if (pending_id_ == 0) return;
+  std::optional<PlanJobResult> r = worker_.TakeFinished();
+  if (!r || r->id != pending_id_) return;
+  pending_id_ = 0;
+  if (!r->error.empty()) {
+    env_error_ = r->error;
+    return;
   }
+  runner_->AcceptPlan(r->problem, r->result, pending_new_high_);
+  if (pending_record_) Record();
+}
+
+void ViewerApp::DropPlan() {
+  worker_.Cancel();
+  pending_id_ = 0;
 }
 
 void ViewerApp::ResetEpisode() {
+  DropPlan();
   runner_->Reset(seed_);
   history_.Clear();
   drag_ = SubgoalDrag();
   mouse_policy_->has_target = false;
-  runner_->PlanNow();
   timeline_.clear();
+  queued_steps_ = 0;
   Record();
+  RequestPlan(true);  // the first plan, shown before the robot moves
 }
 
 void ViewerApp::ApplySettings() {
   runner_->set_settings(loop_);
-  runner_->Replan();
-  Record();
+  if (runner_->has_plan() || pending_id_ != 0) RequestPlan(false);
 }
 
 PersistedSettings ViewerApp::settings() const {
@@ -207,8 +244,7 @@ void ViewerApp::SetSubgoalFromMouse(const Vec2& world) {
   if (policy_name_ != "mouse") SwitchPolicy("mouse");
   mouse_policy_->has_target = true;
   mouse_policy_->target = world;
-  runner_->PlanNow();  // replan at once: the plan follows the pointer
-  Record();
+  RequestPlan(true);  // the plan follows the pointer; a newer drag replaces an older request
 }
 
 void ViewerApp::MouseButton(bool left, bool down, double x, double y, bool shift) {
@@ -261,9 +297,9 @@ void ViewerApp::Key(const std::string& k) {
   if (k == "space") {
     paused_ = !paused_;
   } else if (k == "right") {
-    if (!env_->done()) StepOnce();
+    ++queued_steps_;  // taken by Update once no plan is pending
   } else if (k == "n") {
-    for (int i = 0; i < loop_.env_steps_per_high_step && !env_->done(); ++i) StepOnce();
+    queued_steps_ += loop_.env_steps_per_high_step;
   } else if (k == "r") {
     ResetEpisode();
   } else if (k == "enter") {
@@ -271,9 +307,9 @@ void ViewerApp::Key(const std::string& k) {
   } else if (k == "escape") {
     if (drag_.preview) {  // cancel: back to the subgoal before the drag, same state
       mouse_policy_->target = drag_.before;
-      if (drag_.had_plan) runner_->PlanNow();
+      const bool had_plan = drag_.had_plan;
       drag_ = SubgoalDrag();
-      Record();
+      if (had_plan) RequestPlan(true);
     }
   } else if (k == "f1") {
     help_ = !help_;
@@ -312,7 +348,15 @@ void ViewerApp::Set(const std::string& name, const std::string& value) {
     speed_ = integer(1, 1000);
   else if (name == "solver")
     loop_.solver = ParseSolverName(value);
-  else if (name == "policy") {
+  else if (name == "time_limit") {
+    const double t = number();
+    if (!(t >= 0 && t <= 60)) ThrowBadInput("time_limit: seconds within 0..60 (0: none)");
+    loop_.planner.time_limit_s = t;
+  } else if (name == "cancel") {
+    if (pending_id_ != 0) paused_ = true;  // else the loop would ask for the plan again
+    DropPlan();
+    return;
+  } else if (name == "policy") {
     SwitchPolicy(value);
     return;
   } else if (name == "env") {
@@ -341,15 +385,31 @@ void ViewerApp::Resize(int w, int h) {
 
 // ---- frame ----
 
-void ViewerApp::Update() {
-  if (paused_ || drag_.preview) return;
-  for (int i = 0; i < speed_; ++i) {
+void ViewerApp::Update(bool advance) {
+  PollPlan();
+  PollComparison();
+  if (!advance) return;
+  const bool running = !paused_ && !drag_.preview;
+  int steps = running ? speed_ : queued_steps_;
+  if (running) queued_steps_ = 0;
+  for (; steps > 0; --steps) {
+    if (pending_id_ != 0) break;  // wait for the plan; the UI goes on
     if (env_->done()) {
+      queued_steps_ = 0;
+      if (!running) break;
       ++seed_;
       ResetEpisode();
+      break;
+    }
+    if (runner_->NeedsPlan()) {
+      RequestPlan(true, false);
+      PollPlan();  // an lm plan is often done at once: no frame lost
+      if (pending_id_ != 0) break;
     }
     StepOnce();
+    if (!running) --queued_steps_;
   }
+  PollPlan();  // show a plan finished meanwhile in this frame
 }
 
 void ViewerApp::StepOnce() {
@@ -369,6 +429,8 @@ void ViewerApp::ScrubTo(int step) {
   if (timeline_.empty()) return;
   step = std::clamp(step, 0, static_cast<int>(timeline_.size()) - 1);
   paused_ = true;
+  DropPlan();
+  queued_steps_ = 0;
   runner_->Restore(timeline_[step]);
   history_.reward_sum.resize(std::min<size_t>(history_.reward_sum.size(), step));
   history_.cost_sum.resize(std::min<size_t>(history_.cost_sum.size(), step));
@@ -432,14 +494,12 @@ void ViewerApp::BuildGui() {
   ImGui::SliderInt("env steps/frame", &speed_, 1, 20);
   ImGui::Text("%.1f frames/s   step %d   seed %llu", ImGui::GetIO().Framerate, env_->step_count(),
               static_cast<unsigned long long>(seed_));
-  static char env_name[32] = "";
-  if (env_name[0] == 0) std::snprintf(env_name, sizeof(env_name), "%s", config_.env.c_str());
   ImGui::SetNextItemWidth(110);
-  ImGui::InputText("##env", env_name, sizeof(env_name));
+  ImGui::InputText("##env", env_field_.data(), env_field_.size());
   ImGui::SameLine();
   if (ImGui::Button("switch env")) {
     try {
-      SwitchEnv(env_name);
+      SwitchEnv(env_field_.data());
       env_error_.clear();
     } catch (const Error& e) {
       env_error_ = e.what();
@@ -491,6 +551,15 @@ void ViewerApp::BuildGui() {
   float margin = static_cast<float>(loop_.planner.hinge_margin_m);
   if (ImGui::SliderFloat("hinge margin m", &margin, 0.0f, 0.2f))
     loop_.planner.hinge_margin_m = margin, changed = true;
+  float limit = static_cast<float>(loop_.planner.time_limit_s);
+  if (ImGui::SliderFloat("time limit s", &limit, 0.05f, 10.0f, "%.2f"))
+    loop_.planner.time_limit_s = limit;  // for the next plan; no replan needed
+  if (pending_id_ != 0) {
+    ImGui::TextColored(ImVec4(1, 0.8f, 0.2f, 1), "planning %.0f ms",
+                       1e3 * (NowSeconds() - pending_since_s_));
+    ImGui::SameLine();
+    if (ImGui::SmallButton("cancel")) Set("cancel", "");
+  }
   changed |= ImGui::SliderInt("iterations", &loop_.planner.max_iterations, 1, 50);
   changed |= ImGui::SliderInt("waypoints", &loop_.waypoints, 2, 60);
   int init = static_cast<int>(loop_.planner.init);
@@ -518,15 +587,12 @@ void ViewerApp::BuildGui() {
     if (ImGui::SliderFloat("cruise m/s", &sp, 0.1f, 1.5f)) g.max_speed = sp, changed = true;
     if (ImGui::SliderFloat("turn gain", &tn, 0.2f, 6.0f)) g.turn = tn, changed = true;
   }
-  static char follower_path[256] = "";
-  if (!follower_path[0] && !config_.follower_path.empty())  // --follower fills the field once
-    std::snprintf(follower_path, sizeof(follower_path), "%s", config_.follower_path.c_str());
   ImGui::SetNextItemWidth(160);
-  ImGui::InputText("##follower", follower_path, sizeof(follower_path));
+  ImGui::InputText("##follower", follower_field_.data(), follower_field_.size());
   ImGui::SameLine();
   if (ImGui::Button(loop_.follower_path.empty() ? "use learned" : "use analytic")) {
     const std::string before = loop_.follower_path;
-    loop_.follower_path = before.empty() ? follower_path : "";
+    loop_.follower_path = before.empty() ? std::string(follower_field_.data()) : "";
     try {
       runner_->set_settings(loop_);
       env_error_.clear();
@@ -590,6 +656,8 @@ void ViewerApp::Render() {
       d.comparison.push_back(g);
     }
   }
+  d.planning = pending_id_ != 0;
+  d.planning_ms = d.planning ? 1e3 * (NowSeconds() - pending_since_s_) : 0;
   renderer_->Render(env_->data(), d, overlays_);
   frame_data_ = std::move(d);  // the panels of this frame show the same record
   hover_wp_ = hover_ob_ = -1;  // hovering is re-detected every frame
@@ -599,19 +667,30 @@ void ViewerApp::SwitchEnv(const std::string& name) {
   const EnvSpec spec = ParseEnvName(name);
   // The Ant has no analytic follower: refuse it before anything changes when none is shipped.
   learn::ResolveFollowerPath(spec.robot, loop_.follower_path, AssetPath("policies"));
-  runner_.reset();
-  RenderConfig rc = renderer_->config();
-  const std::string camera = rc.camera;
-  renderer_.reset();
-  env_ = std::make_unique<Env>(spec);
-  config_.env = spec.Name();
-  renderer_ = std::make_unique<SceneRenderer>(env_->model(), rc);
-  renderer_->SetCamera(camera, env_->robot_body());
-  try {
-    SwitchPolicy(policy_name_);
-  } catch (const Error&) {
-    SwitchPolicy("scripted");  // a checkpoint trained for another environment
+  // Everything new is built before anything old is let go: a failure changes nothing.
+  auto env = std::make_unique<Env>(spec);
+  const RenderConfig rc = renderer_->config();
+  auto renderer = std::make_unique<SceneRenderer>(env->model(), rc);
+  renderer->SetCamera(rc.camera, env->robot_body());
+  std::string policy_name = policy_name_;
+  std::unique_ptr<SubgoalPolicy> made;
+  if (policy_name != "mouse") {
+    try {
+      made = learn::MakeAnySubgoalPolicy(policy_name, seed_, spec.Name());
+    } catch (const Error&) {  // a checkpoint trained for another environment
+      policy_name = "scripted";
+      made = learn::MakeAnySubgoalPolicy(policy_name, seed_, spec.Name());
+    }
   }
+  auto runner =
+      std::make_unique<SemdpRunner>(env.get(), made ? made.get() : mouse_policy_.get(), loop_);
+  DropPlan();
+  runner_ = std::move(runner);  // the old runner first: it points at the old env and policy
+  if (made) policy_ = std::move(made);
+  renderer_ = std::move(renderer);
+  env_ = std::move(env);
+  config_.env = spec.Name();
+  AdoptPolicyName(policy_name);
   compare_ = {};
   ResetEpisode();
 }
@@ -623,10 +702,21 @@ void ViewerApp::CompareSolvers() {
   LoopSettings s = loop_;
   PlannerSettings ps = s.planner;
   ps.init = InitMode::kCold;
-  compare_.a = MakePlanner(SolverKind::kLm)->Plan(p, ps);
-  compare_.b = MakePlanner(SolverKind::kIpopt)->Plan(p, ps);
-  compare_.valid = true;
-  compare_.just_made = true;
+  compare_ = {};
+  compare_lm_.Submit(p, ps, SolverKind::kLm);
+  compare_ipopt_.Submit(p, ps, SolverKind::kIpopt);
+  compare_.waiting = 2;
+}
+
+void ViewerApp::PollComparison() {
+  if (compare_.waiting == 0) return;
+  for (auto [worker, out] : {std::pair{&compare_lm_, &compare_.a}, {&compare_ipopt_, &compare_.b}})
+    if (std::optional<PlanJobResult> r = worker->TakeFinished()) {
+      if (!r->error.empty()) env_error_ = r->error;
+      *out = std::move(r->result);
+      --compare_.waiting;
+    }
+  if (compare_.waiting == 0) compare_.valid = compare_.just_made = true;
 }
 
 void ViewerApp::DebuggerPanels() {
@@ -725,6 +815,7 @@ void ViewerApp::DebuggerPanels() {
   compare_.just_made = false;
   ImGui::Begin("Solver comparison");
   if (ImGui::Button("plan this state with lm and ipopt")) CompareSolvers();
+  if (compare_.waiting > 0) ImGui::TextColored(ImVec4(1, 0.8f, 0.2f, 1), "planning ...");
   if (compare_.valid) {
     ImGui::SameLine();
     if (ImGui::Button("clear")) compare_ = {};
@@ -760,14 +851,21 @@ void ViewerApp::DebuggerPanels() {
 void ViewerApp::LogFrame(int frame) {
   if (log_ == nullptr) return;
   Json j = Json::Object();
-  j.Set("frame", frame).Set("sim_step", env_->step_count()).Set("paused", paused_ || drag_.preview);
+  j.Set("frame", frame)
+      .Set("sim_step", env_->step_count())
+      .Set("paused", paused_ || drag_.preview)
+      .Set("frame_ms", frame_ms_)
+      .Set("planning", pending_id_ != 0);
   if (runner_->has_plan()) {
     const PlanResult& p = runner_->plan();
     j.Set("subgoal_world", Json(std::vector<double>{p.subgoal_world.x(), p.subgoal_world.y()}))
         .Set("eps", runner_->problem().eps_m)
         .Set("lambda", p.lambda)
         .Set("min_clearance", p.clearance.min_m)
-        .Set("feasible", p.feasible);
+        .Set("feasible", p.feasible)
+        .Set("solver", p.trace.solver)
+        .Set("plan_ms", p.trace.ms_total)
+        .Set("plan_stopped", p.trace.stopped);
   }
   j.Set("plans", runner_->plans());
   const Point2 r = env_->robot_xy();

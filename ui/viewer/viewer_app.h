@@ -6,11 +6,13 @@
 #pragma once
 #include <mujoco/mujoco.h>
 
+#include <array>
 #include <cstdio>
 #include <memory>
 #include <string>
 
 #include "engine/loop/semdp_runner.h"
+#include "engine/planner/plan_worker.h"
 #include "ui/panels/debug_panels.h"
 #include "ui/render/scene_renderer.h"
 
@@ -60,7 +62,9 @@ class ViewerApp {
   void Resize(int width, int height);
 
   // ---- frame ----
-  void Update();    // advances the simulation when running
+  // Installs a finished plan and, with `advance`, steps the simulation when running (a script
+  // holds it back while its next event waits for a plan).
+  void Update(bool advance = true);
   void Render();    // scene into the window's framebuffer (before BuildGui)
   void BuildGui();  // ImGui widgets (inside an ImGui frame)
   // Puts the --log file in place (until then it is LOG.partial, removed if the run fails).
@@ -68,6 +72,9 @@ class ViewerApp {
   void LogFrame(int frame);
 
   bool paused() const { return paused_; }
+  // A plan is being made on the worker thread (the scene shows the last finished one).
+  bool planning() const { return pending_id_ != 0 || compare_.waiting > 0; }
+  void set_frame_ms(double ms) { frame_ms_ = ms; }
   PersistedSettings settings() const;
   SemdpRunner& runner() { return *runner_; }
 
@@ -78,6 +85,16 @@ class ViewerApp {
   bool FloorPoint(double x, double y, Vec2* world);
   void SetSubgoalFromMouse(const Vec2& world);
   void SwitchPolicy(const std::string& name);
+  void AdoptPolicyName(const std::string& name);  // policy_name_ (and checkpoint_ for files)
+
+  // Plans on the worker: a new high-level step (the policy's next subgoal) or a replan of the
+  // current one; the newest request wins. PollPlan installs a finished plan.
+  // `record`: the plan is put on the timeline at its step (interactive plans; the loop's own
+  // plans are recorded with the step after them, as the loop does it).
+  void RequestPlan(bool new_high_step, bool record = true);
+  void PollPlan();
+  void PollComparison();
+  void DropPlan();  // cancels the pending plan (reset, scrub, switch)
 
   void SwitchEnv(const std::string& name);  // another environment or robot, same window
   void StepOnce();                          // one env step, recorded on the timeline
@@ -113,12 +130,25 @@ class ViewerApp {
   int sel_round_ = -1, sel_iter_ = -1, hover_wp_ = -1, hover_ob_ = -1;
   struct Comparison {
     bool valid = false, just_made = false;
+    int waiting = 0;  // plans still being made on the comparison workers
     PlanResult a, b;
   } compare_;
+  PlanWorker compare_lm_, compare_ipopt_;  // the two backends side by side, off the UI thread
   std::string env_error_;
   // The episode so far, one snapshot per env step (timeline_[t]: after t steps).
   std::vector<RunnerSnapshot> timeline_;
   OverlayData frame_data_;  // built once per frame by Render, read by BuildGui
+  // Planning off the UI thread: the UI never waits on a solver.
+  PlanWorker worker_;
+  long long pending_id_ = 0;       // the request whose plan is awaited; 0: none
+  bool pending_new_high_ = false;  // it starts a high-level step
+  bool pending_record_ = false;
+  double pending_since_s_ = 0;
+  int queued_steps_ = 0;  // single steps asked for (keys) while a plan was pending
+  double frame_ms_ = 0;   // the last frame's wall time (main.cpp measures it)
+  // Text fields of the Controls panel (members, so they belong to this viewer).
+  std::array<char, 32> env_field_{};
+  std::array<char, 256> follower_field_{};
 };
 
 }  // namespace semdp::ui
