@@ -4,6 +4,7 @@
 //   obs, info = env.reset(seed=None)
 //   obs, reward, cost, terminated, truncated, info = env.step(action)
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <condition_variable>
 #include <mutex>
@@ -135,9 +136,11 @@ py::array_t<uint8_t> PyEnv::Render(const RenderRequest& request) {
 
 namespace {
 
-// n environments stepped by a pool of C++ threads, batched arrays in and out. Environment i
-// starts with seed + i; when its episode ends it resets at once with its next seed (seed + i +
-// n, + 2n, ...) and info["final_obs"] holds the last observation of the ended episode.
+// n environments stepped by C++ threads, batched arrays in and out. Environment i starts with
+// seed + i; when its episode ends it resets at once with its next seed (seed + i + n, + 2n, ...)
+// and info["final_obs"] holds the last observation of the ended episode. The calling thread
+// steps its share too; the others spin briefly before they sleep, since a step (0.1-1 ms) is
+// about as long as waking a sleeping thread on this kind of machine.
 class VectorEnv {
  public:
   VectorEnv(const std::string& name, int n, std::optional<int> threads, uint64_t seed)
@@ -149,8 +152,9 @@ class VectorEnv {
     episodes_.assign(n, 0);
     results_.resize(n);
     final_obs_.resize(n);
-    const int workers = std::min(t, n);
-    for (int w = 0; w < workers; ++w) pool_.emplace_back([this, w, workers] { Work(w, workers); });
+    errors_.resize(n);
+    workers_ = std::min(t, n);
+    for (int w = 1; w < workers_; ++w) pool_.emplace_back([this, w] { Work(w); });
   }
   ~VectorEnv() {
     {
@@ -181,14 +185,18 @@ class VectorEnv {
     actions_.assign(actions.data(), actions.data() + static_cast<size_t>(n_) * act);
     {
       py::gil_scoped_release release;
-      std::unique_lock<std::mutex> lock(mutex_);
-      errors_.clear();
-      pending_ = static_cast<int>(pool_.size());
-      ++generation_;
-      wake_.notify_all();
-      done_.wait(lock, [this] { return pending_ == 0; });
+      pending_.store(workers_ - 1, std::memory_order_relaxed);
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        generation_.fetch_add(1, std::memory_order_release);
+      }
+      if (sleepers_.load() > 0) wake_.notify_all();
+      StepShare(0);
+      for (int spins = 0; pending_.load(std::memory_order_acquire) > 0; ++spins)
+        if (spins > 64) std::this_thread::yield();
     }
-    if (!errors_.empty()) ThrowBadInput(errors_.front());
+    for (const std::string& e : errors_)
+      if (!e.empty()) ThrowBadInput(e);
     std::vector<std::vector<double>> obs(n_);
     Array rewards(n_), costs(n_);
     py::array_t<bool> terminated(n_), truncated(n_);
@@ -222,55 +230,64 @@ class VectorEnv {
     return out;
   }
 
-  void StepOne(int i) {
-    const int act = envs_[i]->action_dim();
-    const std::vector<double> a(actions_.begin() + static_cast<size_t>(i) * act,
-                                actions_.begin() + static_cast<size_t>(i + 1) * act);
-    results_[i] = envs_[i]->step(a);
-    if (results_[i].done) {
-      final_obs_[i] = results_[i].obs;
-      ++episodes_[i];
-      results_[i].obs = envs_[i]->reset(SeedOf(i));
+  // Environments w, w + workers, ...; an error is kept with its environment.
+  void StepShare(int w) {
+    for (int i = w; i < n_; i += workers_) {
+      errors_[i].clear();
+      try {
+        const int act = envs_[i]->action_dim();
+        const std::vector<double> a(actions_.begin() + static_cast<size_t>(i) * act,
+                                    actions_.begin() + static_cast<size_t>(i + 1) * act);
+        results_[i] = envs_[i]->step(a);
+        if (results_[i].done) {
+          final_obs_[i] = results_[i].obs;
+          ++episodes_[i];
+          results_[i].obs = envs_[i]->reset(SeedOf(i));
+        }
+      } catch (const std::exception& e) {
+        errors_[i] = e.what();
+      }
     }
   }
 
-  void Work(int w, int workers) {
+  void Work(int w) {
     long long seen = 0;
     for (;;) {
-      {
+      // Spin a little (about 0.2 ms), then sleep until the next step or the end.
+      for (int spins = 0; generation_.load(std::memory_order_acquire) == seen && spins < 4000;
+           ++spins)
+        if (spins > 64) std::this_thread::yield();
+      if (generation_.load(std::memory_order_acquire) == seen) {
         std::unique_lock<std::mutex> lock(mutex_);
-        wake_.wait(lock, [&] { return quit_ || generation_ != seen; });
+        ++sleepers_;
+        wake_.wait(lock, [&] { return quit_ || generation_.load() != seen; });
+        --sleepers_;
         if (quit_) return;
-        seen = generation_;
       }
-      std::string error;
-      for (int i = w; i < n_; i += workers) {
-        try {
-          StepOne(i);
-        } catch (const std::exception& e) {
-          error = e.what();
-        }
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (quit_) return;
       }
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (!error.empty()) errors_.push_back(error);
-      if (--pending_ == 0) done_.notify_one();
+      seen = generation_.load(std::memory_order_acquire);
+      StepShare(w);
+      pending_.fetch_sub(1, std::memory_order_release);
     }
   }
 
-  int n_;
+  int n_, workers_ = 1;
   uint64_t seed_;
   std::vector<std::unique_ptr<Env>> envs_;
   std::vector<long long> episodes_;
   std::vector<double> actions_;
   std::vector<StepResult> results_;
   std::vector<std::vector<double>> final_obs_;
+  std::vector<std::string> errors_;  // per environment, from the last step
   std::vector<std::thread> pool_;
   std::mutex mutex_;
-  std::condition_variable wake_, done_;
-  long long generation_ = 0;
-  int pending_ = 0;
-  bool quit_ = false;
-  std::vector<std::string> errors_;
+  std::condition_variable wake_;
+  std::atomic<long long> generation_{0};
+  std::atomic<int> pending_{0}, sleepers_{0};
+  bool quit_ = false;  // guarded by mutex_
 };
 
 std::string StripAlias(const std::string& name) {
