@@ -31,9 +31,14 @@ viewer=$(dirname "$semdp")/semdp-view
 script=$(mktemp)
 printf '0 key space\n5 down 700 420\n7 move 760 360\n9 move 820 320\n10 up 820 320\n' > "$script"
 xvfb-run -a -s "-screen 0 1600x900x24" "$viewer" PointPush2 --seed 4 --fresh --camera top \
-  --size 1280x720 --frames 14 --script "$script" --screenshot "$out/viewer_drag.png"
+  --size 1280x720 --frames 20 --script "$script" --screenshot "$out/viewer_drag.png"
 # The debugger panels: a lambda round and one of its iterates picked, lm and ipopt compared.
 printf '0 key space\n1 set round 0\n2 set iterate 2\n3 set compare 1\n' > "$script"
 xvfb-run -a -s "-screen 0 1600x900x24" "$viewer" PointPush2 --seed 4 --fresh --camera follow \
-  --size 1280x720 --frames 6 --script "$script" --screenshot "$out/viewer_debugger.png"
+  --size 1280x720 --frames 12 --script "$script" --screenshot "$out/viewer_debugger.png"
+# A slow plan (ipopt, 300 waypoints) on the worker thread: the frames go on, the scene keeps the
+# last finished plan and the heads-up text says "planning".
+printf '0 key space\n2 set waypoints 300\n4 set solver ipopt\n' > "$script"
+xvfb-run -a -s "-screen 0 1600x900x24" "$viewer" PointPush1 --fresh --camera top \
+  --size 1280x720 --frames 9 --script "$script" --screenshot "$out/viewer_planning.png"
 rm -f "$script"
