@@ -129,12 +129,14 @@ TEST(Viewer, ScrubbingReproducesTheRecordedStateAndFuture) {
   EXPECT_EQ(at_step(30, 0)->Get("robot_xy").Dump(), again->Get("robot_xy").Dump());
 }
 
-// A slow plan (ipopt, 300 waypoints, about half a second) is made on the worker thread: the
-// frames go on while it runs (the log marks them "planning"), the scene keeps the last finished
-// plan, and the plan arrives. With a time limit the plan stops early and says so.
+// A slow plan (ipopt, 300 waypoints, about half a second; no time limit, so a loaded machine
+// cannot stop it) is made on the worker thread: the frames go on while it runs (the log marks
+// them "planning"), the scene keeps the last finished plan, and the plan arrives. With a time
+// limit the plan stops early and says so.
 TEST(Viewer, SlowPlansRunBesideTheFramesAndHonourTheTimeLimit) {
   const std::vector<Json> log =
-      RunViewer("PointPush1", "0 key space\n2 set waypoints 300\n4 set solver ipopt\n", 50);
+      RunViewer("PointPush1",
+                "0 key space\n1 set time_limit 0\n2 set waypoints 300\n4 set solver ipopt\n", 50);
   ASSERT_EQ(log.size(), 50u);
   int planning_frames = 0, run = 0;
   double max_frame_ms = 0;
