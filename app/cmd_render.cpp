@@ -74,6 +74,10 @@ int RunRecord(const Args& args) {
                   RenderOptions("640x360")),
             Merge(PlannerOptions(), LoopOptions())));
   if (!cmd.Parse(args)) return 0;
+  // Ctrl-C or SIGTERM: stop at the next frame; the unfinished video is removed (exit 130).
+  // Installed first, so that a signal during the set-up is not lost (a background job of a
+  // non-interactive shell starts with SIGINT ignored).
+  InstallStopHandlers("\nrecord: stopping; the unfinished video is removed\n");
   const EnvSpec spec = ParseEnvName(cmd.Positional(0));
   if (!cmd.Has("out")) ThrowBadInput("--out FILE.mp4 is required");
   const std::string out = cmd.Get("out");
@@ -96,8 +100,7 @@ int RunRecord(const Args& args) {
   if (choice.width % 2 || choice.height % 2)
     ThrowBadInput("--size: width and height must be even for H.264");
   RenderSession session(spec, choice, planner);
-  // Ctrl-C or SIGTERM: stop at the next frame; the unfinished video is removed (exit 130).
-  InstallStopHandlers("\nrecord: stopping; the unfinished video is removed\n");
+  ThrowIfStopRequested();
   ui::VideoWriter video(out, choice.width, choice.height, fps);
   const int total = frames_wanted > 0 ? frames_wanted : episodes * kEpisodeSteps;
   std::ostringstream lines;

@@ -222,7 +222,11 @@ TEST_F(Hostile, SignalsDuringRecordLeaveNothing) {
     ++g_cases;
     const auto r = testing::RunShell(std::string(SEMDP_BINARY) + " record PointGoal0 --frames " +
                                      "100000 --size 64x64 --out " + video + " & pid=$!; " +
-                                     "sleep 2; kill -" + sig + " $pid; wait $pid; echo rc=$?");
+                                     // Signalled once it records (its video is begun), however
+                                     // long a loaded machine takes to get there.
+                                     "for i in $(seq 600); do [ -f " + video +
+                                     ".partial ] && break; sleep 0.1; done; sleep 0.5; " +
+                                     "kill -" + sig + " $pid; wait $pid; echo rc=$?");
     EXPECT_NE(r.out.find("rc=130"), std::string::npos) << sig << "\n" << r.out << r.err;
     EXPECT_FALSE(fs::exists(video)) << sig;
     EXPECT_FALSE(fs::exists(video + ".partial")) << sig;
