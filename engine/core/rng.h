@@ -31,6 +31,7 @@ class Rng {
 
   // The raw state, for checkpoints.
   uint64_t* state() { return state_; }
+  const uint64_t* state() const { return state_; }
 
   // Uniform in [0, 1).
   double Uniform() { return static_cast<double>(NextU64() >> 11) * 0x1.0p-53; }

@@ -16,7 +16,10 @@
 #include "engine/learn/follower_task.h"
 #include "engine/learn/gemm.h"
 #include "engine/learn/learned_follower.h"
+#include "engine/learn/resume_state.h"
+#include "engine/learn/rollouts.h"
 #include "engine/learn/sac_policies.h"
+#include "engine/learn/training_log.h"
 
 namespace semdp::learn {
 
@@ -49,85 +52,6 @@ bool KeepHighLevelTransition(int steps_taken, int k, const std::vector<int>& goa
   return true;
 }
 
-namespace {
-
-struct LogRow {
-  std::string kind;  // episode | eval
-  long long env_steps = 0, high_steps = 0, episode = 0, updates = 0;
-  double reward = 0, cost = 0, lagrange = 0, alpha = 0, wall_s = 0;
-  int goals = 0;
-};
-
-const char* kLogHeader =
-    "kind,env_steps,high_steps,episode,reward,cost,goals,lagrange_multiplier,alpha,updates,"
-    "wall_s\n";
-
-std::string RowText(const LogRow& r) {
-  char buf[256];
-  std::snprintf(buf, sizeof(buf), "%s,%lld,%lld,%lld,%.6g,%.6g,%d,%.6g,%.6g,%lld,%.1f\n",
-                r.kind.c_str(), r.env_steps, r.high_steps, r.episode, r.reward, r.cost, r.goals,
-                r.lagrange, r.alpha, r.updates, r.wall_s);
-  return buf;
-}
-
-LogRow ParseRow(const std::string& line, const std::string& path) {
-  LogRow r;
-  std::stringstream ss(line);
-  std::string f;
-  std::vector<std::string> v;
-  while (std::getline(ss, f, ',')) v.push_back(f);
-  if (v.size() != 11) ThrowBadInput(path + ": malformed log row '" + line + "'");
-  try {
-    r.kind = v[0];
-    r.env_steps = std::stoll(v[1]);
-    r.high_steps = std::stoll(v[2]);
-    r.episode = std::stoll(v[3]);
-    r.reward = std::stod(v[4]);
-    r.cost = std::stod(v[5]);
-    r.goals = std::stoi(v[6]);
-    r.lagrange = std::stod(v[7]);
-    r.alpha = std::stod(v[8]);
-    r.updates = std::stoll(v[9]);
-    r.wall_s = std::stod(v[10]);
-  } catch (const std::exception&) {
-    ThrowBadInput(path + ": malformed log row '" + line + "'");
-  }
-  return r;
-}
-
-// Episodes with the mean action: through the SE-MDP (plan, follow) or on the raw actions.
-std::vector<EvalEpisode> PolicyEpisodes(Env* env, SacAgent* agent, bool semdp,
-                                        const LoopSettings& loop, int n, uint64_t seed) {
-  std::vector<EvalEpisode> out;
-  if (semdp) {
-    SacSubgoalPolicy policy(agent, true);
-    LoopSettings with_loader = loop;
-    if (!with_loader.load_follower) with_loader.load_follower = LoadLearnedFollower;
-    SemdpRunner r(env, &policy, with_loader);
-    for (int e = 0; e < n; ++e) {
-      r.Reset(seed + e);
-      while (!env->done()) r.Step();
-      out.push_back({r.episode_reward(), r.episode_cost(), env->goals_reached() > 0,
-                     env->goals_reached(), r.plan_ms()});
-    }
-    return out;
-  }
-  for (int e = 0; e < n; ++e) {
-    env->reset(seed + e);
-    EvalEpisode ep;
-    while (!env->done()) {
-      const StepResult s = env->step(agent->Act(env->observation(), true));
-      ep.reward += s.reward;
-      ep.cost += s.cost;
-    }
-    ep.success = env->goals_reached() > 0;
-    out.push_back(ep);
-  }
-  return out;
-}
-
-}  // namespace
-
 struct Trainer::Impl {
   TrainOptions o;
   EnvSpec spec;
@@ -141,7 +65,7 @@ struct Trainer::Impl {
   Rng explore_rng{0};
   long long env_steps = 0, high_steps = 0, episodes = 0;
   double lagrange = 0;
-  std::vector<LogRow> rows;
+  TrainingLog log;
   std::deque<double> recent_r, recent_c;
   double wall0 = 0, wall_before = 0;
   std::string log_path, ckpt_path, plot_path, replay_path, notice;
@@ -192,23 +116,9 @@ struct Trainer::Impl {
       episodes = info.episodes;
       if (info.extra.Has("lagrange")) lagrange = info.extra.Get("lagrange").AsNumber();
       if (info.extra.Has("wall_s")) wall_before = info.extra.Get("wall_s").AsNumber();
-      RestoreExplorationNoise(info.extra);
-      if (info.extra.Has("blas_core") && info.extra.Get("blas_core").AsString() != BlasKernels())
-        AddNotice("the run so far used OpenBLAS's " + info.extra.Get("blas_core").AsString() +
-                  " kernels, this process has " + BlasKernels() +
-                  " (OPENBLAS_CORETYPE): it continues, but not bit for bit as it would have");
-      // A run continues on this build's dynamics; say so when the file does not vouch for them.
-      const std::string physics =
-          info.extra.Has("physics") ? info.extra.Get("physics").AsString() : "";
-      if (physics != kPhysicsId)
-        AddNotice("the run so far " +
-                  (physics.empty() ? std::string("has no physics record (written before semdp "
-                                                 "kept one)")
-                                   : "was on physics '" + physics + "'") +
-                  "; it continues on '" + kPhysicsId + "'");
-      if (info.extra.Has("mid_episode") && info.extra.Get("mid_episode").AsBool())
-        AddNotice(ckpt_path + " was written in the middle of episode " +
-                  std::to_string(info.episodes) + ": that episode starts again");
+      RestoreRngState(info.extra, ckpt_path, &explore_rng);
+      const std::string resume_notices = ResumeNotices(info, ckpt_path);
+      if (!resume_notices.empty()) AddNotice(resume_notices);
       if (std::filesystem::exists(replay_path)) {
         const long long tag = replay->Load(replay_path);
         if (tag != env_steps)
@@ -221,15 +131,7 @@ struct Trainer::Impl {
                   "exactly as an uninterrupted one");
       }
       // Keep the log rows up to the checkpoint; later ones belonged to the interrupted run.
-      std::stringstream ss(ReadUserFile(log_path));
-      std::string line;
-      std::getline(ss, line);
-      if (line + "\n" != kLogHeader) ThrowBadInput(log_path + ": not a semdp training log");
-      while (std::getline(ss, line))
-        if (!line.empty()) {
-          LogRow r = ParseRow(line, log_path);
-          if (r.env_steps <= env_steps) rows.push_back(r);
-        }
+      log.LoadUpTo(log_path, env_steps);
     }
     LoopSettings loop = o.loop;
     loop.load_follower = LoadLearnedFollower;
@@ -326,7 +228,7 @@ struct Trainer::Impl {
 
   // A log row with the run's counters as they are now.
   void AddRow(const char* kind, long long episode, double reward, double cost, int goals) {
-    LogRow row;
+    TrainingLogRow row;
     row.kind = kind;
     row.env_steps = env_steps;
     row.high_steps = high_steps;
@@ -338,7 +240,7 @@ struct Trainer::Impl {
     row.alpha = agent->alpha();
     row.updates = agent->updates();
     row.wall_s = Wall();
-    rows.push_back(row);
+    log.Add(row);
   }
 
   double Wall() const { return wall_before + NowSeconds() - wall0; }
@@ -352,26 +254,7 @@ struct Trainer::Impl {
   }
 
   std::vector<EvalEpisode> RunEval(int n, uint64_t seed) {
-    if (task) {  // follower: reward and targets reached with the mean action
-      FollowerTask eval_task(spec.robot);
-      std::vector<EvalEpisode> out;
-      for (int e = 0; e < n; ++e) {
-        std::vector<double> obs = eval_task.Reset(seed + e);
-        EvalEpisode ep;
-        int reached = 0;
-        for (bool done = false; !done;) {
-          const FollowerTask::StepOut s = eval_task.Step(agent->Act(obs, true));
-          ep.reward += s.reward;
-          reached += s.reached;
-          obs = s.obs;
-          done = s.done;
-        }
-        ep.success = reached > 0;
-        ep.goals = reached;
-        out.push_back(ep);
-      }
-      return out;
-    }
+    if (task) return FollowerEpisodes(spec.robot, agent.get(), n, seed);
     Env eval_env(spec);
     LoopSettings loop = o.loop;
     loop.load_follower = LoadLearnedFollower;
@@ -380,75 +263,7 @@ struct Trainer::Impl {
     return PolicyEpisodes(&eval_env, agent.get(), o.method == Method::kSemdp, loop, n, seed);
   }
 
-  void WriteLogAndPlot() {
-    std::string text = kLogHeader;
-    for (const LogRow& r : rows) text += RowText(r);
-    WriteFileAtomic(log_path, text);
-    PlotPanel reward{"reward per episode", "env steps", {}},
-        cost{"cost per episode", "env steps", {}};
-    // Training episodes as they come (light), their trailing mean over kSmoothEpisodes (dark,
-    // readable when thousands of episodes fill the band), evaluations as the mean over their
-    // episodes.
-    constexpr int kSmoothEpisodes = 100;
-    PlotSeries tr{"train", {}, {}, {175, 195, 235}}, er{"eval", {}, {}, {220, 80, 30}};
-    PlotSeries tc{"train", {}, {}, {175, 195, 235}}, ec{"eval", {}, {}, {220, 80, 30}};
-    long long eval_at = -1;
-    int eval_n = 0;
-    for (const LogRow& r : rows) {
-      if (r.kind != "eval") {
-        tr.x.push_back(static_cast<double>(r.env_steps));
-        tr.y.push_back(r.reward);
-        tc.x.push_back(static_cast<double>(r.env_steps));
-        tc.y.push_back(r.cost);
-        continue;
-      }
-      if (r.env_steps != eval_at) {
-        eval_at = r.env_steps;
-        eval_n = 0;
-        er.x.push_back(static_cast<double>(r.env_steps));
-        er.y.push_back(0);
-        ec.x.push_back(static_cast<double>(r.env_steps));
-        ec.y.push_back(0);
-      }
-      ++eval_n;
-      er.y.back() += (r.reward - er.y.back()) / eval_n;
-      ec.y.back() += (r.cost - ec.y.back()) / eval_n;
-    }
-    er.label = "eval (mean)";
-    ec.label = "eval (mean)";
-    const std::string smooth_label = "train (mean of " + std::to_string(kSmoothEpisodes) + ")";
-    const PlotSeries trm = TrailingMean(tr, kSmoothEpisodes, smooth_label, {30, 60, 160});
-    const PlotSeries tcm = TrailingMean(tc, kSmoothEpisodes, smooth_label, {30, 60, 160});
-    reward.series = {tr, trm, er};
-    cost.series = {tc, tcm, ec};
-    WritePlotPng(plot_path, {reward, cost});
-  }
-
-  // The exploration generator's state as four hex strings (JSON numbers cannot hold 64 bits).
-  Json ExplorationNoise() {
-    Json a = Json::Array();
-    for (int i = 0; i < 4; ++i) {
-      char buf[24];
-      std::snprintf(buf, sizeof buf, "%016llx",
-                    static_cast<unsigned long long>(explore_rng.state()[i]));
-      a.Push(Json(std::string(buf)));
-    }
-    return a;
-  }
-
-  void RestoreExplorationNoise(const Json& extra) {
-    if (!extra.Has("explore_rng")) return;  // older checkpoints: the seed's fresh stream
-    const std::vector<Json>& a = extra.Get("explore_rng").AsArray();
-    if (a.size() != 4) ThrowBadInput(ckpt_path + ": explore_rng needs 4 words");
-    for (int i = 0; i < 4; ++i) {
-      const std::string& h = a[i].AsString();
-      char* end = nullptr;
-      const unsigned long long v = std::strtoull(h.c_str(), &end, 16);
-      if (h.size() != 16 || *end != '\0')
-        ThrowBadInput(ckpt_path + ": malformed explore_rng word '" + h + "'");
-      explore_rng.state()[i] = v;
-    }
-  }
+  void WriteLogAndPlot() { log.Write(log_path, plot_path); }
 
   // Notices of a resume, joined into the one line the progress callback gets.
   void AddNotice(const std::string& text) { notice += (notice.empty() ? "" : "; ") + text; }
@@ -464,7 +279,7 @@ struct Trainer::Impl {
     info.episodes = episodes;
     info.extra.Set("lagrange", lagrange)
         .Set("wall_s", Wall())
-        .Set("explore_rng", ExplorationNoise())
+        .Set("explore_rng", RngStateToJson(explore_rng))
         .Set("mid_episode", mid_episode)
         .Set("blas_core", BlasKernels())
         .Set("blas_threads", BlasThreads());
@@ -547,24 +362,6 @@ Trainer::Trainer(const TrainOptions& options) : impl_(std::make_unique<Impl>(opt
 Trainer::~Trainer() = default;
 bool Trainer::Run(const std::function<void(const TrainProgress&)>& progress) {
   return impl_->Run(progress);
-}
-
-std::vector<EvalEpisode> EvaluateCheckpoint(const std::string& path, const std::string& env_name,
-                                            int episodes, uint64_t seed, bool single_goal,
-                                            const LoopSettings& loop) {
-  const Json header = ReadCheckpointHeader(path);
-  const SacConfig cfg = SacConfigFromJson(header.Get("config"));
-  const EnvSpec spec = ParseEnvName(env_name);
-  if (header.Get("env").AsString() != spec.Name())
-    ThrowBadInput(path + " was trained on " + header.Get("env").AsString() + ", not " +
-                  spec.Name());
-  SacAgent agent(cfg, 0);
-  LoadCheckpoint(path, &agent);
-  EnvOptions eo;
-  eo.single_goal = single_goal;
-  Env env(spec, eo);
-  return PolicyEpisodes(&env, &agent, header.Get("method").AsString() == "semdp", loop, episodes,
-                        seed);
 }
 
 }  // namespace semdp::learn

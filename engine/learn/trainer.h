@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "engine/learn/checkpoint.h"
+#include "engine/learn/rollouts.h"
 #include "engine/learn/sac.h"
 #include "engine/loop/semdp_runner.h"
 
@@ -65,21 +66,10 @@ class Trainer {
   std::unique_ptr<Impl> impl_;
 };
 
-// Evaluates a checkpoint: episodes with the mean action, adaptive lambda for the SE-MDP.
 // The SE-MDP replay filter (reference section 1): a high-level transition is stored unless the
 // episode ended before the k-th env step or the goal was met at a step other than the last.
 // goal_steps: the 0-based env steps (within the high-level step) at which the goal was met;
 // steps_taken: how many of the k env steps ran.
 bool KeepHighLevelTransition(int steps_taken, int k, const std::vector<int>& goal_steps);
-
-struct EvalEpisode {
-  double reward = 0, cost = 0;
-  bool success = false;
-  int goals = 0;  // goals (or follower targets) reached
-  std::vector<double> plan_ms;
-};
-std::vector<EvalEpisode> EvaluateCheckpoint(const std::string& path, const std::string& env,
-                                            int episodes, uint64_t seed, bool single_goal,
-                                            const LoopSettings& loop);
 
 }  // namespace semdp::learn

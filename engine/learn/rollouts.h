@@ -1,0 +1,34 @@
+// Episodes of a trained agent with its mean action, shared by the trainer's evaluations and
+// `semdp eval`: through the SE-MDP (plan, follow; the loop's settings decide lambda), on the
+// raw actions (SAC baselines), or on the follower task.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "engine/env/env.h"
+#include "engine/learn/sac.h"
+#include "engine/loop/semdp_runner.h"
+
+namespace semdp::learn {
+
+struct EvalEpisode {
+  double reward = 0, cost = 0;
+  bool success = false;
+  int goals = 0;  // goals (or follower targets) reached
+  std::vector<double> plan_ms;
+};
+
+// Episodes seed, seed+1, ... of `env`: through the SE-MDP when `semdp`, else on raw actions.
+std::vector<EvalEpisode> PolicyEpisodes(Env* env, SacAgent* agent, bool semdp,
+                                        const LoopSettings& loop, int n, uint64_t seed);
+// Episodes of the follower task of `robot`: reward and targets reached.
+std::vector<EvalEpisode> FollowerEpisodes(Robot robot, SacAgent* agent, int n, uint64_t seed);
+
+// Evaluates a checkpoint: episodes with the mean action, adaptive lambda for the SE-MDP when
+// `loop` says so. Throws semdp::Error (bad input) for a checkpoint of another environment.
+std::vector<EvalEpisode> EvaluateCheckpoint(const std::string& path, const std::string& env,
+                                            int episodes, uint64_t seed, bool single_goal,
+                                            const LoopSettings& loop);
+
+}  // namespace semdp::learn
