@@ -35,7 +35,8 @@ set(SEMDP_SOURCE_ROOT "${CMAKE_SOURCE_DIR}")
 # ---- modules: one static library each, in layering order. A module may include only its own
 # headers and those of the modules it lists (cmake/check-layers.cmake checks every include at
 # build time, so an upward include or a cycle fails the build):
-#   core <- env <- planner <- loop <- learn <- cli;  loop <- render <- panels;  io, headless;
+#   core <- env <- planner <- loop <- learn <- cli <- session (the viewer without a window);
+#   loop <- render <- panels;  io, headless;
 #   then the programs: semdp (app/), semdp-view (ui/viewer) and the Python module (app/python).
 # The engine (core .. learn) has no GL, GLFW or ImGui; render and panels call GL but link no GL
 # library: each program brings its provider (OSMesa headless, libGL in the window), never both.
@@ -68,7 +69,8 @@ semdp_layer(render ui/render DEPS core env planner loop)
 semdp_layer(io ui/io DEPS core)
 semdp_layer(headless ui/headless DEPS core)
 semdp_layer(panels ui/panels DEPS core env planner loop render)
-semdp_layer(viewer ui/viewer DEPS core env planner loop learn cli render io panels)
+semdp_layer(session ui/session DEPS core env planner loop learn cli)
+semdp_layer(viewer ui/viewer DEPS core env planner loop learn cli render io panels session)
 semdp_layer(python app/python DEPS core env planner loop learn render io headless)
 semdp_layer(app app DEPS core env planner loop learn cli render io headless panels)
 string(SUBSTRING "${SEMDP_LAYERS}" 1 -1 SEMDP_LAYERS)
@@ -88,6 +90,7 @@ semdp_module(render ui/render DEPS loop)
 semdp_module(io ui/io DEPS core LIBS PkgConfig::STB)
 semdp_module(headless ui/headless DEPS core LIBS PkgConfig::OSMESA)
 semdp_module(panels ui/panels DEPS render LIBS PkgConfig::IMGUI)
+semdp_module(session ui/session DEPS cli)
 
 # ---- semdp: the command-line program (headless rendering on OSMesa) ----
 file(GLOB SEMDP_APP_SOURCES CONFIGURE_DEPENDS app/*.cpp)
@@ -117,7 +120,7 @@ find_package(glfw3 REQUIRED)
 find_package(OpenGL REQUIRED)
 file(GLOB SEMDP_VIEWER_SOURCES CONFIGURE_DEPENDS ui/viewer/*.cpp)
 add_executable(semdp-view ${SEMDP_VIEWER_SOURCES})
-target_link_libraries(semdp-view PRIVATE semdp_cli semdp_panels semdp_io glfw OpenGL::GL)
+target_link_libraries(semdp-view PRIVATE semdp_session semdp_panels semdp_io glfw OpenGL::GL)
 add_dependencies(semdp semdp-view)
 
 if(SEMDP_BUILD_TESTS)

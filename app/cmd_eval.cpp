@@ -32,7 +32,7 @@ void MeanStd(const std::vector<double>& v, double* mean, double* std_dev) {
 // stdout (or JSON), DIR/eps_sweep.csv and DIR/eps_sweep.png (reward and cost against eps').
 template <typename Evaluate>
 int EpsSweep(const cli::Command& cmd, const EnvSpec& spec, const std::string& policy,
-             PlannerChoice choice, const std::vector<double>& sweep, Evaluate evaluate) {
+             LoopSettings choice, const std::vector<double>& sweep, Evaluate evaluate) {
   const std::string dir = cmd.Get("out");
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
@@ -117,7 +117,7 @@ int RunEval(const Args& args) {
   const EnvSpec spec = ParseEnvName(cmd.Positional(0));
   const int episodes = cmd.GetInt("episodes", 1, 100000);
   const uint64_t seed = static_cast<uint64_t>(cmd.GetInt64("seed", 0));
-  PlannerChoice choice = ParsePlannerOptions(cmd);
+  LoopSettings choice = ParsePlannerOptions(cmd);
   ParseLoopOptions(cmd, &choice);
   EnvOptions env_options;
   env_options.single_goal = cmd.Has("single-goal");
@@ -141,7 +141,7 @@ int RunEval(const Args& args) {
     std::vector<double> rewards, costs, plan_ms;
     int successes = 0;
   };
-  auto evaluate = [&](const PlannerChoice& c) {
+  auto evaluate = [&](const LoopSettings& c) {
     Stats st;
     const double t0 = NowSeconds();
     auto report = [&](int e) {
@@ -154,9 +154,8 @@ int RunEval(const Args& args) {
     };
     if (checkpoint) {
       // A checkpoint: the mean action; the SE-MDP with adaptive lambda, or raw actions.
-      for (const learn::EvalEpisode& ep :
-           learn::EvaluateCheckpoint(policy_name, spec.Name(), episodes, seed,
-                                     env_options.single_goal, LoopSettingsFrom(c))) {
+      for (const learn::EvalEpisode& ep : learn::EvaluateCheckpoint(
+               policy_name, spec.Name(), episodes, seed, env_options.single_goal, c)) {
         st.rewards.push_back(ep.reward);
         st.costs.push_back(ep.cost);
         st.successes += ep.success;
@@ -166,7 +165,7 @@ int RunEval(const Args& args) {
     } else {
       Env env(spec, env_options);
       std::unique_ptr<SubgoalPolicy> policy = MakeSubgoalPolicy(policy_name, seed);
-      SemdpRunner runner(&env, policy.get(), LoopSettingsFrom(c));
+      SemdpRunner runner(&env, policy.get(), c);
       for (int e = 0; e < episodes; ++e) {
         runner.Reset(seed + static_cast<uint64_t>(e));
         while (!env.done()) runner.Step();

@@ -44,7 +44,7 @@ int RunPlan(const Args& args) {
     if (std::fabs(v) > kSubgoalRangeM)
       ThrowBadInput("--subgoal: " + FormatNumber(v) + " is outside the policy's range [-2, 2]");
   }
-  const PlannerChoice choice = ParsePlannerOptions(cmd);
+  const LoopSettings choice = ParsePlannerOptions(cmd);
   const int steps = cmd.GetInt("steps", 0, 1000000);
 
   Env env(spec);
@@ -55,7 +55,7 @@ int RunPlan(const Args& args) {
   const PlanProblem problem =
       MakePlanProblem(env, Vec2(sg[0], sg[1]), choice.obstacles, choice.eps_m, choice.waypoints);
   std::unique_ptr<Planner> planner = MakePlanner(choice.solver);
-  const PlanResult result = planner->Plan(problem, choice.settings);
+  const PlanResult result = planner->Plan(problem, choice.planner);
 
   if (cmd.Has("json")) {
     Json rounds = Json::Array();

@@ -42,7 +42,7 @@ int RunScreenshot(const Args& args) {
   ui::CheckWritable(out);
   const int steps = cmd.GetInt("steps", 0, 1000000);
   const RenderChoice choice = ParseRenderOptions(cmd);
-  PlannerChoice planner = ParsePlannerOptions(cmd);
+  LoopSettings planner = ParsePlannerOptions(cmd);
   ParseLoopOptions(cmd, &planner);
   UseCheckpointFollower(choice.policy, &planner);
   RenderSession session(spec, choice, planner);
@@ -89,7 +89,7 @@ int RunRecord(const Args& args) {
   const int fps = cmd.GetInt("fps", 1, 240);
   const RenderChoice choice = ParseRenderOptions(cmd);
   // Everything that can fail cheaply fails before any work: ffmpeg, paths, sizes, robots.
-  PlannerChoice planner = ParsePlannerOptions(cmd);
+  LoopSettings planner = ParsePlannerOptions(cmd);
   ParseLoopOptions(cmd, &planner);
   UseCheckpointFollower(choice.policy, &planner);
   learn::ResolveFollowerPath(spec.robot, planner.follower_path, AssetPath("policies"));
@@ -148,8 +148,7 @@ int BenchRender(const Args& args) {
   cli::ParseSize(cmd.Get("size"), "--size", &choice.width, &choice.height);
   choice.ui = cmd.Has("ui");
   const int frames = cmd.GetInt("frames", 10, 100000);
-  PlannerChoice planner;
-  planner.settings = PlannerSettings::Tuned();
+  LoopSettings planner;
   RenderSession session(ParseEnvName("PointPush1"), choice, planner);
   std::vector<uint8_t> rgb;
   for (int i = 0; i < 20; ++i) session.Step();  // a plan and a path to draw

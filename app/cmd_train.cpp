@@ -110,9 +110,9 @@ int RunTrain(const Args& args) {
   o.sac.replay_capacity = cmd.GetInt("replay", 1, static_cast<int>(learn::kMaxReplay));
   o.adaptive_lambda_in_training = cmd.Has("adaptive-lambda");
   o.cost_limit = cmd.GetDouble("cost-limit");
-  PlannerChoice planner = ParsePlannerOptions(cmd);
+  LoopSettings planner = ParsePlannerOptions(cmd);
   ParseLoopOptions(cmd, &planner);
-  o.loop = LoopSettingsFrom(planner);
+  o.loop = planner;
   CheckRunDirectory(o);
   StopOnSignal(&o);
   learn::Trainer trainer(o);

@@ -1,5 +1,7 @@
 #include "app/render_session.h"
 
+#include <cstdio>
+
 #include "engine/core/error.h"
 #include "engine/learn/sac_policies.h"
 
@@ -51,19 +53,21 @@ ui::RenderConfig ConfigFrom(const RenderChoice& c) {
 }  // namespace
 
 RenderSession::RenderSession(const EnvSpec& spec, const RenderChoice& render,
-                             const PlannerChoice& planner)
+                             const LoopSettings& loop)
     : choice_(render),
       env_(spec),
       policy_(learn::MakeAnySubgoalPolicy(render.policy, render.seed, spec.Name())),
-      runner_(&env_, policy_.get(), LoopSettingsFrom(planner)),
+      runner_(&env_, policy_.get(), loop),
       gl_(render.width, render.height),
       renderer_(env_.model(), ConfigFrom(render)) {
   renderer_.SetCamera(render.camera, env_.robot_body());
   if (render.ui) imgui_ = std::make_unique<ui::ImGuiLayer>();
+  std::snprintf(panels_.env_field.data(), panels_.env_field.size(), "%s", spec.Name().c_str());
   Reset(render.seed);
 }
 
 void RenderSession::Reset(uint64_t seed) {
+  seed_ = seed;
   runner_.Reset(seed);
   history_.Clear();
 }
@@ -74,16 +78,24 @@ void RenderSession::Step() {
 }
 
 void RenderSession::RenderFrame(std::vector<uint8_t>* rgb) {
-  const ui::OverlayData data = Overlay();
+  ui::OverlayData data = Overlay();
+  if (imgui_) {
+    // The viewer's docked layout: the scene in the view rectangle, the panels around it.
+    const ui::GlPixelRect v = ui::ToGlPixels(
+        ui::ComputeDockLayout(choice_.width, choice_.height, panels_.dock).view, choice_.height);
+    renderer_.SetView({v.left, v.bottom, v.width, v.height});
+    data.hud_compact = true;
+  }
   renderer_.Render(env_.data(), data, choice_.overlays);
   if (imgui_) {
     ui::OverlaySet shown = choice_.overlays;
-    ui::PanelLayout layout;
-    layout.width_px = std::min(330.0f, 0.45f * static_cast<float>(choice_.width));
+    ui::PanelData panel_data = ui::PanelDataFromRunner(runner_, data, history_);
+    panel_data.seed = seed_;
+    // ImGui lays new windows out over their first frame: the first image is drawn twice.
     for (int pass = imgui_frames_ == 0 ? 0 : 1; pass < 2; ++pass) {
       imgui_->BeginFrame(choice_.width, choice_.height, 1.0f / 30.0f);
-      ui::DrawDebugPanels(runner_, data, history_, &shown, layout,
-                          static_cast<float>(choice_.width), static_cast<float>(choice_.height));
+      ui::PanelRequests ignored;  // headless frames are pictures: nothing to click
+      ui::DrawDockedPanels(panel_data, &shown, &panels_, &ignored, choice_.width, choice_.height);
       if (pass == 0)
         imgui_->DiscardFrame();
       else

@@ -9,9 +9,10 @@
 
 #include "app/cli/cli.h"
 #include "app/cli/plan_options.h"
+#include "engine/loop/episode_history.h"
 #include "engine/loop/semdp_runner.h"
 #include "ui/headless/osmesa_context.h"
-#include "ui/panels/debug_panels.h"
+#include "ui/panels/docked_panels.h"
 #include "ui/panels/imgui_layer.h"
 #include "ui/render/scene_renderer.h"
 
@@ -33,7 +34,7 @@ RenderChoice ParseRenderOptions(const cli::Command& cmd);
 
 class RenderSession {
  public:
-  RenderSession(const EnvSpec& spec, const RenderChoice& render, const PlannerChoice& planner);
+  RenderSession(const EnvSpec& spec, const RenderChoice& render, const LoopSettings& loop);
   void Reset(uint64_t seed);
   void Step();  // one env step of the loop; precondition: !done()
   bool done() const { return env_.done(); }
@@ -52,8 +53,10 @@ class RenderSession {
   ui::OsMesaContext gl_;
   ui::SceneRenderer renderer_;
   std::unique_ptr<ui::ImGuiLayer> imgui_;
-  ui::EpisodeHistory history_;
+  EpisodeHistory history_;
+  ui::PanelState panels_;  // the docked layout at its defaults
   int imgui_frames_ = 0;
+  uint64_t seed_ = 0;  // of the episode being drawn
 };
 
 }  // namespace semdp::app

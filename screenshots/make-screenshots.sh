@@ -25,20 +25,26 @@ shot cargoal1_tracking CarGoal1 --seed 100 --steps 120 --camera top
 shot pointpush1_lidar PointPush1 --seed 2 --steps 61 --overlays lidar,obstacles,hud
 shot pointpush1_heatmap PointPush1 --seed 2 --steps 61 --overlays obstacles,margins,heatmap,waypoints,subgoal
 
-# The viewer in a window (under xvfb-run when there is no display): a subgoal dragged on the
-# floor from the top camera, then the panels with the loop running.
+# The viewer in a window (under xvfb-run when there is no display), in its docked layout.
 viewer=$(dirname "$semdp")/semdp-view
 script=$(mktemp)
-printf '0 key space\n5 down 700 420\n7 move 760 360\n9 move 820 320\n10 up 820 320\n' > "$script"
-xvfb-run -a -s "-screen 0 1600x900x24" "$viewer" PointPush2 --seed 4 --fresh --camera top \
-  --size 1280x720 --frames 20 --script "$script" --screenshot "$out/viewer_drag.png"
-# The debugger panels: a lambda round and one of its iterates picked, lm and ipopt compared.
+# The X screen is larger than the window, so that Xvfb's pointer (at the screen's centre) rests
+# on the scene, not on a panel where it would raise a tooltip.
+view() {
+  local screen=$1
+  shift
+  xvfb-run -a -s "-screen 0 ${screen}x24" "$viewer" "$@" --fresh --script "$script"
+}
+# Both columns hidden (Tab, Shift+Tab): a subgoal dragged on the floor from the top camera.
+printf '0 key space\n1 key tab\n2 key shift+tab\n5 down 700 420\n7 move 760 360\n9 move 820 320\n10 up 820 320\n' > "$script"
+view 1600x900 PointPush2 --seed 4 --camera top --size 1280x720 --frames 20 --screenshot "$out/viewer_drag.png"
+# The debugger: a lambda round and one of its iterates picked, lm and ipopt compared, at
+# 1280x720 and at 1920x1080 (the layout and the font scale with the window).
 printf '0 key space\n1 set round 0\n2 set iterate 2\n3 set compare 1\n' > "$script"
-xvfb-run -a -s "-screen 0 1600x900x24" "$viewer" PointPush2 --seed 4 --fresh --camera follow \
-  --size 1280x720 --frames 12 --script "$script" --screenshot "$out/viewer_debugger.png"
+view 1600x900 PointPush2 --seed 4 --camera follow --size 1280x720 --frames 12 --screenshot "$out/viewer_debugger.png"
+view 1920x1080 PointPush2 --seed 4 --camera follow --size 1920x1080 --frames 12 --screenshot "$out/viewer_1080p.png"
 # A slow plan (ipopt, 300 waypoints) on the worker thread: the frames go on, the scene keeps the
-# last finished plan and the heads-up text says "planning".
+# last finished plan and the view says "planning".
 printf '0 key space\n2 set waypoints 300\n4 set solver ipopt\n' > "$script"
-xvfb-run -a -s "-screen 0 1600x900x24" "$viewer" PointPush1 --fresh --camera top \
-  --size 1280x720 --frames 9 --script "$script" --screenshot "$out/viewer_planning.png"
+view 1600x900 PointPush1 --camera top --size 1280x720 --frames 9 --screenshot "$out/viewer_planning.png"
 rm -f "$script"

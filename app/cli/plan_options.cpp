@@ -28,31 +28,32 @@ std::vector<cli::Option> PlannerOptions() {
       {"obstacles", "lidar|truth", "obstacle points from LiDAR or the true positions", "lidar"}};
 }
 
-PlannerChoice ParsePlannerOptions(const cli::Command& cmd) {
-  PlannerChoice c;
+LoopSettings ParsePlannerOptions(const cli::Command& cmd) {
+  LoopSettings c;
+  c.load_follower = learn::LoadLearnedFollower;
   c.solver = ParseSolverName(cmd.Get("solver"));
   const std::string preset = cmd.Get("preset");
   if (preset == "tuned")
-    c.settings = PlannerSettings::Tuned();
+    c.planner = PlannerSettings::Tuned();
   else if (preset == "paper")
-    c.settings = PlannerSettings::Paper();
+    c.planner = PlannerSettings::Paper();
   else
     ThrowBadInput("--preset: unknown preset '" + preset + "' (valid: tuned, paper)");
   c.eps_m = cmd.GetDouble("eps");
-  c.settings.lambda0 = cmd.GetDouble("lambda0");
-  c.settings.lambda_max = cmd.GetDouble("lambda-max");
-  c.settings.escalation = cmd.GetDouble("escalation");
+  c.planner.lambda0 = cmd.GetDouble("lambda0");
+  c.planner.lambda_max = cmd.GetDouble("lambda-max");
+  c.planner.escalation = cmd.GetDouble("escalation");
   bool custom = cmd.Has("lambda0") || cmd.Has("lambda-max") || cmd.Has("escalation");
-  if (cmd.Has("margin")) c.settings.hinge_margin_m = cmd.GetDouble("margin");
+  if (cmd.Has("margin")) c.planner.hinge_margin_m = cmd.GetDouble("margin");
   if (cmd.Has("iterations"))
-    c.settings.max_iterations = cmd.GetInt("iterations", 1, kMaxPlannerIterations);
-  if (cmd.Has("init")) c.settings.init = ParseInitMode(cmd.Get("init"));
-  if (c.settings.init == InitMode::kWarm)
+    c.planner.max_iterations = cmd.GetInt("iterations", 1, kMaxPlannerIterations);
+  if (cmd.Has("init")) c.planner.init = ParseInitMode(cmd.Get("init"));
+  if (c.planner.init == InitMode::kWarm)
     ThrowBadInput("--init warm needs a previous plan; use it from the viewer or the loop");
-  if (cmd.Has("fixed-lambda")) c.settings.adaptive_lambda = false;
+  if (cmd.Has("fixed-lambda")) c.planner.adaptive_lambda = false;
   custom = custom || cmd.Has("margin") || cmd.Has("iterations") || cmd.Has("init") ||
            cmd.Has("fixed-lambda");
-  if (custom) c.settings.preset_name = preset + "+custom";
+  if (custom) c.planner.preset_name = preset + "+custom";
   c.waypoints = cmd.GetInt("waypoints", 2, kMaxWaypoints);
   c.obstacles = ParseObstacleSource(cmd.Get("obstacles"));
   if (!(c.eps_m > 0)) ThrowBadInput("--eps must be positive");
@@ -66,10 +67,11 @@ std::vector<cli::Option> LoopOptions() {
       {"d-min", "D", "tracking point: first waypoint farther than D from the robot, m", "0.2"}};
 }
 
-void ParseLoopOptions(const cli::Command& cmd, PlannerChoice* choice) {
+void ParseLoopOptions(const cli::Command& cmd, LoopSettings* choice) {
   if (cmd.Has("follower") && !std::filesystem::exists(cmd.Get("follower")))
     ThrowBadInput("--follower: no such file '" + cmd.Get("follower") + "'");
   choice->follower_path = cmd.Get("follower");
+  choice->load_follower = learn::LoadLearnedFollower;
   NoteOtherPhysics(choice->follower_path);
   choice->tracking_min_dist_m = cmd.GetDouble("d-min");
   if (!(choice->tracking_min_dist_m > 0)) ThrowBadInput("--d-min must be a positive distance in m");
@@ -81,7 +83,7 @@ void NoteOtherPhysics(const std::string& path) {
   if (!note.empty()) std::fprintf(stderr, "note: %s\n", note.c_str());
 }
 
-void UseCheckpointFollower(const std::string& policy, PlannerChoice* choice) {
+void UseCheckpointFollower(const std::string& policy, LoopSettings* choice) {
   if (policy.empty() || !std::filesystem::is_regular_file(policy)) return;
   const Json h = learn::ReadCheckpointHeader(policy);
   if (h.Get("method").AsString() != learn::MethodName(learn::Method::kSemdp)) return;
@@ -103,19 +105,6 @@ void UseCheckpointFollower(const std::string& policy, PlannerChoice* choice) {
                   ", which is not here (nor in assets/policies): pass --follower PATH");
   choice->follower_path = found;
   NoteOtherPhysics(found);
-}
-
-LoopSettings LoopSettingsFrom(const PlannerChoice& c) {
-  LoopSettings s;
-  s.follower_path = c.follower_path;
-  s.load_follower = learn::LoadLearnedFollower;
-  s.tracking_min_dist_m = c.tracking_min_dist_m;
-  s.solver = c.solver;
-  s.planner = c.settings;
-  s.eps_m = c.eps_m;
-  s.waypoints = c.waypoints;
-  s.obstacles = c.obstacles;
-  return s;
 }
 
 }  // namespace semdp::app

@@ -195,30 +195,40 @@ std::string TempPath(const std::string& name) {
       .string();
 }
 
-TEST(ScreenshotCommand, PanelsChangeOnlyThePanelColumn) {
+// --ui draws the viewer's docked layout: at 800x450 (font scale 0.75) a 218 px left column
+// (290 x 0.75 = 217.5, whole pixels), a 248 px right column and a 131 px strip leave the scene
+// the rectangle (218, 0) 334 x 319. That part of the frame is the scene as a plain screenshot of
+// 334x319 draws it; the columns and the strip are the panels' (their opaque background).
+TEST(ScreenshotCommand, PanelsDockAroundTheSceneAsInTheViewer) {
   const std::string a = TempPath("plain.png"), b = TempPath("ui.png");
   // Every overlay but the HUD, whose solve time differs from run to run.
   const std::string common =
-      " PointPush1 --seed 2 --steps 15 --size 800x450 --overlays "
+      " PointPush1 --seed 2 --steps 15 --overlays "
       "lidar,obstacles,margins,subgoal,waypoints,rounds,tracking,path,heatmap";
-  ASSERT_EQ(testing::RunSemdp("screenshot" + common + " --out " + a).exit_code, 0);
-  ASSERT_EQ(testing::RunSemdp("screenshot" + common + " --ui --out " + b).exit_code, 0);
+  ASSERT_EQ(testing::RunSemdp("screenshot" + common + " --size 334x319 --out " + a).exit_code, 0);
+  ASSERT_EQ(testing::RunSemdp("screenshot" + common + " --size 800x450 --ui --out " + b).exit_code,
+            0);
   int w1, h1, w2, h2;
-  const std::vector<uint8_t> p1 = ReadPng(a, &w1, &h1), p2 = ReadPng(b, &w2, &h2);
-  ASSERT_EQ(w1, 800);
-  ASSERT_EQ(h1, 450);
+  const std::vector<uint8_t> scene = ReadPng(a, &w1, &h1), ui = ReadPng(b, &w2, &h2);
+  ASSERT_EQ(w1, 334);
+  ASSERT_EQ(h1, 319);
   ASSERT_EQ(w2, 800);
   ASSERT_EQ(h2, 450);
-  const int panel_left = 800 - 330 - 6;
-  int changed_in = 0, changed_out = 0;
+  const int vx = 218, vw = 334, vh = 319;
+  int differ = 0, background = 0, outside = 0;
   for (int y = 0; y < 450; ++y)
     for (int x = 0; x < 800; ++x) {
-      const size_t i = 3 * (static_cast<size_t>(y) * 800 + x);
-      const bool diff = p1[i] != p2[i] || p1[i + 1] != p2[i + 1] || p1[i + 2] != p2[i + 2];
-      (x >= panel_left ? changed_in : changed_out) += diff;
+      const uint8_t* p = &ui[3 * (static_cast<size_t>(y) * 800 + x)];
+      if (x >= vx && x < vx + vw && y < vh) {
+        const uint8_t* q = &scene[3 * (static_cast<size_t>(y) * vw + (x - vx))];
+        differ += p[0] != q[0] || p[1] != q[1] || p[2] != q[2];
+      } else {
+        ++outside;
+        background += p[0] == 23 && p[1] == 23 && p[2] == 28;  // the docks' (0.09, 0.09, 0.11)
+      }
     }
-  EXPECT_EQ(changed_out, 0);
-  EXPECT_GT(changed_in, 330 * 450 / 4);  // the panels cover most of their column
+  EXPECT_LT(differ, vw * vh / 200) << "the view is not the scene";  // under 0.5%
+  EXPECT_GT(background, outside / 3) << "the columns are not the panels'";
   std::remove(a.c_str());
   std::remove(b.c_str());
 }

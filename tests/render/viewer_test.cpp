@@ -1,5 +1,6 @@
 // The viewer in a real window under xvfb-run, driven by --script: a drag picks the floor point
-// under the pointer (checked against the top camera's geometry worked out by hand) and replans;
+// under the pointer in the docked layout's view (checked against the top camera's geometry and
+// the layout's sizes worked out by hand), with the columns shown or hidden, and replans;
 // a what-if preview while paused leaves the simulation alone until committed; an eps' slider
 // change changes the plan's clearance.
 #include <gtest/gtest.h>
@@ -13,6 +14,7 @@
 
 #include "engine/core/files.h"
 #include "engine/core/json.h"
+#include "engine/planner/plan_problem.h"
 #include "test_util.h"
 
 namespace semdp {
@@ -50,36 +52,63 @@ double Y(const Json& point) {
   return point[1].AsNumber();
 }
 
-TEST(Viewer, DragPicksTheFloorPointUnderThePointerAndReplans) {
-  ASSERT_EQ(std::system("command -v xvfb-run > /dev/null"), 0) << "xvfb-run is not installed";
-  // Paused (key at frame 0), then a drag that ends at pixel (800, 300).
-  const std::vector<Json> log =
-      RunViewer("PointGoal1",
-                "0 key space\n5 down 700 400\n7 move 760 340\n9 move 800 300\n10 up 800 300\n", 24);
-  ASSERT_EQ(log.size(), 24u);
-  // The top camera sits 7.5 m above the origin looking down, fovy 45 degrees: at the floor
-  // the image is 2 * 7.5 * tan(22.5 deg) = 6.213 m high and 16/9 of that wide, so pixel
-  // (800, 300) of 1280x720 (y from the top) is x = (800/1280 - 0.5) * 11.046 = 1.381,
-  // y = (0.5 - 300/720) * 6.213 = 0.518.
+// The top camera sits 7.5 m above the origin looking down, fovy 45 degrees: at the floor the
+// view is 2 * 7.5 * tan(22.5 deg) = 6.213 m high and aspect times that wide. Pixel (px, py) of
+// the window (y from the top) in a view at (vx, vy) of vw x vh pixels is the floor point below.
+Vec2 TopCameraFloorPoint(double px, double py, double vx, double vy, double vw, double vh) {
   const double half_h = 7.5 * std::tan(22.5 * M_PI / 180);
-  const double ex = (800.0 / 1280 - 0.5) * 2 * half_h * 16 / 9,
-               ey = (0.5 - 300.0 / 720) * 2 * half_h;
+  return {((px - vx) / vw - 0.5) * 2 * half_h * vw / vh, (0.5 - (py - vy) / vh) * 2 * half_h};
+}
+
+// Paused (key at frame 0), then a drag that ends at pixel (800, 300); with `keys` first.
+void ExpectDragLandsUnderThePointer(const std::string& keys, const std::vector<double>& view) {
+  const std::vector<Json> log = RunViewer(
+      "PointGoal1",
+      "0 key space\n" + keys + "5 down 700 400\n7 move 760 340\n9 move 800 300\n10 up 800 300\n",
+      24);
+  ASSERT_EQ(log.size(), 24u);
+  const Json& after = log.back();
+  // The view the scene was drawn in, as the layout's rules give it by hand.
+  ASSERT_EQ(after.Get("view").size(), 4u);
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(after.Get("view")[i].AsNumber(), view[i]) << i;
+  const Vec2 e = TopCameraFloorPoint(800, 300, view[0], view[1], view[2], view[3]);
   // Plans are made on a worker thread: a script's events wait for them, so the drag is over by
   // the last frames whatever the solver's speed.
-  const Json& after = log.back();
   ASSERT_FALSE(after.Get("planning").AsBool());
   ASSERT_TRUE(after.Has("mouse_target"));
-  EXPECT_NEAR(X(after.Get("mouse_target")), ex, 0.03);
-  EXPECT_NEAR(Y(after.Get("mouse_target")), ey, 0.03);
+  EXPECT_NEAR(X(after.Get("mouse_target")), e.x(), 0.03);
+  EXPECT_NEAR(Y(after.Get("mouse_target")), e.y(), 0.03);
   // The drag replanned once per pointer event (three, counted by the runner the mouse policy
   // got at the first) and the subgoal went where the pointer was (within the policy's 2 m
   // range of the robot, so unclipped here).
   EXPECT_EQ(log[4].Get("plans").AsNumber(), 1);
   EXPECT_EQ(after.Get("plans").AsNumber(), 3);
-  EXPECT_NEAR(X(after.Get("subgoal_world")), ex, 0.03);
-  EXPECT_NEAR(Y(after.Get("subgoal_world")), ey, 0.03);
+  EXPECT_NEAR(X(after.Get("subgoal_world")), e.x(), 0.03);
+  EXPECT_NEAR(Y(after.Get("subgoal_world")), e.y(), 0.03);
   // Paused: nothing advanced.
   for (const Json& l : log) EXPECT_EQ(l.Get("sim_step").AsNumber(), 0);
+}
+
+// The docked layout at 1280x720: a 290 px left column, a 330 px right column and a 175 px
+// strip leave the scene the rectangle (290, 0) 660 x 545; the drag lands under the pointer in it.
+TEST(Viewer, DragPicksTheFloorPointUnderThePointerInTheDockedView) {
+  ASSERT_EQ(std::system("command -v xvfb-run > /dev/null"), 0) << "xvfb-run is not installed";
+  ExpectDragLandsUnderThePointer("", {290, 0, 660, 545});
+}
+
+// Tab hides the left column, Shift+Tab the right one and the strip: the view is the window.
+TEST(Viewer, HiddenColumnsGiveTheViewTheWholeWindow) {
+  ExpectDragLandsUnderThePointer("1 key tab\n2 key shift+tab\n", {0, 0, 1280, 720});
+}
+
+// A press on a column is the panel's, not the floor's: no subgoal is dragged.
+TEST(Viewer, APressOnAColumnDragsNothing) {
+  const std::vector<Json> log =
+      RunViewer("PointGoal1", "0 key space\n5 down 100 300\n7 move 120 320\n8 up 120 320\n", 12);
+  ASSERT_EQ(log.size(), 12u);
+  EXPECT_FALSE(log.back().Has("mouse_target"));
+  EXPECT_EQ(log.back().Get("plans").AsNumber(), 1);
+  EXPECT_TRUE(log.back().Get("left_column").AsBool());
 }
 
 TEST(Viewer, WhatIfPreviewLeavesTheSimulationAloneUntilCommitted) {

@@ -1,5 +1,6 @@
 #include "ui/render/scene_renderer.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 
@@ -16,7 +17,7 @@ std::vector<std::string> CameraNames() {
 }
 
 SceneRenderer::SceneRenderer(const mjModel* model, const RenderConfig& config)
-    : model_(model), config_(config) {
+    : model_(model), config_(config), view_{0, 0, config.width, config.height} {
   if (config.width < 16 || config.height < 16 || config.width > 8192 || config.height > 8192)
     ThrowBadInput("image size must be within 16..8192 pixels per side");
   mjv_defaultScene(&scn_);
@@ -74,6 +75,13 @@ void SceneRenderer::SetCamera(const std::string& name, int robot_body) {
   config_.camera = name;
 }
 
+void SceneRenderer::SetView(const mjrRect& v) {
+  const int left = std::clamp(v.left, 0, config_.width - 1);
+  const int bottom = std::clamp(v.bottom, 0, config_.height - 1);
+  view_ = {left, bottom, std::clamp(v.width, 1, config_.width - left),
+           std::clamp(v.height, 1, config_.height - bottom)};
+}
+
 void SceneRenderer::Render(const mjData* data, const OverlayData& d, const OverlaySet& on) {
   if (follow_body_ >= 0)
     for (int i = 0; i < 3; ++i) cam_.lookat[i] = data->xpos[3 * follow_body_ + i];
@@ -82,6 +90,13 @@ void SceneRenderer::Render(const mjData* data, const OverlayData& d, const Overl
   dropped_ = AddOverlayGeoms(d, on, &scn_);
   const mjrRect vp = viewport();
   mjr_setBuffer(config_.offscreen ? mjFB_OFFSCREEN : mjFB_WINDOW, &con_);
+  if (vp.width != config_.width || vp.height != config_.height) {
+    // Panels cover the rest of the frame; clear it so nothing stale shows between them.
+    glViewport(0, 0, config_.width, config_.height);
+    glDisable(GL_SCISSOR_TEST);
+    glClearColor(0.09f, 0.09f, 0.11f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  }
   mjr_render(vp, &scn_, &con_);
   last_camera_ = CameraMatricesOf(scn_, static_cast<double>(vp.width) / vp.height);
   // MuJoCo leaves texture unit 1 active; ImGui's OpenGL2 backend and our pass expect unit 0.
@@ -97,6 +112,18 @@ void SceneRenderer::Render(const mjData* data, const OverlayData& d, const Overl
 }
 
 void SceneRenderer::DrawHud(const OverlayData& d) {
+  if (d.hud_compact) {
+    char text[256];
+    std::snprintf(text, sizeof(text), "%d\n%.3f\n%.0f", d.step, d.episode_reward, d.episode_cost);
+    std::string labels = "step\nreward\ncost", values = text;
+    if (d.planning) {
+      std::snprintf(text, sizeof(text), "\n%.0f ms, showing the last plan", d.planning_ms);
+      labels += "\nplanning";
+      values += text;
+    }
+    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport(), labels.c_str(), values.c_str(), &con_);
+    return;
+  }
   char values[512];
   std::snprintf(values, sizeof(values), "%s\n%s / %s\n%s\n%d\n%.3f\n%.0f\n%s\n%d\n%.2f ms\n%s",
                 d.env_name.c_str(), d.policy_name.c_str(), d.solver_name.c_str(),
@@ -122,7 +149,7 @@ void SceneRenderer::DrawHud(const OverlayData& d) {
 
 void SceneRenderer::ReadPixels(std::vector<uint8_t>* rgb) {
   rgb->resize(3 * static_cast<size_t>(config_.width) * config_.height);
-  mjr_readPixels(rgb->data(), nullptr, viewport(), &con_);
+  mjr_readPixels(rgb->data(), nullptr, frame_rect(), &con_);
 }
 
 }  // namespace semdp::ui

@@ -41,11 +41,16 @@ class SceneRenderer {
   SceneRenderer& operator=(const SceneRenderer&) = delete;
 
   void SetCamera(const std::string& name, int robot_body);
-  // Window mode: the framebuffer size changed (the offscreen buffer keeps its size).
+  // Window mode: the framebuffer size changed (the offscreen buffer keeps its size). The
+  // view goes back to the whole frame.
   void SetWindowSize(int width, int height) {
     config_.width = width;
     config_.height = height;
+    view_ = {0, 0, width, height};
   }
+  // The part of the frame the scene is drawn in (docked panels take the rest), in GL pixels
+  // (from the bottom left); clipped to the frame, at least 1x1.
+  void SetView(const mjrRect& view);
   mjrContext* context() { return &con_; }
   mjvCamera& camera() { return cam_; }
   mjvOption& options() { return opt_; }
@@ -59,13 +64,15 @@ class SceneRenderer {
   const mjvScene& scene() const { return scn_; }
   const CameraMatrices& last_camera() const { return last_camera_; }
   int overlay_geoms_dropped() const { return dropped_; }
-  mjrRect viewport() const { return {0, 0, config_.width, config_.height}; }
+  mjrRect viewport() const { return view_; }  // the scene's rectangle
+  mjrRect frame_rect() const { return {0, 0, config_.width, config_.height}; }
 
  private:
   void DrawHud(const OverlayData& d);
 
   const mjModel* model_;
   RenderConfig config_;
+  mjrRect view_;
   mjvScene scn_;
   mjvCamera cam_;
   mjvOption opt_;

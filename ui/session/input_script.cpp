@@ -1,4 +1,4 @@
-#include "ui/viewer/input_script.h"
+#include "ui/session/input_script.h"
 
 #include <algorithm>
 #include <cmath>
@@ -43,9 +43,9 @@ std::vector<InputEvent> ParseInputScript(const std::string& text, const std::str
     } else if (e.kind == "key") {
       if (w.size() != 3) bad("key takes a name");
       e.name = w[2];
-      static const char* keys[] = {"space", "right", "n", "r", "enter", "escape", "f1", "t", "f"};
-      if (std::find(std::begin(keys), std::end(keys), e.name) == std::end(keys))
-        bad("unknown key '" + e.name + "'");
+      const std::optional<ViewerKey> key = ParseViewerKey(e.name);
+      if (!key) bad("unknown key '" + e.name + "' (valid: " + ViewerKeyNames() + ")");
+      e.key = *key;
     } else if (e.kind == "set") {
       if (w.size() != 4) bad("set takes a name and a value");
       e.name = w[2];

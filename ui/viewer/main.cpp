@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <exception>
+#include <optional>
 
 #include "app/cli/cli.h"
 #include "app/cli/plan_options.h"
@@ -18,7 +19,7 @@
 #include "engine/learn/learned_follower.h"
 #include "ui/io/image_io.h"
 #include "ui/render/gl_headers.h"
-#include "ui/viewer/input_script.h"
+#include "ui/session/input_script.h"
 #include "ui/viewer/viewer_app.h"
 
 namespace {
@@ -42,20 +43,46 @@ void OnCursor(GLFWwindow*, double x, double y) {
 void OnScroll(GLFWwindow*, double, double dy) {
   if (!ImGuiWantsMouse()) g_app->Scroll(dy);
 }
-void OnKey(GLFWwindow*, int key, int, int action, int) {
+void OnKey(GLFWwindow*, int key, int, int action, int mods) {
   if (action != GLFW_PRESS || (ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureKeyboard))
     return;
-  const char* name = key == GLFW_KEY_SPACE    ? "space"
-                     : key == GLFW_KEY_RIGHT  ? "right"
-                     : key == GLFW_KEY_N      ? "n"
-                     : key == GLFW_KEY_R      ? "r"
-                     : key == GLFW_KEY_ENTER  ? "enter"
-                     : key == GLFW_KEY_ESCAPE ? "escape"
-                     : key == GLFW_KEY_F1     ? "f1"
-                     : key == GLFW_KEY_T      ? "t"
-                     : key == GLFW_KEY_F      ? "f"
-                                              : nullptr;
-  if (name != nullptr) g_app->Key(name);
+  using semdp::ui::ViewerKey;
+  std::optional<ViewerKey> k;
+  switch (key) {
+    case GLFW_KEY_SPACE:
+      k = ViewerKey::kPause;
+      break;
+    case GLFW_KEY_RIGHT:
+      k = ViewerKey::kStepEnv;
+      break;
+    case GLFW_KEY_N:
+      k = ViewerKey::kStepHigh;
+      break;
+    case GLFW_KEY_R:
+      k = ViewerKey::kReset;
+      break;
+    case GLFW_KEY_ENTER:
+      k = ViewerKey::kCommit;
+      break;
+    case GLFW_KEY_ESCAPE:
+      k = ViewerKey::kCancel;
+      break;
+    case GLFW_KEY_F1:
+      k = ViewerKey::kHelp;
+      break;
+    case GLFW_KEY_T:
+      k = ViewerKey::kTopCamera;
+      break;
+    case GLFW_KEY_F:
+      k = ViewerKey::kFollowCamera;
+      break;
+    case GLFW_KEY_TAB:
+      k = (mods & GLFW_MOD_SHIFT) ? ViewerKey::kToggleRight : ViewerKey::kToggleLeft;
+      break;
+    default:
+      break;
+  }
+  if (k) g_app->Key(*k);
 }
 
 int Run(int argc, char** argv) {
@@ -80,8 +107,8 @@ int Run(int argc, char** argv) {
       {"ENV"}, options);
   if (!cmd.Parse(std::vector<std::string>(argv + 1, argv + argc))) return 0;
   ui::ViewerConfig config;
-  config.env = ParseEnvName(cmd.Positional(0)).Name();
-  config.seed = static_cast<uint64_t>(cmd.GetInt64("seed", 0));
+  config.session.env = ParseEnvName(cmd.Positional(0)).Name();
+  config.session.seed = static_cast<uint64_t>(cmd.GetInt64("seed", 0));
   config.log_path = cmd.Get("log");
   const bool fresh = cmd.Has("fresh");
   ui::PersistedSettings settings = fresh ? ui::PersistedSettings() : ui::PersistedSettings::Load();
@@ -89,14 +116,11 @@ int Run(int argc, char** argv) {
   app::NoteOtherPhysics(settings.policy);
   if (cmd.Has("camera")) settings.camera = cmd.Get("camera");
   config.quality = cmd.Has("quality");
-  app::PlannerChoice loop;
-  app::ParseLoopOptions(cmd, &loop);
-  app::UseCheckpointFollower(settings.policy, &loop);
-  config.follower_path = loop.follower_path;
-  config.tracking_min_dist_m = loop.tracking_min_dist_m;
+  app::ParseLoopOptions(cmd, &config.session.loop);
+  app::UseCheckpointFollower(settings.policy, &config.session.loop);
   // The Ant has no analytic follower: refuse it at once when none is shipped either.
-  learn::ResolveFollowerPath(ParseEnvName(config.env).robot, config.follower_path,
-                             AssetPath("policies"));
+  learn::ResolveFollowerPath(ParseEnvName(config.session.env).robot,
+                             config.session.loop.follower_path, AssetPath("policies"));
   if (cmd.Has("size"))
     cli::ParseSize(cmd.Get("size"), "--size", &settings.window_w, &settings.window_h);
   std::vector<ui::InputEvent> script;
@@ -111,7 +135,7 @@ int Run(int argc, char** argv) {
   if (!glfwInit()) ThrowRuntime("cannot open a window: no display (try semdp record, or xvfb-run)");
   if (config.quality) glfwWindowHint(GLFW_SAMPLES, 4);
   GLFWwindow* window = glfwCreateWindow(settings.window_w, settings.window_h,
-                                        ("semdp " + config.env).c_str(), nullptr, nullptr);
+                                        ("semdp " + config.session.env).c_str(), nullptr, nullptr);
   if (window == nullptr) {
     glfwTerminate();
     ThrowRuntime("cannot open a window with an OpenGL context");
@@ -129,9 +153,8 @@ int Run(int argc, char** argv) {
     glfwSetKeyCallback(window, OnKey);
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
-    static std::string ini;
-    ini = fresh ? "" : ui::PersistedSettings::Path() + ".imgui.ini";
-    ImGui::GetIO().IniFilename = fresh ? nullptr : ini.c_str();
+    // The layout is the viewer's own (viewer.json): no imgui.ini.
+    ImGui::GetIO().IniFilename = nullptr;
     ImGui::StyleColorsDark();
     ImGui_ImplGlfw_InitForOpenGL(window, true);  // chains to the callbacks above
     ImGui_ImplOpenGL2_Init();
@@ -155,7 +178,7 @@ int Run(int argc, char** argv) {
         else if (e.kind == "move")
           app.MouseMove(e.x, e.y);
         else if (e.kind == "key")
-          app.Key(e.name);
+          app.Key(e.key);
         else
           app.Set(e.name, e.value);
       }

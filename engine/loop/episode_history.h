@@ -1,0 +1,20 @@
+// Per-episode series for the debugger's plots (reward and cost per env step; lambda, solve
+// time and clearance per plan), appended from the runner after each step. Plain data: the
+// viewer session fills it, the panels draw it.
+#pragma once
+#include <vector>
+
+#include "engine/loop/semdp_runner.h"
+
+namespace semdp {
+
+struct EpisodeHistory {
+  std::vector<float> reward_sum, cost_sum;             // per env step
+  std::vector<float> plan_lambda, plan_ms, clearance;  // per plan
+  void Clear() { *this = {}; }
+  void Append(const SemdpRunner& runner);  // after runner.Step()
+  // Back to the first `steps` env steps (scrubbing); the per-plan series keep their plans.
+  void TruncateSteps(size_t steps);
+};
+
+}  // namespace semdp

@@ -1,0 +1,263 @@
+// The viewer's session without a window: keys, single and high-level steps, the what-if drag
+// and its cancel, scrubbing, switching environments, bad controls, the persisted settings and
+// the script's key names. The reference for the loop itself is a plain SemdpRunner with the
+// same seed and policy: the session, which plans on a worker thread, must give the same episode.
+#include <gtest/gtest.h>
+#include <stdlib.h>
+
+#include <chrono>
+#include <filesystem>
+#include <thread>
+
+#include "engine/core/error.h"
+#include "engine/core/files.h"
+#include "engine/learn/learned_follower.h"
+#include "engine/learn/sac_policies.h"
+#include "ui/session/input_script.h"
+#include "ui/session/persisted_settings.h"
+#include "ui/session/viewer_session.h"
+
+namespace semdp::ui {
+namespace {
+
+// Waits for the worker's plans (bounded), then runs one frame.
+void Frame(ViewerSession* s) {
+  for (int i = 0; i < 20000 && s->planning(); ++i) {
+    s->Update(false);
+    if (s->planning()) std::this_thread::sleep_for(std::chrono::microseconds(250));
+  }
+  ASSERT_FALSE(s->planning()) << "a plan took more than 5 s";
+  s->Update(true);
+}
+
+// Frames until `done` holds (at most `limit`).
+template <typename Done>
+void FramesUntil(ViewerSession* s, Done done, int limit = 500) {
+  for (int i = 0; i < limit && !done(); ++i) Frame(s);
+}
+
+SessionConfig Config(const std::string& env, uint64_t seed) {
+  SessionConfig c;
+  c.env = env;
+  c.seed = seed;
+  c.policy = "scripted";
+  return c;
+}
+
+TEST(ViewerKeys, EveryNameParsesBackToItsKey) {
+  for (ViewerKey k :
+       {ViewerKey::kPause, ViewerKey::kStepEnv, ViewerKey::kStepHigh, ViewerKey::kReset,
+        ViewerKey::kCommit, ViewerKey::kCancel, ViewerKey::kHelp, ViewerKey::kTopCamera,
+        ViewerKey::kFollowCamera, ViewerKey::kToggleLeft, ViewerKey::kToggleRight})
+    EXPECT_EQ(ParseViewerKey(ViewerKeyName(k)), k) << ViewerKeyName(k);
+  EXPECT_FALSE(ParseViewerKey("Space"));
+  EXPECT_FALSE(ParseViewerKey(""));
+  const std::vector<InputEvent> e = ParseInputScript("2 key tab\n1 key shift+tab\n", "s.txt");
+  ASSERT_EQ(e.size(), 2u);
+  EXPECT_EQ(e[0].key, ViewerKey::kToggleRight);  // sorted by frame
+  EXPECT_EQ(e[1].key, ViewerKey::kToggleLeft);
+  try {
+    ParseInputScript("1 key wiggle\n", "s.txt");
+    FAIL() << "an unknown key was accepted";
+  } catch (const Error& err) {
+    EXPECT_EQ(err.kind(), ErrorKind::kBadInput);
+    EXPECT_NE(std::string(err.what()).find("s.txt:1: unknown key 'wiggle' (valid: space,"),
+              std::string::npos)
+        << err.what();
+  }
+}
+
+// Paused, the right key is one env step and n is k = 10 of them; the session plays exactly
+// the episode a plain runner plays with the same policy and seed.
+TEST(ViewerSession, StepsWhilePausedFollowTheSameEpisodeAsThePlainLoop) {
+  ViewerSession s(Config("PointGoal1", 7));
+  s.Key(ViewerKey::kPause);
+  ASSERT_TRUE(s.paused());
+  Frame(&s);
+  EXPECT_EQ(s.env().step_count(), 0);
+  EXPECT_TRUE(s.runner().has_plan());  // the first plan shows before the robot moves
+  s.Key(ViewerKey::kStepEnv);
+  FramesUntil(&s, [&] { return s.env().step_count() == 1; });
+  EXPECT_EQ(s.env().step_count(), 1);
+  for (int i = 0; i < 3; ++i) Frame(&s);
+  EXPECT_EQ(s.env().step_count(), 1) << "paused, nothing more ran";
+  s.Key(ViewerKey::kStepHigh);
+  s.Key(ViewerKey::kStepHigh);
+  FramesUntil(&s, [&] { return s.env().step_count() == 21; });
+  for (int i = 0; i < 3; ++i) Frame(&s);
+  EXPECT_EQ(s.env().step_count(), 21);
+
+  Env env(ParseEnvName("PointGoal1"));
+  auto policy = learn::MakeAnySubgoalPolicy("scripted", 7, "PointGoal1");
+  LoopSettings loop;
+  loop.load_follower = learn::LoadLearnedFollower;
+  SemdpRunner runner(&env, policy.get(), loop);
+  runner.Reset(7);
+  for (int i = 0; i < 21; ++i) runner.Step();
+  EXPECT_EQ(env.robot_xy().x, s.env().robot_xy().x);
+  EXPECT_EQ(env.robot_xy().y, s.env().robot_xy().y);
+  EXPECT_EQ(runner.episode_reward(), s.runner().episode_reward());
+  EXPECT_EQ(runner.plans(), s.runner().plans());
+  EXPECT_EQ(s.timeline().size(), 22);  // steps 0..21
+  EXPECT_EQ(s.history().reward_sum.size(), 21u);
+}
+
+// A drag while paused is a what-if: the subgoal follows the pointer, the simulation waits even
+// when running again, Escape puts the subgoal back, Enter commits.
+TEST(ViewerSession, WhatIfDragWaitsAndEscapeRestoresTheSubgoal) {
+  ViewerSession s(Config("PointGoal1", 3));
+  s.Key(ViewerKey::kPause);
+  Frame(&s);
+  const Vec2 before = s.runner().plan().subgoal_world;
+  const Vec2 robot(s.env().robot_xy().x, s.env().robot_xy().y);
+  const Vec2 pointer = robot + Vec2(0.8, 0.3);  // within the policy's 2 m: not clipped
+  s.BeginDrag(robot + Vec2(0.4, 0.1));
+  s.DragTo(pointer);
+  s.EndDrag();
+  EXPECT_TRUE(s.previewing());
+  EXPECT_EQ(s.policy_name(), "mouse");
+  Frame(&s);
+  ASSERT_TRUE(s.mouse_target().has_value());
+  EXPECT_NEAR(s.runner().plan().subgoal_world.x(), pointer.x(), 1e-6);
+  EXPECT_NEAR(s.runner().plan().subgoal_world.y(), pointer.y(), 1e-6);
+  s.Key(ViewerKey::kPause);  // running, but the preview holds the simulation
+  for (int i = 0; i < 5; ++i) Frame(&s);
+  EXPECT_EQ(s.env().step_count(), 0);
+  s.Key(ViewerKey::kCancel);
+  Frame(&s);
+  EXPECT_FALSE(s.previewing());
+  EXPECT_NEAR(s.runner().plan().subgoal_world.x(), before.x(), 1e-3);
+  EXPECT_NEAR(s.runner().plan().subgoal_world.y(), before.y(), 1e-3);
+  // A new drag, committed: the loop runs on with it.
+  s.Key(ViewerKey::kPause);
+  Frame(&s);
+  s.BeginDrag(pointer);
+  s.EndDrag();
+  s.Key(ViewerKey::kCommit);
+  s.Key(ViewerKey::kPause);
+  FramesUntil(&s, [&] { return s.env().step_count() >= 5; });
+  EXPECT_GE(s.env().step_count(), 5);
+}
+
+// Scrubbing back restores the recorded step exactly, and the future repeats.
+TEST(ViewerSession, ScrubbingRestoresTheStepAndTheFutureRepeats) {
+  ViewerSession s(Config("PointPush1", 11));
+  s.Key(ViewerKey::kPause);
+  for (int i = 0; i < 3; ++i) s.Key(ViewerKey::kStepHigh);
+  FramesUntil(&s, [&] { return s.env().step_count() == 30; });
+  ASSERT_EQ(s.env().step_count(), 30);
+  const Point2 at12 = [&] {
+    ViewerSession probe(Config("PointPush1", 11));  // the same episode, stopped at step 12
+    probe.Key(ViewerKey::kPause);
+    for (int i = 0; i < 12; ++i) probe.Key(ViewerKey::kStepEnv);
+    FramesUntil(&probe, [&] { return probe.env().step_count() == 12; });
+    return probe.env().robot_xy();
+  }();
+  const Point2 at30 = s.env().robot_xy();
+  const double reward30 = s.runner().episode_reward();
+  s.ScrubTo(12);
+  EXPECT_TRUE(s.paused());
+  EXPECT_EQ(s.env().step_count(), 12);
+  EXPECT_EQ(s.env().robot_xy().x, at12.x);
+  EXPECT_EQ(s.env().robot_xy().y, at12.y);
+  EXPECT_EQ(s.history().reward_sum.size(), 12u);
+  for (int i = 0; i < 18; ++i) s.Key(ViewerKey::kStepEnv);
+  FramesUntil(&s, [&] { return s.env().step_count() == 30; });
+  EXPECT_EQ(s.env().robot_xy().x, at30.x);
+  EXPECT_EQ(s.env().robot_xy().y, at30.y);
+  EXPECT_EQ(s.runner().episode_reward(), reward30);
+  s.ScrubTo(1000000);  // past the end: the last recorded step
+  EXPECT_EQ(s.env().step_count(), 30);
+}
+
+TEST(ViewerSession, ControlsChangeTheNextPlanAndBadValuesChangeNothing) {
+  ViewerSession s(Config("PointGoal1", 0));
+  s.Key(ViewerKey::kPause);
+  Frame(&s);
+  s.Set("eps", "0.3");
+  s.Set("waypoints", "12");
+  Frame(&s);
+  EXPECT_EQ(s.runner().problem().eps_m, 0.3);
+  EXPECT_EQ(s.runner().plan().waypoints_world.size(), 12u);
+  for (const auto& [name, value] :
+       std::vector<std::pair<std::string, std::string>>{{"waypoints", "1000000000"},
+                                                        {"iterations", "-3"},
+                                                        {"eps", "nan"},
+                                                        {"solver", "newton"},
+                                                        {"time_limit", "100"},
+                                                        {"nope", "1"},
+                                                        {"policy", "/no/such/checkpoint.bin"}}) {
+    try {
+      s.Set(name, value);
+      ADD_FAILURE() << name << " " << value << " was accepted";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.kind(), ErrorKind::kBadInput) << name;
+    }
+  }
+  EXPECT_EQ(s.loop().eps_m, 0.3);
+  EXPECT_EQ(s.loop().waypoints, 12);
+  EXPECT_EQ(s.policy_name(), "scripted");
+}
+
+// Another environment is built whole before it replaces the old one.
+TEST(ViewerSession, SwitchingEnvironmentBuildsFirstAndABadNameChangesNothing) {
+  ViewerSession s(Config("PointGoal1", 0));
+  s.Key(ViewerKey::kPause);
+  for (int i = 0; i < 5; ++i) s.Key(ViewerKey::kStepEnv);
+  FramesUntil(&s, [&] { return s.env().step_count() == 5; });
+  EXPECT_THROW(s.PrepareEnv("PointGoal9"), Error);
+  EXPECT_EQ(s.env().name(), "PointGoal1");
+  EXPECT_EQ(s.env().step_count(), 5);
+  s.AdoptEnv(s.PrepareEnv("CarPush2"));
+  EXPECT_EQ(s.env().name(), "CarPush2");
+  EXPECT_EQ(s.env().step_count(), 0);
+  EXPECT_EQ(s.timeline().size(), 1);
+  Frame(&s);
+  EXPECT_TRUE(s.runner().has_plan());
+}
+
+TEST(PersistedSettings, RoundTripsAndToleratesOldOrCorruptFiles) {
+  const std::string dir =
+      (std::filesystem::temp_directory_path() / ("semdp_settings_" + std::to_string(::getpid())))
+          .string();
+  std::filesystem::create_directories(dir);
+  const char* old = std::getenv("XDG_CONFIG_HOME");
+  const std::string saved = old ? old : "";
+  ::setenv("XDG_CONFIG_HOME", dir.c_str(), 1);
+  EXPECT_EQ(PersistedSettings::Path(), dir + "/semdp/viewer.json");
+  PersistedSettings s;
+  s.eps_m = 0.35;
+  s.solver = "ipopt";
+  s.left_column = false;
+  s.right_width_px = 410;
+  s.window_w = 1920;
+  s.window_h = 1080;
+  s.Save();
+  PersistedSettings back = PersistedSettings::Load();
+  EXPECT_EQ(back.eps_m, 0.35);
+  EXPECT_EQ(back.solver, "ipopt");
+  EXPECT_FALSE(back.left_column);
+  EXPECT_TRUE(back.right_column);
+  EXPECT_EQ(back.right_width_px, 410);
+  EXPECT_EQ(back.window_w, 1920);
+  // A file of an older viewer (no column keys), with an absurd window: defaults for those.
+  WriteFileAtomic(PersistedSettings::Path(),
+                  R"({"eps": 0.6, "window_w": 1e9, "window_h": 700, "right_width_px": -5})");
+  back = PersistedSettings::Load();
+  EXPECT_EQ(back.eps_m, 0.6);
+  EXPECT_EQ(back.window_w, 1280);
+  EXPECT_EQ(back.window_h, 720);
+  EXPECT_TRUE(back.left_column);
+  EXPECT_EQ(back.right_width_px, 0);
+  WriteFileAtomic(PersistedSettings::Path(), "{not json");
+  back = PersistedSettings::Load();  // a warning, and the defaults
+  EXPECT_EQ(back.eps_m, PersistedSettings().eps_m);
+  std::filesystem::remove_all(dir);
+  if (old)
+    ::setenv("XDG_CONFIG_HOME", saved.c_str(), 1);
+  else
+    ::unsetenv("XDG_CONFIG_HOME");
+}
+
+}  // namespace
+}  // namespace semdp::ui

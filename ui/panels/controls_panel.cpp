@@ -1,0 +1,166 @@
+#include "ui/panels/controls_panel.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+
+namespace semdp::ui {
+
+namespace {
+
+const ImVec4 kBusy(1, 0.8f, 0.2f, 1), kBad(1, 0.3f, 0.3f, 1);
+
+// A float slider over a double setting; true when moved.
+bool Slider(const char* label, double* v, float lo, float hi, const char* fmt = "%.3f") {
+  float f = static_cast<float>(*v);
+  if (!ImGui::SliderFloat(label, &f, lo, hi, fmt)) return false;
+  *v = f;
+  return true;
+}
+
+void RunSection(const PanelData& d, PanelRequests* out) {
+  const float w = ImGui::GetContentRegionAvail().x;
+  const ImVec2 half((w - ImGui::GetStyle().ItemSpacing.x) / 2, 0);
+  if (ImGui::Button(d.paused ? "Run (space)" : "Pause (space)", half)) out->toggle_pause = true;
+  ImGui::SameLine();
+  if (ImGui::Button("Reset (r)", half)) out->reset = true;
+  if (ImGui::Button("Env step (right)", half)) out->step_env = true;
+  ImGui::SameLine();
+  if (ImGui::Button("High step (n)", half)) out->step_high = true;
+  int speed = d.speed;
+  if (ImGui::SliderInt("steps / frame", &speed, 1, 20)) out->speed = speed;
+  if (d.frames_per_s > 0)
+    ImGui::Text("%.0f frames/s   step %d", d.frames_per_s, d.current_step);
+  else
+    ImGui::Text("step %d", d.current_step);
+  if (d.previewing) ImGui::TextColored(kBusy, "what-if: Enter commits, Esc cancels");
+}
+
+void EnvironmentSection(const PanelData& d, PanelState* state, PanelRequests* out) {
+  ImGui::InputText("##env", state->env_field.data(), state->env_field.size());
+  ImGui::SameLine();
+  if (ImGui::Button("switch")) out->env = std::string(state->env_field.data());
+  int seed = static_cast<int>(std::min<uint64_t>(d.seed, 1u << 30));
+  if (ImGui::InputInt("seed", &seed)) out->seed = static_cast<uint64_t>(std::max(0, seed));
+  if (!d.error.empty()) ImGui::TextColored(kBad, "%s", d.error.c_str());
+}
+
+void PolicySection(const PanelData& d, PanelRequests* out) {
+  // Long checkpoint paths show as their file names.
+  std::vector<std::string> labels;
+  int current = 0;
+  for (size_t i = 0; i < d.policy_choices.size(); ++i) {
+    labels.push_back(std::filesystem::path(d.policy_choices[i]).filename().string());
+    if (d.policy_choices[i] == d.policy_name) current = static_cast<int>(i);
+  }
+  if (ImGui::BeginCombo("subgoals", labels.empty() ? "" : labels[current].c_str())) {
+    for (size_t i = 0; i < labels.size(); ++i)
+      if (ImGui::Selectable(labels[i].c_str(), static_cast<int>(i) == current))
+        out->policy = d.policy_choices[i];
+    ImGui::EndCombo();
+  }
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  ImGui::TextWrapped("or left-drag on the floor: the mouse picks");
+  ImGui::PopStyleColor();
+}
+
+// Returns true when a setting changed (`s` then holds the edit).
+bool PlannerSection(const PanelData& d, LoopSettings* s, PanelRequests* out) {
+  bool changed = false;
+  int solver = s->solver == SolverKind::kLm ? 0 : 1;
+  const char* solvers[] = {"lm", "ipopt"};
+  if (ImGui::Combo("solver", &solver, solvers, 2)) {
+    s->solver = solver == 0 ? SolverKind::kLm : SolverKind::kIpopt;
+    changed = true;
+  }
+  changed |= Slider("eps' m", &s->eps_m, 0.1f, 1.0f);
+  if (Slider("lambda0", &s->planner.lambda0, 1.0f, 64.0f, "%.0f")) {
+    s->planner.lambda_max = std::max(s->planner.lambda_max, s->planner.lambda0);
+    changed = true;
+  }
+  if (Slider("lambda max", &s->planner.lambda_max, 1.0f, 4096.0f, "%.0f")) {
+    s->planner.lambda_max = std::max(s->planner.lambda_max, s->planner.lambda0);
+    changed = true;
+  }
+  changed |= Slider("escalation", &s->planner.escalation, 1.1f, 8.0f, "%.2f");
+  changed |= Slider("margin m", &s->planner.hinge_margin_m, 0.0f, 0.2f);
+  changed |= ImGui::SliderInt("iterations", &s->planner.max_iterations, 1, 50);
+  changed |= ImGui::SliderInt("waypoints", &s->waypoints, 2, 60);
+  int init = static_cast<int>(s->planner.init);
+  const char* inits[] = {"cold", "straight", "warm"};
+  if (ImGui::Combo("init", &init, inits, 3)) {
+    s->planner.init = static_cast<InitMode>(init);
+    changed = true;
+  }
+  int obs = s->obstacles == ObstacleSource::kLidar ? 0 : 1;
+  const char* sources[] = {"lidar", "truth"};
+  if (ImGui::Combo("obstacles", &obs, sources, 2)) {
+    s->obstacles = obs == 0 ? ObstacleSource::kLidar : ObstacleSource::kTruth;
+    changed = true;
+  }
+  changed |= Slider("time limit s", &s->planner.time_limit_s, 0.05f, 10.0f,
+                    s->planner.time_limit_s > 0 ? "%.2f" : "none");
+  if (d.planning) {
+    ImGui::TextColored(kBusy, "planning %.0f ms", d.planning_ms);
+    ImGui::SameLine();
+    if (ImGui::SmallButton("cancel")) out->cancel_plan = true;
+  }
+  return changed;
+}
+
+bool FollowerSection(const PanelData& d, LoopSettings* s, PanelState* state) {
+  bool changed = Slider("d_min m", &s->tracking_min_dist_m, 0.05f, 0.6f);
+  FollowerGains& g = s->gains;
+  if (d.robot == Robot::kMass) {
+    changed |= Slider("gain", &g.mass_far, 0.5f, 20.0f, "%.2f");
+    changed |= Slider("gain (last)", &g.mass_last, 0.5f, 20.0f, "%.2f");
+  } else if (d.robot != Robot::kAnt) {
+    changed |= Slider("cruise m/s", &g.max_speed, 0.1f, 1.5f, "%.2f");
+    changed |= Slider("turn gain", &g.turn, 0.2f, 6.0f, "%.2f");
+  }
+  ImGui::InputText("##follower", state->follower_field.data(), state->follower_field.size());
+  ImGui::SameLine();
+  if (ImGui::Button(s->follower_path.empty() ? "learned" : "analytic")) {
+    s->follower_path = s->follower_path.empty() ? std::string(state->follower_field.data()) : "";
+    changed = true;
+  }
+  ImGui::TextWrapped("%s", d.follower_name.c_str());
+  return changed;
+}
+
+void OverlaySection(OverlaySet* overlays) {
+  if (!ImGui::BeginTable("ov", 3)) return;
+  for (int i = 0; i < kOverlayCount; ++i) {
+    ImGui::TableNextColumn();
+    const Overlay o = static_cast<Overlay>(i);
+    bool v = overlays->on(o);
+    if (ImGui::Checkbox(OverlayName(o), &v)) overlays->set(o, v);
+  }
+  ImGui::EndTable();
+}
+
+}  // namespace
+
+void DrawControls(const PanelData& d, OverlaySet* overlays, PanelState* state, PanelRequests* out) {
+  // Every label keeps the room of the longest one beside its widget, so none is cut off.
+  ImGui::PushItemWidth(
+      -(ImGui::CalcTextSize("steps / frame").x + ImGui::GetStyle().ItemInnerSpacing.x));
+  const ImGuiTreeNodeFlags open = ImGuiTreeNodeFlags_DefaultOpen;
+  if (ImGui::CollapsingHeader("Run", open)) RunSection(d, out);
+  if (ImGui::CollapsingHeader("Environment", open)) EnvironmentSection(d, state, out);
+  if (ImGui::CollapsingHeader("Subgoal policy", open)) PolicySection(d, out);
+  LoopSettings edited = d.settings;
+  bool changed = false;
+  if (ImGui::CollapsingHeader("Planner settings", open)) changed |= PlannerSection(d, &edited, out);
+  if (ImGui::CollapsingHeader("Follower")) changed |= FollowerSection(d, &edited, state);
+  if (ImGui::CollapsingHeader("Overlays", open)) OverlaySection(overlays);
+  ImGui::PopItemWidth();
+  if (changed) {
+    edited.planner.preset_name = "custom";
+    out->settings = std::move(edited);
+  }
+}
+
+}  // namespace semdp::ui

@@ -1,0 +1,16 @@
+// The debugger's docked layout in one call: the left column (controls), the right column
+// (Planner, Lambda rounds, Constraints, Solver comparison) and the bottom strip (timeline and
+// plots) at the rectangles of ComputeDockLayout, the 3-D view left free. The viewer and the
+// headless --ui frames both draw through here.
+#pragma once
+#include "ui/panels/dock_layout.h"
+#include "ui/panels/panel_data.h"
+
+namespace semdp::ui {
+
+// Inside an ImGui frame. Sets the font scale for the layout; a column the user resized is
+// kept in state->dock (used from the next frame on). Returns the layout drawn.
+DockLayout DrawDockedPanels(const PanelData& d, OverlaySet* overlays, PanelState* state,
+                            PanelRequests* out, int width, int height);
+
+}  // namespace semdp::ui

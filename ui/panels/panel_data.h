@@ -1,0 +1,76 @@
+// What the debugger's panels draw (plain data, filled by the viewer or a headless command once
+// per frame) and what a user asked for in them (requests the viewer carries out). The panels
+// change nothing themselves but the overlay checkboxes and their own widget state.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/loop/episode_history.h"
+#include "engine/loop/episode_timeline.h"
+#include "engine/loop/semdp_runner.h"
+#include "ui/panels/dock_layout.h"
+#include "ui/render/overlay_data.h"
+#include "ui/render/overlay_set.h"
+
+namespace semdp::ui {
+
+struct PanelData {
+  // The scene's record of this frame: env, policy, follower, step, reward, cost.
+  const OverlayData* frame = nullptr;
+  const EpisodeHistory* history = nullptr;
+  LoopSettings settings;
+  Robot robot = Robot::kPoint;  // which follower gains apply
+  std::string follower_name;
+  // The last finished plan and its problem (null: none yet).
+  const PlanResult* plan = nullptr;
+  const PlanProblem* problem = nullptr;
+  int plans = 0;
+  // Run state. Headless frames are not interactive: the controls show their values only.
+  bool interactive = false;
+  bool paused = false, previewing = false, planning = false;
+  double planning_ms = 0, frames_per_s = 0;
+  int speed = 1;
+  uint64_t seed = 0;
+  std::vector<std::string> policy_choices;
+  std::string policy_name, error;
+  // The lambda round and iterate picked (-1: none).
+  int selected_round = -1, selected_iterate = -1;
+  // The episode timeline: env steps recorded, the current one, its bookmarks.
+  int timeline_steps = 0, current_step = 0;
+  TimelineMarks marks;
+  // The solver comparison (null: none made).
+  const PlanResult* compare_lm = nullptr;
+  const PlanResult* compare_ipopt = nullptr;
+  bool comparing = false;
+};
+
+// Set by the panels when a user clicks; the viewer acts on them after the frame.
+struct PanelRequests {
+  bool toggle_pause = false, step_env = false, step_high = false, reset = false;
+  bool compare = false, clear_compare = false, cancel_plan = false;
+  std::optional<int> scrub_to, speed;
+  std::optional<uint64_t> seed;
+  std::optional<std::string> env, policy;
+  std::optional<LoopSettings> settings;      // the edited settings, when any slider moved
+  std::optional<std::array<int, 2>> select;  // round, iterate
+  // A (waypoint, obstacle point) pair under the pointer in the constraint matrix.
+  int hover_waypoint = -1, hover_obstacle = -1;
+};
+
+// The panels' own state: the columns' sizes and the text being typed. Kept by the caller.
+struct PanelState {
+  DockState dock;
+  std::array<char, 32> env_field{};
+  std::array<char, 256> follower_field{};
+  bool help = false;
+};
+
+// The fields a runner alone gives (plan, problem, settings, episode); the rest are defaults.
+// `frame` and `history` must outlive the returned record.
+PanelData PanelDataFromRunner(const SemdpRunner& runner, const OverlayData& frame,
+                              const EpisodeHistory& history);
+
+}  // namespace semdp::ui

@@ -1,0 +1,401 @@
+#include "ui/session/viewer_session.h"
+
+#include <algorithm>
+#include <filesystem>
+
+#include "app/cli/cli.h"
+#include "engine/core/clock.h"
+#include "engine/core/error.h"
+#include "engine/core/files.h"
+#include "engine/env/env_spec.h"
+#include "engine/learn/learned_follower.h"
+#include "engine/learn/sac_policies.h"
+
+namespace semdp::ui {
+
+// ---- the mouse as the high-level policy: a' toward the dragged floor point ----
+
+class ViewerSession::MousePolicy : public SubgoalPolicy {
+ public:
+  std::string name() const override { return "mouse"; }
+  HighAction Act(const Env& env) override {
+    if (!has_target) return {0, 0};
+    return HighActionTowards(env, {target.x(), target.y()});
+  }
+  bool has_target = false;
+  Vec2 target = Vec2::Zero();
+};
+
+namespace {
+
+bool IsBuiltinPolicy(const std::string& name) {
+  return name == "mouse" || name == "scripted" || name == "random";
+}
+
+}  // namespace
+
+ViewerSession::ViewerSession(const SessionConfig& config)
+    : env_(std::make_unique<Env>(ParseEnvName(config.env))),
+      mouse_policy_(std::make_unique<MousePolicy>()),
+      loop_(config.loop),
+      seed_(config.seed) {
+  loop_.load_follower = learn::LoadLearnedFollower;
+  // The Ant has no analytic follower: refuse it at once when none is shipped either.
+  learn::ResolveFollowerPath(env_->spec().robot, loop_.follower_path, AssetPath("policies"));
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(AssetPath("policies"), ec))
+    if (e.path().extension() == ".bin")
+      shipped_policies_.push_back(std::filesystem::weakly_canonical(e.path(), ec).string());
+  std::sort(shipped_policies_.begin(), shipped_policies_.end());
+  SwitchPolicy(config.policy);
+  ResetEpisode();
+}
+
+ViewerSession::~ViewerSession() = default;
+
+// ---- plans on the worker ----
+
+void ViewerSession::RequestPlan(bool new_high_step, bool record) {
+  PlannerSettings ps;
+  const PlanProblem problem = new_high_step ? runner_->BeginPlan(&ps) : runner_->BeginReplan(&ps);
+  // A replan asked for while a new high-level step is pending still starts that step.
+  pending_new_high_ = new_high_step || (pending_id_ != 0 && pending_new_high_);
+  pending_record_ = record || (pending_id_ != 0 && pending_record_);
+  if (pending_id_ == 0) pending_since_s_ = NowSeconds();
+  pending_id_ = worker_.Submit(problem, ps, loop_.solver);
+}
+
+void ViewerSession::PollPlan() {
+  if (pending_id_ == 0) return;
+  std::optional<PlanJobResult> r = worker_.TakeFinished();
+  if (!r || r->id != pending_id_) return;
+  pending_id_ = 0;
+  if (!r->error.empty()) {
+    error_ = r->error;
+    return;
+  }
+  runner_->AcceptPlan(r->problem, r->result, pending_new_high_);
+  // Interactive plans go on the timeline at their step; the loop's own plans are recorded
+  // with the step after them, as the loop does it.
+  if (pending_record_) timeline_.Record(*runner_);
+}
+
+void ViewerSession::DropPlan() {
+  worker_.Cancel();
+  pending_id_ = 0;
+}
+
+double ViewerSession::planning_ms() const {
+  return pending_id_ != 0 ? 1e3 * (NowSeconds() - pending_since_s_) : 0;
+}
+
+void ViewerSession::CancelPlan() {
+  if (pending_id_ != 0) paused_ = true;  // else the loop would ask for the plan again
+  DropPlan();
+}
+
+void ViewerSession::CompareSolvers() {
+  if (!runner_->has_plan()) return;
+  // The frozen current state, both backends, the same problem, both from a cold start.
+  PlannerSettings ps = loop_.planner;
+  ps.init = InitMode::kCold;
+  compare_ = {};
+  compare_lm_.Submit(runner_->problem(), ps, SolverKind::kLm);
+  compare_ipopt_.Submit(runner_->problem(), ps, SolverKind::kIpopt);
+  compare_.waiting = 2;
+}
+
+void ViewerSession::PollComparison() {
+  if (compare_.waiting == 0) return;
+  for (auto [worker, out] :
+       {std::pair{&compare_lm_, &compare_.lm}, {&compare_ipopt_, &compare_.ipopt}})
+    if (std::optional<PlanJobResult> r = worker->TakeFinished()) {
+      if (!r->error.empty()) error_ = r->error;
+      *out = std::move(r->result);
+      --compare_.waiting;
+    }
+  if (compare_.waiting == 0) compare_.valid = true;
+}
+
+// ---- episode, policy, environment ----
+
+void ViewerSession::ResetEpisode() {
+  DropPlan();
+  runner_->Reset(seed_);
+  history_.Clear();
+  drag_ = SubgoalDrag();
+  mouse_policy_->has_target = false;
+  timeline_.Clear();
+  queued_steps_ = 0;
+  timeline_.Record(*runner_);
+  RequestPlan(true);  // the first plan, shown before the robot moves
+}
+
+void ViewerSession::SetSeed(uint64_t seed) {
+  seed_ = seed;
+  ResetEpisode();
+}
+
+void ViewerSession::SwitchPolicy(const std::string& name) {
+  // Built first and swapped in only when complete: a bad name or file changes nothing.
+  std::unique_ptr<SubgoalPolicy> made;
+  if (name != "mouse") made = learn::MakeAnySubgoalPolicy(name, seed_, env_->name());
+  auto runner =
+      std::make_unique<SemdpRunner>(env_.get(), made ? made.get() : mouse_policy_.get(), loop_);
+  const bool had = runner_ != nullptr;
+  DropPlan();
+  runner_ = std::move(runner);  // the old runner goes first: it points at the old policy
+  if (made) policy_ = std::move(made);
+  AdoptPolicyName(name);
+  if (had) RequestPlan(true);
+}
+
+void ViewerSession::AdoptPolicyName(const std::string& name) {
+  policy_name_ = name;
+  if (!IsBuiltinPolicy(name)) {
+    std::error_code ec;
+    policy_name_ = checkpoint_ = std::filesystem::weakly_canonical(name, ec).string();
+  }
+}
+
+std::string ViewerSession::policy_label() const {
+  return checkpoint_.empty() || policy_name_ != checkpoint_ ? policy_name_ : policy_->name();
+}
+
+ViewerSession::PreparedEnv ViewerSession::PrepareEnv(const std::string& name) const {
+  const EnvSpec spec = ParseEnvName(name);
+  learn::ResolveFollowerPath(spec.robot, loop_.follower_path, AssetPath("policies"));
+  PreparedEnv p;
+  p.env = std::make_unique<Env>(spec);
+  p.policy_name = policy_name_;
+  if (p.policy_name != "mouse") {
+    try {
+      p.policy = learn::MakeAnySubgoalPolicy(p.policy_name, seed_, spec.Name());
+    } catch (const Error&) {  // a checkpoint trained for another environment
+      p.policy_name = "scripted";
+      p.policy = learn::MakeAnySubgoalPolicy(p.policy_name, seed_, spec.Name());
+    }
+  }
+  // The runner is the last part that can fail (the follower): build one to find out.
+  SemdpRunner check(p.env.get(), p.policy ? p.policy.get() : mouse_policy_.get(), loop_);
+  return p;
+}
+
+void ViewerSession::AdoptEnv(PreparedEnv p) {
+  auto runner = std::make_unique<SemdpRunner>(
+      p.env.get(), p.policy ? p.policy.get() : mouse_policy_.get(), loop_);
+  DropPlan();
+  runner_ = std::move(runner);  // the old runner first: it points at the old env and policy
+  if (p.policy) policy_ = std::move(p.policy);
+  env_ = std::move(p.env);
+  AdoptPolicyName(p.policy_name);
+  compare_ = {};
+  sel_round_ = sel_iter_ = -1;
+  ResetEpisode();
+}
+
+std::vector<std::string> ViewerSession::PolicyChoices() const {
+  std::vector<std::string> out = {"mouse", "scripted", "random"};
+  for (const std::string& p : shipped_policies_)
+    if (std::filesystem::path(p).filename().string().rfind(env_->name() + "-", 0) == 0)
+      out.push_back(p);
+  if (!checkpoint_.empty() && std::find(out.begin(), out.end(), checkpoint_) == out.end())
+    out.push_back(checkpoint_);
+  return out;
+}
+
+// ---- input ----
+
+void ViewerSession::SetSubgoal(const Vec2& world) {
+  if (policy_name_ != "mouse") SwitchPolicy("mouse");
+  mouse_policy_->has_target = true;
+  mouse_policy_->target = world;
+  RequestPlan(true);  // the plan follows the pointer; a newer drag replaces an older request
+}
+
+void ViewerSession::BeginDrag(const Vec2& world) {
+  drag_.active = true;
+  drag_.preview = paused_;
+  drag_.had_plan = runner_->has_plan();
+  drag_.before = mouse_policy_->has_target ? mouse_policy_->target : runner_->plan().subgoal_world;
+  SetSubgoal(world);
+}
+
+void ViewerSession::DragTo(const Vec2& world) {
+  if (drag_.active) SetSubgoal(world);
+}
+
+void ViewerSession::EndDrag() {
+  drag_.active = false;  // a preview stays until Enter or Escape
+}
+
+std::optional<Vec2> ViewerSession::mouse_target() const {
+  if (!mouse_policy_->has_target) return std::nullopt;
+  return mouse_policy_->target;
+}
+
+bool ViewerSession::Key(ViewerKey key) {
+  switch (key) {
+    case ViewerKey::kPause:
+      paused_ = !paused_;
+      return true;
+    case ViewerKey::kStepEnv:
+      ++queued_steps_;  // taken by Update once no plan is pending
+      return true;
+    case ViewerKey::kStepHigh:
+      queued_steps_ += loop_.env_steps_per_high_step;
+      return true;
+    case ViewerKey::kReset:
+      ResetEpisode();
+      return true;
+    case ViewerKey::kCommit:
+      drag_.preview = false;  // the next step follows the what-if
+      return true;
+    case ViewerKey::kCancel:
+      if (drag_.preview) {  // back to the subgoal before the drag, same state
+        mouse_policy_->target = drag_.before;
+        const bool had_plan = drag_.had_plan;
+        drag_ = SubgoalDrag();
+        if (had_plan) RequestPlan(true);
+      }
+      return true;
+    default:
+      return false;
+  }
+}
+
+void ViewerSession::SetLoop(const LoopSettings& loop) {
+  LoopSettings next = loop;
+  next.load_follower = learn::LoadLearnedFollower;
+  runner_->set_settings(next);  // throws for a bad follower: nothing changed
+  loop_ = std::move(next);
+  if (runner_->has_plan() || pending_id_ != 0) RequestPlan(false);
+}
+
+void ViewerSession::Set(const std::string& name, const std::string& value) {
+  auto number = [&]() { return cli::ParseDouble(value, name, false); };
+  // Counts and indices: integers within hard limits, checked before anything is sized by them.
+  auto integer = [&](long long lo, long long hi) {
+    const long long v = cli::ParseInt(value, name);
+    if (v < lo || v > hi)
+      ThrowBadInput(name + ": " + std::to_string(v) + " is outside " + std::to_string(lo) + ".." +
+                    std::to_string(hi));
+    return static_cast<int>(v);
+  };
+  LoopSettings next = loop_;
+  if (name == "eps") {
+    next.eps_m = number();
+  } else if (name == "lambda0") {
+    next.planner.lambda0 = number();
+  } else if (name == "lambda_max") {
+    next.planner.lambda_max = number();
+  } else if (name == "escalation") {
+    next.planner.escalation = number();
+  } else if (name == "margin") {
+    next.planner.hinge_margin_m = number();
+  } else if (name == "iterations") {
+    next.planner.max_iterations = integer(1, kMaxPlannerIterations);
+  } else if (name == "waypoints") {
+    next.waypoints = integer(2, kMaxWaypoints);
+  } else if (name == "solver") {
+    next.solver = ParseSolverName(value);
+  } else if (name == "time_limit") {
+    const double t = number();
+    if (!(t >= 0 && t <= 60)) ThrowBadInput("time_limit: seconds within 0..60 (0: none)");
+    next.planner.time_limit_s = t;
+  } else if (name == "speed") {
+    speed_ = integer(1, 1000);
+    return;
+  } else if (name == "cancel") {
+    CancelPlan();
+    return;
+  } else if (name == "policy") {
+    SwitchPolicy(value);
+    return;
+  } else if (name == "round" || name == "iterate") {
+    (name == "round" ? sel_round_ : sel_iter_) = integer(0, 1000000);
+    return;
+  } else if (name == "scrub") {
+    ScrubTo(integer(0, 1000000));
+    return;
+  } else if (name == "compare") {
+    CompareSolvers();
+    return;
+  } else {
+    ThrowBadInput("unknown control '" + name + "'");
+  }
+  SetLoop(next);
+}
+
+// ---- frame ----
+
+void ViewerSession::Update(bool advance) {
+  PollPlan();
+  PollComparison();
+  if (!advance) return;
+  const bool running = !paused_ && !drag_.preview;
+  int steps = running ? speed_ : queued_steps_;
+  if (running) queued_steps_ = 0;
+  for (; steps > 0; --steps) {
+    if (pending_id_ != 0) break;  // wait for the plan; the UI goes on
+    if (env_->done()) {
+      queued_steps_ = 0;
+      if (!running) break;
+      ++seed_;
+      ResetEpisode();
+      break;
+    }
+    if (runner_->NeedsPlan()) {
+      RequestPlan(true, false);
+      PollPlan();  // an lm plan is often done at once: no frame lost
+      if (pending_id_ != 0) break;
+    }
+    StepOnce();
+    if (!running) --queued_steps_;
+  }
+  PollPlan();  // show a plan finished meanwhile in this frame
+}
+
+void ViewerSession::StepOnce() {
+  runner_->Step();
+  history_.Append(*runner_);
+  timeline_.Record(*runner_);
+}
+
+void ViewerSession::ScrubTo(int step) {
+  if (timeline_.empty()) return;
+  step = std::clamp(step, 0, timeline_.size() - 1);
+  paused_ = true;
+  DropPlan();
+  queued_steps_ = 0;
+  runner_->Restore(timeline_.at(step));
+  history_.TruncateSteps(static_cast<size_t>(step));
+}
+
+Json ViewerSession::FrameLog() const {
+  Json j = Json::Object();
+  j.Set("sim_step", env_->step_count())
+      .Set("paused", paused_ || drag_.preview)
+      .Set("planning", pending_id_ != 0);
+  if (runner_->has_plan()) {
+    const PlanResult& p = runner_->plan();
+    j.Set("subgoal_world", Json(std::vector<double>{p.subgoal_world.x(), p.subgoal_world.y()}))
+        .Set("eps", runner_->problem().eps_m)
+        .Set("lambda", p.lambda)
+        .Set("min_clearance", p.clearance.min_m)
+        .Set("feasible", p.feasible)
+        .Set("solver", p.trace.solver)
+        .Set("plan_ms", p.trace.ms_total)
+        .Set("plan_stopped", p.trace.stopped);
+  }
+  j.Set("plans", runner_->plans());
+  const Point2 r = env_->robot_xy();
+  j.Set("robot_xy", Json(std::vector<double>{r.x, r.y}))
+      .Set("episode_reward", runner_->episode_reward());
+  if (mouse_policy_->has_target)
+    j.Set("mouse_target",
+          Json(std::vector<double>{mouse_policy_->target.x(), mouse_policy_->target.y()}));
+  return j;
+}
+
+}  // namespace semdp::ui
