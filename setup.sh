@@ -18,7 +18,7 @@ PACKAGES=(
   libglfw3-dev libimgui-dev libosmesa6-dev libgl-dev libstb-dev
   libgtest-dev libopenblas-dev nlohmann-json3-dev
   pybind11-dev python3-dev python3-numpy python3-pytest
-  ffmpeg xvfb xauth
+  ffmpeg xvfb xauth xdotool
 )
 
 install_packages() {

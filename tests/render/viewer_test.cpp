@@ -111,6 +111,50 @@ TEST(Viewer, APressOnAColumnDragsNothing) {
   EXPECT_TRUE(log.back().Get("left_column").AsBool());
 }
 
+// The columns and the strip are resized by dragging their inner edges with the real pointer
+// (xdotool under Xvfb, through GLFW and ImGui): the left edge from 290 to 380 px, the right
+// column's from 950 to 900, the strip's top from 545 to 500. The view is what is left:
+// x 380, width 1280 - 380 - 380 = 520, height 500.
+TEST(Viewer, DraggingTheEdgesResizesTheColumnsAndTheView) {
+  ASSERT_EQ(std::system("command -v xdotool > /dev/null"), 0) << "xdotool is not installed";
+  const std::string log = Temp("resize.jsonl"), script = Temp("resize.txt"),
+                    driver = Temp("resize.sh");
+  WriteFileAtomic(script, "# the pointer is driven from outside\n");
+  // Each pointer event, then a pause of some frames so ImGui sees hover, press, motion, release.
+  const std::string drag = [] {
+    std::string d;
+    for (const char* e :
+         {"mousemove 290 300", "mousedown 1", "mousemove 330 300", "mousemove 380 300", "mouseup 1",
+          "mousemove 950 300", "mousedown 1", "mousemove 920 300", "mousemove 900 300", "mouseup 1",
+          "mousemove 600 545", "mousedown 1", "mousemove 600 520", "mousemove 600 500", "mouseup 1",
+          "mousemove 600 200"})
+      d += std::string("xdotool ") + e + "; sleep 0.3\n";
+    return d;
+  }();
+  WriteFileAtomic(driver, std::string(SEMDP_VIEWER) +
+                              " PointGoal1 --fresh --size 1280x720 --frames 400 --script " +
+                              script + " --log " + log + " &\npid=$!\n" +
+                              // Once the window draws (its log has lines), drive the pointer.
+                              "for i in $(seq 200); do [ -s " + log +
+                              ".partial ] && break; sleep 0.1; done\nsleep 1\n" + drag +
+                              "wait $pid\n");
+  const int status = std::system(
+      ("xvfb-run -a -s '-screen 0 1280x720x24' sh " + driver + " > /dev/null 2>&1").c_str());
+  ASSERT_EQ(status, 0);
+  std::vector<Json> lines;
+  std::ifstream in(log);
+  for (std::string line; std::getline(in, line);) lines.push_back(Json::Parse(line));
+  ASSERT_EQ(lines.size(), 400u);
+  const Json& first = lines.front().Get("view");
+  EXPECT_EQ(first[0].AsNumber(), 290);
+  EXPECT_EQ(first[2].AsNumber(), 660);
+  const Json& last = lines.back().Get("view");
+  EXPECT_NEAR(last[0].AsNumber(), 380, 2);
+  EXPECT_NEAR(last[2].AsNumber(), 520, 4);
+  EXPECT_NEAR(last[3].AsNumber(), 500, 2);
+  for (const std::string& f : {log, script, driver}) std::remove(f.c_str());
+}
+
 TEST(Viewer, WhatIfPreviewLeavesTheSimulationAloneUntilCommitted) {
   // Running, then paused at frame 10; a drag while paused is a preview: the simulation stays at
   // its step even after unpausing, until Enter commits; then it runs with the new subgoal.
