@@ -81,9 +81,7 @@ int RunRecord(const Args& args) {
   const EnvSpec spec = ParseEnvName(cmd.Positional(0));
   if (!cmd.Has("out")) ThrowBadInput("--out FILE.mp4 is required");
   const std::string out = cmd.Get("out");
-  const std::string sidecar = out.size() > 4 && out.substr(out.size() - 4) == ".mp4"
-                                  ? out.substr(0, out.size() - 4) + ".jsonl"
-                                  : out + ".jsonl";
+  const std::string sidecar = SidecarPath(out);
   const int episodes = cmd.GetInt("episodes", 1, 1000);
   const int frames_wanted = cmd.Has("frames") ? cmd.GetInt("frames", 1, 1000000) : -1;
   const int fps = cmd.GetInt("fps", 1, 240);

@@ -6,6 +6,7 @@
 
 #include "engine/core/error.h"
 #include "engine/loop/follower.h"
+#include "engine/loop/frame_record.h"
 #include "engine/loop/semdp_runner.h"
 #include "engine/loop/subgoal_policy.h"
 #include "engine/loop/tracking_point.h"
@@ -122,6 +123,19 @@ TEST(SubgoalPolicy, UnknownNamesAreAClearError) {
   EXPECT_THROW(MakeSubgoalPolicy("sac", 0), Error);
   EXPECT_EQ(MakeSubgoalPolicy("random", 0)->name(), "random");
   EXPECT_EQ(MakeSubgoalPolicy("scripted", 0)->name(), "scripted");
+}
+
+}  // namespace
+}  // namespace semdp
+
+namespace semdp {
+namespace {
+
+TEST(FrameRecord, SidecarPathSwapsTheMp4EndingOnly) {
+  EXPECT_EQ(SidecarPath("out/run.mp4"), "out/run.jsonl");
+  EXPECT_EQ(SidecarPath("run.avi"), "run.avi.jsonl");
+  EXPECT_EQ(SidecarPath("clip.mp4.mp4"), "clip.mp4.jsonl");
+  EXPECT_EQ(SidecarPath(".mp4"), ".mp4.jsonl");  // no name before the ending
 }
 
 }  // namespace

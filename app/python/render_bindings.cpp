@@ -124,9 +124,7 @@ class PyRecorder {
     CheckRequest(request_);
     if (width % 2 || height % 2) ThrowBadInput("width and height must be even for H.264");
     if (fps < 1 || fps > 240) ThrowBadInput("fps must be within 1..240");
-    sidecar_ = path.size() > 4 && path.substr(path.size() - 4) == ".mp4"
-                   ? path.substr(0, path.size() - 4) + ".jsonl"
-                   : path + ".jsonl";
+    sidecar_ = SidecarPath(path);
     if (ui::FindOnPath("ffmpeg").empty())
       ThrowRuntime("ffmpeg is not installed (apt-get install ffmpeg)");
     ui::CheckWritable(path_);

@@ -47,4 +47,11 @@ Json EnvFrameRecord(int frame, const Env& env, double reward, double cost, doubl
   return j;
 }
 
+std::string SidecarPath(const std::string& video_path) {
+  const std::string ext = ".mp4";
+  const bool mp4 = video_path.size() > ext.size() &&
+                   video_path.compare(video_path.size() - ext.size(), ext.size(), ext) == 0;
+  return (mp4 ? video_path.substr(0, video_path.size() - ext.size()) : video_path) + ".jsonl";
+}
+
 }  // namespace semdp

@@ -2,6 +2,8 @@
 // reward, cost, lambda, rounds, clearance, plan time, subgoal). Shared by `semdp record` and the
 // Python recorder so the two write the same file.
 #pragma once
+#include <string>
+
 #include "engine/core/json.h"
 #include "engine/loop/semdp_runner.h"
 
@@ -13,5 +15,8 @@ Json LoopFrameRecord(int frame, const SemdpRunner& runner);
 // clearance and plan time are null). `reward` and `cost` are the last step's.
 Json EnvFrameRecord(int frame, const Env& env, double reward, double cost, double episode_reward,
                     double episode_cost);
+
+// The sidecar of a video: FILE.mp4 -> FILE.jsonl, anything else -> NAME.jsonl.
+std::string SidecarPath(const std::string& video_path);
 
 }  // namespace semdp

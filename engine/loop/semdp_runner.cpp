@@ -101,12 +101,10 @@ HighAction SemdpRunner::AskPolicy() {
 }
 
 void SemdpRunner::PlanNow() {
-  AskPolicy();
-  PlanFromHere();
-  ++s_.plans;
-  s_.plan_ms.push_back(s_.plan.trace.ms_total);
-  s_.steps_in_high = 0;
-  s_.fresh_plan = true;
+  // The two halves a worker-thread caller uses, with the plan made in between here.
+  PlannerSettings ps;
+  const PlanProblem problem = BeginPlan(&ps);
+  AcceptPlan(problem, planner_->Plan(problem, ps), true);
 }
 
 PlanProblem SemdpRunner::BeginPlan(PlannerSettings* settings) {
