@@ -3,7 +3,7 @@ include(GoogleTest)
 
 file(GLOB SEMDP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(semdp_tests ${SEMDP_TEST_SOURCES})
-target_link_libraries(semdp_tests PRIVATE semdp_session semdp_panels GTest::gtest GTest::gtest_main)
+target_link_libraries(semdp_tests PRIVATE semdp_session GTest::gtest GTest::gtest_main)
 target_compile_definitions(semdp_tests PRIVATE SEMDP_BINARY="$<TARGET_FILE:semdp>"
                            SEMDP_FIDELITY_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fidelity")
 add_dependencies(semdp_tests semdp)

@@ -22,7 +22,7 @@ Vec2 SubgoalFrom(const Array& subgoal) {
 
 class PyPlanner {
  public:
-  explicit PyPlanner(const PlannerConfig& c) : c_(c), planner_(MakePlanner(c.solver)) {}
+  explicit PyPlanner(const LoopSettings& c) : c_(c), planner_(MakePlanner(c.solver)) {}
 
   py::dict Plan(const Array& obstacles, const Array& subgoal) {
     PlanProblem p;
@@ -33,7 +33,7 @@ class PyPlanner {
     PlanResult r;
     {
       py::gil_scoped_release release;
-      r = planner_->Plan(p, c_.settings);
+      r = planner_->Plan(p, c_.planner);
     }
     return ResultDict(r);
   }
@@ -45,17 +45,17 @@ class PyPlanner {
     PlanResult r;
     {
       py::gil_scoped_release release;
-      r = planner_->Plan(p, c_.settings);
+      r = planner_->Plan(p, c_.planner);
     }
     py::dict d = ResultDict(r);
     d["obstacles"] = PointsTo(p.obstacles);
     return d;
   }
 
-  const PlannerConfig& config() const { return c_; }
+  const LoopSettings& config() const { return c_; }
 
  private:
-  PlannerConfig c_;
+  LoopSettings c_;
   std::unique_ptr<Planner> planner_;
 };
 
@@ -67,40 +67,40 @@ std::unique_ptr<PyPlanner> MakePyPlanner(const std::string& solver, const std::s
                                          std::optional<int> iterations,
                                          std::optional<std::string> init, bool fixed_lambda,
                                          const std::string& obstacles) {
-  PlannerConfig c;
+  LoopSettings c;
   c.solver = ParseSolverName(solver);
   if (preset == "tuned")
-    c.settings = PlannerSettings::Tuned();
+    c.planner = PlannerSettings::Tuned();
   else if (preset == "paper")
-    c.settings = PlannerSettings::Paper();
+    c.planner = PlannerSettings::Paper();
   else
     ThrowBadInput("unknown preset '" + preset + "' (valid: tuned, paper)");
   if (!(eps > 0)) ThrowBadInput("eps must be positive");
   c.eps_m = eps;
   c.waypoints = waypoints;
-  c.settings.lambda0 = lambda0;
-  c.settings.lambda_max = lambda_max;
-  c.settings.escalation = escalation;
+  c.planner.lambda0 = lambda0;
+  c.planner.lambda_max = lambda_max;
+  c.planner.escalation = escalation;
   bool custom = lambda0 != 1.0 || lambda_max != 1024.0 || escalation != 2.0;
-  if (margin) c.settings.hinge_margin_m = *margin;
+  if (margin) c.planner.hinge_margin_m = *margin;
   if (iterations) {
     if (*iterations < 1 || *iterations > kMaxPlannerIterations)
       ThrowBadInput("iterations must be within 1.." + std::to_string(kMaxPlannerIterations));
-    c.settings.max_iterations = *iterations;
+    c.planner.max_iterations = *iterations;
   }
-  if (init) c.settings.init = ParseInitMode(*init);
-  if (c.settings.init == InitMode::kWarm)
+  if (init) c.planner.init = ParseInitMode(*init);
+  if (c.planner.init == InitMode::kWarm)
     ThrowBadInput("init 'warm' needs a previous plan; use it from the viewer or the loop");
-  if (fixed_lambda) c.settings.adaptive_lambda = false;
+  if (fixed_lambda) c.planner.adaptive_lambda = false;
   custom = custom || margin || iterations || init || fixed_lambda;
-  if (custom) c.settings.preset_name = preset + "+custom";
+  if (custom) c.planner.preset_name = preset + "+custom";
   c.obstacles = ParseObstacleSource(obstacles);
   // Everything else (waypoint count, ranges, NaN) is checked by the planner, as for the CLI.
   PlanProblem probe;
   probe.subgoal = Vec2(1, 0);
   probe.eps_m = c.eps_m;
   probe.waypoints = c.waypoints;
-  ValidatePlanInput(probe, c.settings);
+  ValidatePlanInput(probe, c.planner);
   return std::make_unique<PyPlanner>(c);
 }
 
@@ -143,7 +143,7 @@ py::dict ResultDict(const PlanResult& r, bool with_iterates) {
   return d;
 }
 
-PlannerConfig PlannerConfigOf(const py::object& planner) {
+LoopSettings SettingsOfPlanner(const py::object& planner) {
   if (planner.is_none()) return {};
   if (!py::isinstance<PyPlanner>(planner)) ThrowBadInput("planner must be a semdp.Planner");
   return planner.cast<const PyPlanner&>().config();
@@ -172,7 +172,7 @@ void BindPlanner(py::module_& m) {
       .def_property_readonly("solver",
                              [](const PyPlanner& p) { return SolverName(p.config().solver); })
       .def_property_readonly("preset",
-                             [](const PyPlanner& p) { return p.config().settings.preset_name; });
+                             [](const PyPlanner& p) { return p.config().planner.preset_name; });
 }
 
 }  // namespace semdp::python

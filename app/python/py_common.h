@@ -42,16 +42,9 @@ struct BoxSpace {
 };
 
 // The planner's settings as Python gives them (the CLI's options): a preset and overrides.
-struct PlannerConfig {
-  SolverKind solver = SolverKind::kLm;
-  PlannerSettings settings = PlannerSettings::Tuned();
-  double eps_m = 0.5;
-  int waypoints = 30;
-  ObstacleSource obstacles = ObstacleSource::kLidar;
-};
-
-// The settings of a semdp.Planner object (planner_bindings.cpp), for make_semdp.
-PlannerConfig PlannerConfigOf(const py::object& planner);
+// The settings of a semdp.Planner object (planner_bindings.cpp), for make_semdp: the loop's one
+// configuration type (its planner part; the follower is make_semdp's).
+LoopSettings SettingsOfPlanner(const py::object& planner);
 
 // The plan of a PlanResult as plain Python data: waypoints, clearance, rounds and (with
 // `iterates`) every round's LM iterates, the costly part.

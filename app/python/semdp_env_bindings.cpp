@@ -139,13 +139,7 @@ void BindSemdpEnv(py::module_& m) {
       [](const std::string& name, std::optional<uint64_t> seed, const py::object& planner,
          const std::string& follower, double d_min, int k, bool single_goal, int max_steps,
          bool iterates) {
-        const PlannerConfig c = PlannerConfigOf(planner);
-        LoopSettings s;
-        s.solver = c.solver;
-        s.planner = c.settings;
-        s.eps_m = c.eps_m;
-        s.waypoints = c.waypoints;
-        s.obstacles = c.obstacles;
+        LoopSettings s = SettingsOfPlanner(planner);
         if (!follower.empty() && !std::filesystem::is_regular_file(follower))
           ThrowBadInput("follower: no such file '" + follower + "'");
         s.follower_path = follower;

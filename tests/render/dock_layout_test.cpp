@@ -1,3 +1,4 @@
+// Pure geometry, no GL: here only because the unit-test binary links no panel code.
 // The docked layout's geometry, against sizes worked out by hand from its rules: columns of
 // 290 and 330 px and a 175 px strip at 720 px high, scaled with the window's height (and
 // width, past 16:9); each column at most a third of the window; the view gets the rest.
