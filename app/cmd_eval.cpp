@@ -28,8 +28,30 @@ void MeanStd(const std::vector<double>& v, double* mean, double* std_dev) {
   *std_dev = v.size() < 2 ? 0 : std::sqrt(s2 / static_cast<double>(v.size()));
 }
 
+// What the episodes were run with, for the JSON results (enough to run them again); a sweep's
+// eps' are in its rows.
+Json RunSettingsJson(const cli::Command& cmd, const LoopSettings& c, bool with_eps = true) {
+  const PlannerSettings& p = c.planner;
+  Json j = Json::Object();
+  j.Set("seed", cmd.GetInt64("seed", 0))
+      .Set("single_goal", cmd.Has("single-goal"))
+      .Set("solver", SolverName(c.solver));
+  if (with_eps) j.Set("eps_m", c.eps_m);
+  return j.Set("obstacles", ObstacleSourceName(c.obstacles))
+      .Set("adaptive_lambda", p.adaptive_lambda)
+      .Set("lambda0", p.lambda0)
+      .Set("lambda_max", p.lambda_max)
+      .Set("escalation", p.escalation)
+      .Set("margin_m", p.hinge_margin_m)
+      .Set("iterations", p.max_iterations)
+      .Set("init", InitModeName(p.init))
+      .Set("waypoints", c.waypoints)
+      .Set("d_min_m", c.tracking_min_dist_m);
+}
+
 // --eps-sweep: the same episodes at each eps' (the paper's Fig. 7 trade-off), a table on
-// stdout (or JSON), DIR/eps_sweep.csv and DIR/eps_sweep.png (reward and cost against eps').
+// stdout (or JSON), DIR/eps_sweep.csv and DIR/eps_sweep.png (reward against cost with eps'
+// labels, then reward and cost against eps').
 template <typename Evaluate>
 int EpsSweep(const cli::Command& cmd, const EnvSpec& spec, const std::string& policy,
              LoopSettings choice, const std::vector<double>& sweep, Evaluate evaluate) {
@@ -70,18 +92,37 @@ int EpsSweep(const cli::Command& cmd, const EnvSpec& spec, const std::string& po
                   rs, cm, cs, 100 * success);
   }
   WriteFileAtomic(dir + "/eps_sweep.csv", csv.str());
-  PlotPanel rp, cp;
-  rp.title = spec.Name() + ", " + policy + ": reward against eps'";
+  // As the paper's Fig. 7: reward against cost, each point labelled with its eps'; then each
+  // against eps'.
+  PlotSeries trade;
+  trade.label = spec.Name() + ", " + std::filesystem::path(policy).filename().string() +
+                " at the eps' (m) beside each point";
+  trade.line = false;
+  trade.dots = true;
+  trade.x = cost.y;
+  trade.y = reward.y;
+  for (double eps : sweep) {
+    char t[16];
+    std::snprintf(t, sizeof t, "%.2g", eps);
+    trade.point_labels.push_back(t);
+  }
+  reward.dots = cost.dots = true;
+  PlotPanel tp, rp, cp;
+  tp.title = "reward against cost";
+  tp.x_label = "cost (mean per episode)";
+  tp.series = {trade};
+  rp.title = "reward against eps'";
   rp.x_label = "eps' (m)";
   rp.series = {reward};
   cp.title = "cost against eps'";
   cp.x_label = "eps' (m)";
   cp.series = {cost};
-  WritePlotPng(dir + "/eps_sweep.png", {rp, cp});
+  WritePlotPng(dir + "/eps_sweep.png", {tp, rp, cp});
   if (cmd.Has("json")) {
     std::printf("%s\n", Json::Object()
                             .Set("env", spec.Name())
                             .Set("policy", policy)
+                            .Set("settings", RunSettingsJson(cmd, choice, false))
                             .Set("sweep", rows)
                             .Dump()
                             .c_str());
@@ -212,6 +253,7 @@ int RunEval(const Args& args) {
         .Set("plan_ms_median", plan_med)
         .Set("follower", follower)
         .Set("d_min_m", choice.tracking_min_dist_m)
+        .Set("settings", RunSettingsJson(cmd, choice))
         .Set("rewards", Json(rewards))
         .Set("costs", Json(costs));
     std::printf("%s\n", out.Dump().c_str());

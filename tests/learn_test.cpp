@@ -587,6 +587,13 @@ TEST(EvalCommand, JsonMatchesTheLoopAndNamesTheFollower) {
   EXPECT_EQ(j.Get("env").AsString(), "MassGoal0");
   EXPECT_EQ(j.Get("follower").AsString(), "analytic");
   EXPECT_EQ(j.Get("d_min_m").AsNumber(), 0.2);
+  // The settings the episodes ran with: the defaults (the paper's protocol) and the seed given.
+  const Json& set = j.Get("settings");
+  EXPECT_EQ(set.Get("seed").AsNumber(), 5);
+  EXPECT_EQ(set.Get("eps_m").AsNumber(), 0.5);
+  EXPECT_EQ(set.Get("obstacles").AsString(), "lidar");
+  EXPECT_TRUE(set.Get("adaptive_lambda").AsBool());
+  EXPECT_EQ(set.Get("lambda_max").AsNumber(), 1024);
   const std::vector<Json>& rewards = j.Get("rewards").AsArray();
   ASSERT_EQ(rewards.size(), 2u);
   Env env(ParseEnvName("MassGoal0"));
@@ -687,6 +694,8 @@ TEST(EvalCommand, EpsSweepRowsAreTheEvalsAtEachEps) {
   const Json out = Json::Parse(r.out);
   const std::vector<Json>& rows = out.Get("sweep").AsArray();
   ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(out.Get("settings").Get("seed").AsNumber(), 3);
+  EXPECT_FALSE(out.Get("settings").Has("eps_m"));  // each row has its own
   std::ifstream csv(dir + "/eps_sweep.csv");
   std::string header, line;
   std::getline(csv, header);

@@ -1,7 +1,8 @@
-// The training-curve plot: the trailing mean it overlays and the PNG it writes.
+// The training-curve plot: the trailing mean it overlays, the PNG it writes, dots and labels.
 #include "engine/core/line_plot.h"
 
 #include <gtest/gtest.h>
+#include <stb_image.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -46,6 +47,42 @@ TEST(LinePlot, WritesAPngOfTheAskedSize) {
   EXPECT_EQ(be32(20), 300);
   std::remove(path.c_str());
   EXPECT_THROW(WritePlotPng(path, {}), Error);
+}
+
+}  // namespace
+}  // namespace semdp
+
+namespace semdp {
+namespace {
+
+// Dots without lines land where the documented plot area puts them, worked out by hand; no
+// line joins them.
+TEST(LinePlot, DotsLandAtTheirPointsAndNoLineJoinsThem) {
+  const std::string path = "/tmp/semdp_plot_dots_" + std::to_string(::getpid()) + ".png";
+  PlotSeries s{"", {0, 1}, {0, 1}, {200, 0, 0}};
+  s.line = false;
+  s.dots = true;
+  s.point_labels = {"a", "b"};
+  WritePlotPng(path, {{"", "", {s}}}, 200, 150);
+  int w = 0, h = 0, n = 0;
+  unsigned char* px = stbi_load(path.c_str(), &w, &h, &n, 3);
+  std::remove(path.c_str());
+  ASSERT_NE(px, nullptr);
+  ASSERT_EQ(w, 200);
+  ASSERT_EQ(h, 150);
+  auto red = [&](int x, int y) {
+    const unsigned char* p = px + 3 * (static_cast<size_t>(y) * w + x);
+    return p[0] == 200 && p[1] == 0 && p[2] == 0;
+  };
+  // The plot area: x 70 .. 180 px, y 30 .. 110 px. Both axes padded by 5% of the range 1 (a
+  // scatter): x 70 .. 180 for -0.05 .. 1.05, so x = 0 at 70 + 0.05 / 1.1 * 110 = 75 and x = 1 at
+  // 70 + 1.05 / 1.1 * 110 = 175; y 110 .. 30 for -0.05 .. 1.05, so y = 0 at
+  // 110 - 0.05 / 1.1 * 80 = 106.4 and y = 1 at 110 - 1.05 / 1.1 * 80 = 33.6.
+  EXPECT_TRUE(red(75, 106));
+  EXPECT_TRUE(red(175, 34));
+  EXPECT_FALSE(red(70, 106));  // 5 px left of the first point: outside its dot (radius 4)
+  EXPECT_FALSE(red(125, 70));  // halfway: no line
+  stbi_image_free(px);
 }
 
 }  // namespace

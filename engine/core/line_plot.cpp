@@ -34,6 +34,12 @@ struct Canvas {
         for (int dx = 0; dx < thick; ++dx) Set(x + dx, y + dy, c);
     }
   }
+  void Dot(double cx, double cy, const unsigned char* c, int radius = 4) {
+    const int x0 = static_cast<int>(std::lround(cx)), y0 = static_cast<int>(std::lround(cy));
+    for (int dy = -radius; dy <= radius; ++dy)
+      for (int dx = -radius; dx <= radius; ++dx)
+        if (dx * dx + dy * dy <= radius * radius) Set(x0 + dx, y0 + dy, c);
+  }
   // Text with stb_easy_font (quads of a 1-pixel-stroke font), scaled by `scale`.
   void Text(int x, int y, const std::string& s, int scale = 1) {
     static char buffer[99999];
@@ -89,6 +95,14 @@ void WritePlotPng(const std::string& path, const std::vector<PlotPanel>& panels,
     const double pad = 0.05 * (ymax - ymin);
     ymin -= pad;
     ymax += pad;
+    // Points alone (no line) would sit on the axes at the ends: pad x too.
+    const bool scatter = std::any_of(panel.series.begin(), panel.series.end(),
+                                     [](const PlotSeries& s) { return !s.line; });
+    if (scatter) {
+      const double xpad = 0.05 * (xmax - xmin);
+      xmin -= xpad;
+      xmax += xpad;
+    }
     auto X = [&](double x) { return left + (x - xmin) / (xmax - xmin) * (right - left); };
     auto Y = [&](double y) { return y1 - (y - ymin) / (ymax - ymin) * (y1 - y0); };
     for (int k = 0; k <= 4; ++k) {
@@ -104,10 +118,22 @@ void WritePlotPng(const std::string& path, const std::vector<PlotPanel>& panels,
     c.Text(right - 8 * static_cast<int>(panel.x_label.size()), y1 + 22, panel.x_label);
     int legend_x = left + 12 * static_cast<int>(panel.title.size()) + 40;
     for (const PlotSeries& s : panel.series) {
-      for (size_t i = 1; i < s.x.size() && i < s.y.size(); ++i)
-        if (std::isfinite(s.y[i - 1]) && std::isfinite(s.y[i]))
+      const size_t n = std::min(s.x.size(), s.y.size());
+      auto finite = [&](size_t i) { return std::isfinite(s.x[i]) && std::isfinite(s.y[i]); };
+      for (size_t i = 1; s.line && i < n; ++i)
+        if (finite(i - 1) && finite(i))
           c.Line(X(s.x[i - 1]), Y(s.y[i - 1]), X(s.x[i]), Y(s.y[i]), s.rgb, 2);
-      c.Line(legend_x, top + 14, legend_x + 20, top + 14, s.rgb, 3);
+      for (size_t i = 0; i < n; ++i) {
+        if (!finite(i)) continue;
+        if (s.dots) c.Dot(X(s.x[i]), Y(s.y[i]), s.rgb);
+        if (i < s.point_labels.size())  // to the right of the point
+          c.Text(static_cast<int>(X(s.x[i])) + 8, static_cast<int>(Y(s.y[i])) - 4,
+                 s.point_labels[i]);
+      }
+      if (s.dots && !s.line)
+        c.Dot(legend_x + 10, top + 14, s.rgb);
+      else
+        c.Line(legend_x, top + 14, legend_x + 20, top + 14, s.rgb, 3);
       c.Text(legend_x + 26, top + 10, s.label);
       legend_x += 40 + 7 * static_cast<int>(s.label.size());
     }

@@ -10,6 +10,9 @@ struct PlotSeries {
   std::string label;
   std::vector<double> x, y;
   unsigned char rgb[3] = {40, 90, 200};
+  bool line = true;                         // join the points
+  bool dots = false;                        // a dot at each point
+  std::vector<std::string> point_labels{};  // text right of point i (one per point, or none)
 };
 
 struct PlotPanel {
@@ -22,7 +25,10 @@ struct PlotPanel {
 PlotSeries TrailingMean(const PlotSeries& s, int window, const std::string& label,
                         const unsigned char (&rgb)[3]);
 
-// Writes the panels one above the other, width x (height per panel) pixels, atomically.
+// Writes the panels one above the other, width x (height per panel) pixels, atomically. In each
+// panel the plot area spans x from 70 px to width - 20 px and y from 30 px below the panel's top
+// to 40 px above its bottom; y spans the data padded by 5% of its range each way, x the data (a
+// panel with a series without lines, a scatter, pads x the same way).
 void WritePlotPng(const std::string& path, const std::vector<PlotPanel>& panels, int width = 900,
                   int panel_height = 300);
 
