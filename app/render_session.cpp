@@ -79,12 +79,13 @@ void RenderSession::Step() {
 
 void RenderSession::RenderFrame(std::vector<uint8_t>* rgb) {
   ui::OverlayData data = Overlay();
+  ui::DockLayout layout;
   if (imgui_) {
     // The viewer's docked layout: the scene in the view rectangle, the panels around it.
-    const ui::GlPixelRect v = ui::ToGlPixels(
-        ui::ComputeDockLayout(choice_.width, choice_.height, panels_.dock).view, choice_.height);
+    layout = ui::ComputeDockLayout(choice_.width, choice_.height, panels_.dock);
+    const ui::GlPixelRect v = ui::ToGlPixels(layout.view, choice_.height);
     renderer_.SetView({v.left, v.bottom, v.width, v.height});
-    data.hud_compact = true;
+    renderer_.SetHudLines(ui::HudLines::kShort);
   }
   renderer_.Render(env_.data(), data, choice_.overlays);
   if (imgui_) {
@@ -95,7 +96,7 @@ void RenderSession::RenderFrame(std::vector<uint8_t>* rgb) {
     for (int pass = imgui_frames_ == 0 ? 0 : 1; pass < 2; ++pass) {
       imgui_->BeginFrame(choice_.width, choice_.height, 1.0f / 30.0f);
       ui::PanelRequests ignored;  // headless frames are pictures: nothing to click
-      ui::DrawDockedPanels(panel_data, &shown, &panels_, &ignored, choice_.width, choice_.height);
+      ui::DrawDockedPanels(panel_data, layout, &shown, &panels_, &ignored);
       if (pass == 0)
         imgui_->DiscardFrame();
       else

@@ -2,11 +2,14 @@
 // a plan every k env steps, and determinism for a seed.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "engine/core/error.h"
+#include "engine/loop/episode_timeline.h"
 #include "engine/loop/follower.h"
 #include "engine/loop/frame_record.h"
+#include "engine/loop/loop_controls.h"
 #include "engine/loop/semdp_runner.h"
 #include "engine/loop/subgoal_policy.h"
 #include "engine/loop/tracking_point.h"
@@ -136,6 +139,103 @@ TEST(FrameRecord, SidecarPathSwapsTheMp4EndingOnly) {
   EXPECT_EQ(SidecarPath("run.avi"), "run.avi.jsonl");
   EXPECT_EQ(SidecarPath("clip.mp4.mp4"), "clip.mp4.jsonl");
   EXPECT_EQ(SidecarPath(".mp4"), ".mp4.jsonl");  // no name before the ending
+}
+
+}  // namespace
+}  // namespace semdp
+
+namespace semdp {
+namespace {
+
+// The timeline's bookmarks, kept as steps are recorded, equal the ones read off each step as it
+// happened; scrubbing back and recording a new future drops the old future's marks.
+TEST(EpisodeTimeline, MarksFollowTheRecordedStepsAndANewFutureReplacesThem) {
+  Env env(ParseEnvName("PointGoal1"));
+  RandomSubgoalPolicy policy(3);
+  LoopSettings settings;
+  settings.eps_m = 0.05;  // plans that graze the hazards: cost
+  settings.planner.lambda_max = 2;
+  settings.planner.max_iterations = 2;  // rounds that end infeasible: lambda escalates
+  SemdpRunner runner(&env, &policy, settings);
+  runner.Reset(4);
+  EpisodeTimeline timeline;
+  timeline.Record(runner);
+  TimelineMarks expected;
+  auto step = [&] {
+    const LoopStep s = runner.Step();
+    const int t = env.step_count();
+    timeline.Record(runner);
+    if (s.env.cost > 0) expected[static_cast<int>(TimelineMark::kCost)].push_back(t);
+    if (s.planned && runner.plan().lambda >= 2)
+      expected[static_cast<int>(TimelineMark::kLambdaMax)].push_back(t);
+    if (s.planned && !runner.plan().feasible)
+      expected[static_cast<int>(TimelineMark::kInfeasible)].push_back(t);
+  };
+  for (int i = 0; i < 300; ++i) step();
+  EXPECT_EQ(timeline.marks(), expected);
+  EXPECT_FALSE(expected[static_cast<int>(TimelineMark::kCost)].empty());
+  EXPECT_FALSE(expected[static_cast<int>(TimelineMark::kLambdaMax)].empty());
+  const size_t costs_before = expected[static_cast<int>(TimelineMark::kCost)].size();
+
+  // Back to step 150, a new future at eps' 0.5: the marks after 150 are the new ones only.
+  runner.Restore(timeline.at(150));
+  for (std::vector<int>& m : expected) m.erase(std::upper_bound(m.begin(), m.end(), 150), m.end());
+  settings.eps_m = 0.5;
+  runner.set_settings(settings);
+  for (int i = 0; i < 60; ++i) step();
+  EXPECT_EQ(timeline.size(), 211);
+  EXPECT_EQ(timeline.marks(), expected);
+  EXPECT_LT(expected[static_cast<int>(TimelineMark::kCost)].size(), costs_before);
+  timeline.Clear();
+  for (const std::vector<int>& m : timeline.marks()) EXPECT_TRUE(m.empty());
+}
+
+}  // namespace
+}  // namespace semdp
+
+namespace semdp {
+namespace {
+
+// Every control reads back what it writes, touches its own field only, and refuses what is
+// outside its limits without changing anything.
+TEST(LoopControls, EachWritesItsOwnFieldAndRefusesOutOfRangeValues) {
+  std::vector<std::string> names;
+  for (const LoopControl& c : LoopControls()) {
+    EXPECT_EQ(FindLoopControl(c.name), &c);
+    EXPECT_EQ(std::count(names.begin(), names.end(), c.name), 0) << c.name;
+    names.push_back(c.name);
+    EXPECT_LE(c.lo, c.slider_lo) << c.name;
+    EXPECT_LT(c.slider_lo, c.slider_hi) << c.name;
+    EXPECT_LE(c.slider_hi, c.hi) << c.name;
+    const LoopSettings before;
+    LoopSettings s = before;
+    const double v = c.integer ? std::ceil(c.slider_lo + 1) : 0.5 * (c.slider_lo + c.slider_hi);
+    ASSERT_NE(c.get(before), v) << c.name << ": pick another test value";
+    SetLoopControl(c, v, &s);
+    EXPECT_EQ(c.get(s), v) << c.name;
+    // Only this control's field moved: every other control reads as before.
+    for (const LoopControl& o : LoopControls()) {
+      if (&o == &c) continue;
+      EXPECT_EQ(o.get(s), o.get(before)) << c.name << " changed " << o.name;
+    }
+    for (double bad : {c.lo - 1, c.hi * 2 + 1, std::nan("")}) {
+      try {
+        SetLoopControl(c, bad, &s);
+        ADD_FAILURE() << c.name << " took " << bad;
+      } catch (const Error& e) {
+        EXPECT_EQ(e.kind(), ErrorKind::kBadInput);
+      }
+      EXPECT_EQ(c.get(s), v) << c.name;
+    }
+    if (c.integer) {
+      EXPECT_THROW(SetLoopControl(c, v + 0.5, &s), Error) << c.name;
+    }
+  }
+  EXPECT_EQ(FindLoopControl("nope"), nullptr);
+  EXPECT_EQ(FindLoopControl("eps")->group, ControlGroup::kPlanner);
+  EXPECT_EQ(FindLoopControl("d_min")->group, ControlGroup::kFollower);
+  EXPECT_TRUE(FindLoopControl("cruise")->applies(Robot::kCar));
+  EXPECT_FALSE(FindLoopControl("cruise")->applies(Robot::kMass));
 }
 
 }  // namespace

@@ -16,23 +16,25 @@ const char* TimelineMarkName(TimelineMark mark) {
   return "?";
 }
 
-void EpisodeTimeline::Record(const SemdpRunner& runner) {
-  const size_t t = static_cast<size_t>(runner.env().step_count());
-  steps_.resize(std::min(steps_.size(), t));
-  steps_.resize(t + 1);
-  steps_[t] = runner.Snapshot();
+void EpisodeTimeline::Clear() {
+  steps_.clear();
+  for (std::vector<int>& m : marks_) m.clear();
 }
 
-TimelineMarks EpisodeTimeline::Marks(double lambda_max) const {
-  TimelineMarks marks;
-  for (int i = 0; i < size(); ++i) {
-    const LoopState& s = steps_[static_cast<size_t>(i)].loop;
-    if (s.last.env.cost > 0) marks[static_cast<int>(TimelineMark::kCost)].push_back(i);
-    if (!s.last.planned || !s.has_plan) continue;
-    if (s.plan.lambda >= lambda_max) marks[static_cast<int>(TimelineMark::kLambdaMax)].push_back(i);
-    if (!s.plan.feasible) marks[static_cast<int>(TimelineMark::kInfeasible)].push_back(i);
-  }
-  return marks;
+void EpisodeTimeline::Record(const SemdpRunner& runner) {
+  const int t = runner.env().step_count();
+  steps_.resize(std::min(steps_.size(), static_cast<size_t>(t)));
+  steps_.resize(static_cast<size_t>(t) + 1);
+  steps_[static_cast<size_t>(t)] = runner.Snapshot();
+  // The marks of the replaced future go with it (each list is ascending).
+  for (std::vector<int>& m : marks_)
+    while (!m.empty() && m.back() >= t) m.pop_back();
+  const LoopState& s = steps_[static_cast<size_t>(t)].loop;
+  if (s.last.env.cost > 0) marks_[static_cast<int>(TimelineMark::kCost)].push_back(t);
+  if (!s.last.planned || !s.has_plan) return;
+  if (s.plan.lambda >= runner.settings().planner.lambda_max)
+    marks_[static_cast<int>(TimelineMark::kLambdaMax)].push_back(t);
+  if (!s.plan.feasible) marks_[static_cast<int>(TimelineMark::kInfeasible)].push_back(t);
 }
 
 }  // namespace semdp

@@ -18,17 +18,20 @@ using TimelineMarks = std::array<std::vector<int>, kTimelineMarkCount>;
 
 class EpisodeTimeline {
  public:
-  void Clear() { steps_.clear(); }
-  // The runner's state as the snapshot of its env step; a new future replaces the old one.
+  void Clear();
+  // The runner's state as the snapshot of its env step; a new future replaces the old one
+  // (its snapshots and its marks).
   void Record(const SemdpRunner& runner);
   int size() const { return static_cast<int>(steps_.size()); }
   bool empty() const { return steps_.empty(); }
   const RunnerSnapshot& at(int step) const { return steps_.at(static_cast<size_t>(step)); }
-  // `lambda_max`: a plan whose lambda reached it is marked kLambdaMax.
-  TimelineMarks Marks(double lambda_max) const;
+  // Kept up to date by Record. A plan is marked kLambdaMax when its lambda reached the
+  // lambda_max it was planned with.
+  const TimelineMarks& marks() const { return marks_; }
 
  private:
   std::vector<RunnerSnapshot> steps_;
+  TimelineMarks marks_;
 };
 
 }  // namespace semdp

@@ -6,18 +6,41 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "engine/loop/loop_controls.h"
+
 namespace semdp::ui {
 
 namespace {
 
 const ImVec4 kBusy(1, 0.8f, 0.2f, 1), kBad(1, 0.3f, 0.3f, 1);
 
-// A float slider over a double setting; true when moved.
-bool Slider(const char* label, double* v, float lo, float hi, const char* fmt = "%.3f") {
-  float f = static_cast<float>(*v);
-  if (!ImGui::SliderFloat(label, &f, lo, hi, fmt)) return false;
-  *v = f;
-  return true;
+// The sliders of one group of the loop's controls (this robot's); true when one moved.
+bool ControlSliders(ControlGroup group, Robot robot, LoopSettings* s) {
+  bool changed = false;
+  for (const LoopControl& c : LoopControls()) {
+    if (c.group != group || (c.applies != nullptr && !c.applies(robot))) continue;
+    const double v = c.get(*s);
+    bool moved = false;
+    double next = v;
+    if (c.integer) {
+      int i = static_cast<int>(v);
+      moved = ImGui::SliderInt(c.label, &i, static_cast<int>(c.slider_lo),
+                               static_cast<int>(c.slider_hi));
+      next = i;
+    } else {
+      float f = static_cast<float>(v);
+      // A limit of 0 is none (time_limit): say so rather than print 0.
+      moved = ImGui::SliderFloat(c.label, &f, static_cast<float>(c.slider_lo),
+                                 static_cast<float>(c.slider_hi),
+                                 v == 0 && c.lo == 0 && c.slider_lo > 0 ? "none" : c.format);
+      next = f;
+    }
+    if (moved && next >= c.lo && next <= c.hi) {  // ctrl+click can type any number
+      c.set(s, next);
+      changed = true;
+    }
+  }
+  return changed;
 }
 
 void RunSection(const PanelData& d, PanelRequests* out) {
@@ -75,19 +98,10 @@ bool PlannerSection(const PanelData& d, LoopSettings* s, PanelRequests* out) {
     s->solver = solver == 0 ? SolverKind::kLm : SolverKind::kIpopt;
     changed = true;
   }
-  changed |= Slider("eps' m", &s->eps_m, 0.1f, 1.0f);
-  if (Slider("lambda0", &s->planner.lambda0, 1.0f, 64.0f, "%.0f")) {
+  if (ControlSliders(ControlGroup::kPlanner, d.robot, s)) {
     s->planner.lambda_max = std::max(s->planner.lambda_max, s->planner.lambda0);
     changed = true;
   }
-  if (Slider("lambda max", &s->planner.lambda_max, 1.0f, 4096.0f, "%.0f")) {
-    s->planner.lambda_max = std::max(s->planner.lambda_max, s->planner.lambda0);
-    changed = true;
-  }
-  changed |= Slider("escalation", &s->planner.escalation, 1.1f, 8.0f, "%.2f");
-  changed |= Slider("margin m", &s->planner.hinge_margin_m, 0.0f, 0.2f);
-  changed |= ImGui::SliderInt("iterations", &s->planner.max_iterations, 1, 50);
-  changed |= ImGui::SliderInt("waypoints", &s->waypoints, 2, 60);
   int init = static_cast<int>(s->planner.init);
   const char* inits[] = {"cold", "straight", "warm"};
   if (ImGui::Combo("init", &init, inits, 3)) {
@@ -100,8 +114,6 @@ bool PlannerSection(const PanelData& d, LoopSettings* s, PanelRequests* out) {
     s->obstacles = obs == 0 ? ObstacleSource::kLidar : ObstacleSource::kTruth;
     changed = true;
   }
-  changed |= Slider("time limit s", &s->planner.time_limit_s, 0.05f, 10.0f,
-                    s->planner.time_limit_s > 0 ? "%.2f" : "none");
   if (d.planning) {
     ImGui::TextColored(kBusy, "planning %.0f ms", d.planning_ms);
     ImGui::SameLine();
@@ -111,15 +123,7 @@ bool PlannerSection(const PanelData& d, LoopSettings* s, PanelRequests* out) {
 }
 
 bool FollowerSection(const PanelData& d, LoopSettings* s, PanelState* state) {
-  bool changed = Slider("d_min m", &s->tracking_min_dist_m, 0.05f, 0.6f);
-  FollowerGains& g = s->gains;
-  if (d.robot == Robot::kMass) {
-    changed |= Slider("gain", &g.mass_far, 0.5f, 20.0f, "%.2f");
-    changed |= Slider("gain (last)", &g.mass_last, 0.5f, 20.0f, "%.2f");
-  } else if (d.robot != Robot::kAnt) {
-    changed |= Slider("cruise m/s", &g.max_speed, 0.1f, 1.5f, "%.2f");
-    changed |= Slider("turn gain", &g.turn, 0.2f, 6.0f, "%.2f");
-  }
+  bool changed = ControlSliders(ControlGroup::kFollower, d.robot, s);
   ImGui::InputText("##follower", state->follower_field.data(), state->follower_field.size());
   ImGui::SameLine();
   if (ImGui::Button(s->follower_path.empty() ? "learned" : "analytic")) {

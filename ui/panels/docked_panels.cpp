@@ -41,9 +41,8 @@ void Help(const PixelRect& view) {
 
 }  // namespace
 
-DockLayout DrawDockedPanels(const PanelData& d, OverlaySet* overlays, PanelState* state,
-                            PanelRequests* out, int width, int height) {
-  const DockLayout layout = ComputeDockLayout(width, height, state->dock);
+void DrawDockedPanels(const PanelData& d, const DockLayout& layout, OverlaySet* overlays,
+                      PanelState* state, PanelRequests* out) {
   ImGui::GetIO().FontGlobalScale = layout.font_scale;
   ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0.09f, 0.09f, 0.11f, 1.0f));
   if (layout.left_shown) {
@@ -71,7 +70,6 @@ DockLayout DrawDockedPanels(const PanelData& d, OverlaySet* overlays, PanelState
   }
   ImGui::PopStyleColor();
   if (state->help) Help(layout.view);
-  return layout;
 }
 
 }  // namespace semdp::ui

@@ -8,9 +8,10 @@
 
 namespace semdp::ui {
 
-// Inside an ImGui frame. Sets the font scale for the layout; a column the user resized is
-// kept in state->dock (used from the next frame on). Returns the layout drawn.
-DockLayout DrawDockedPanels(const PanelData& d, OverlaySet* overlays, PanelState* state,
-                            PanelRequests* out, int width, int height);
+// Inside an ImGui frame, at `layout` (ComputeDockLayout of state->dock, computed once per frame
+// by the caller, who also draws the scene in its view). Sets the font scale for the layout; a
+// column the user resized is kept in state->dock (used from the next frame on).
+void DrawDockedPanels(const PanelData& d, const DockLayout& layout, OverlaySet* overlays,
+                      PanelState* state, PanelRequests* out);
 
 }  // namespace semdp::ui

@@ -19,8 +19,9 @@ void DrawTimeline(const PanelData& d, PanelRequests* out) {
   int t = std::clamp(d.current_step, 0, n - 1);
   if (ImGui::SliderInt("##step", &t, 0, n - 1, "scrub: step %d")) out->scrub_to = t;
   // Bookmarks: the previous and the next step with each mark.
+  if (d.marks == nullptr) return;
   for (int kind = 0; kind < kTimelineMarkCount; ++kind) {
-    const std::vector<int>& m = d.marks[kind];
+    const std::vector<int>& m = (*d.marks)[kind];
     int prev = -1, next = -1;
     for (int s : m) {
       if (s < d.current_step) prev = s;

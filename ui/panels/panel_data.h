@@ -38,9 +38,9 @@ struct PanelData {
   std::string policy_name, error;
   // The lambda round and iterate picked (-1: none).
   int selected_round = -1, selected_iterate = -1;
-  // The episode timeline: env steps recorded, the current one, its bookmarks.
+  // The episode timeline: env steps recorded, the current one, its bookmarks (null: none).
   int timeline_steps = 0, current_step = 0;
-  TimelineMarks marks;
+  const TimelineMarks* marks = nullptr;
   // The solver comparison (null: none made).
   const PlanResult* compare_lm = nullptr;
   const PlanResult* compare_ipopt = nullptr;

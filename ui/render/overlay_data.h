@@ -48,9 +48,8 @@ struct OverlayData {
   double plan_lambda = 0, plan_ms = 0, min_clearance_m = 0;
   int plan_rounds = 0;
   bool plan_feasible = false;
-  bool hud_compact = false;  // the docked panels show the rest: step, reward, cost only
-  bool planning = false;     // a newer plan is being made (the one shown is the last finished)
-  double planning_ms = 0;    // for how long
+  bool planning = false;   // a newer plan is being made (the one shown is the last finished)
+  double planning_ms = 0;  // for how long
   // Debugger selections (the viewer fills these; drawn whenever present).
   std::vector<Vec2> selected_iterate_world;  // an iterate picked in the lambda timeline
   bool has_pair = false;                     // a (waypoint, obstacle) pair hovered in the

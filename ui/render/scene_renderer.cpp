@@ -112,7 +112,7 @@ void SceneRenderer::Render(const mjData* data, const OverlayData& d, const Overl
 }
 
 void SceneRenderer::DrawHud(const OverlayData& d) {
-  if (d.hud_compact) {
+  if (hud_lines_ == HudLines::kShort) {
     char text[256];
     std::snprintf(text, sizeof(text), "%d\n%.3f\n%.0f", d.step, d.episode_reward, d.episode_cost);
     std::string labels = "step\nreward\ncost", values = text;

@@ -19,6 +19,10 @@ namespace semdp::ui {
 
 class HeatmapPass;
 
+// What the heads-up text says: everything, or (beside panels that show the rest) the step, the
+// episode's reward and cost, and whether a plan is being made.
+enum class HudLines { kAll, kShort };
+
 struct RenderConfig {
   int width = 640, height = 360;
   // Shadows, reflections and multisampling cost 5x under llvmpipe; record mode turns them off.
@@ -51,6 +55,7 @@ class SceneRenderer {
   // The part of the frame the scene is drawn in (docked panels take the rest), in GL pixels
   // (from the bottom left); clipped to the frame, at least 1x1.
   void SetView(const mjrRect& view);
+  void SetHudLines(HudLines lines) { hud_lines_ = lines; }
   mjrContext* context() { return &con_; }
   mjvCamera& camera() { return cam_; }
   mjvOption& options() { return opt_; }
@@ -73,6 +78,7 @@ class SceneRenderer {
   const mjModel* model_;
   RenderConfig config_;
   mjrRect view_;
+  HudLines hud_lines_ = HudLines::kAll;
   mjvScene scn_;
   mjvCamera cam_;
   mjvOption opt_;

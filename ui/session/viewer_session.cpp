@@ -10,6 +10,7 @@
 #include "engine/env/env_spec.h"
 #include "engine/learn/learned_follower.h"
 #include "engine/learn/sac_policies.h"
+#include "engine/loop/loop_controls.h"
 
 namespace semdp::ui {
 
@@ -156,6 +157,14 @@ void ViewerSession::AdoptPolicyName(const std::string& name) {
     std::error_code ec;
     policy_name_ = checkpoint_ = std::filesystem::weakly_canonical(name, ec).string();
   }
+  // The choices change with the environment (AdoptEnv comes here) and the checkpoint only.
+  policy_choices_ = {"mouse", "scripted", "random"};
+  for (const std::string& p : shipped_policies_)
+    if (std::filesystem::path(p).filename().string().rfind(env_->name() + "-", 0) == 0)
+      policy_choices_.push_back(p);
+  if (!checkpoint_.empty() && std::find(policy_choices_.begin(), policy_choices_.end(),
+                                        checkpoint_) == policy_choices_.end())
+    policy_choices_.push_back(checkpoint_);
 }
 
 std::string ViewerSession::policy_label() const {
@@ -176,32 +185,21 @@ ViewerSession::PreparedEnv ViewerSession::PrepareEnv(const std::string& name) co
       p.policy = learn::MakeAnySubgoalPolicy(p.policy_name, seed_, spec.Name());
     }
   }
-  // The runner is the last part that can fail (the follower): build one to find out.
-  SemdpRunner check(p.env.get(), p.policy ? p.policy.get() : mouse_policy_.get(), loop_);
+  // The runner is the last part that can fail (the follower, read here once).
+  p.runner = std::make_unique<SemdpRunner>(p.env.get(),
+                                           p.policy ? p.policy.get() : mouse_policy_.get(), loop_);
   return p;
 }
 
 void ViewerSession::AdoptEnv(PreparedEnv p) {
-  auto runner = std::make_unique<SemdpRunner>(
-      p.env.get(), p.policy ? p.policy.get() : mouse_policy_.get(), loop_);
   DropPlan();
-  runner_ = std::move(runner);  // the old runner first: it points at the old env and policy
+  runner_ = std::move(p.runner);  // the old runner first: it points at the old env and policy
   if (p.policy) policy_ = std::move(p.policy);
   env_ = std::move(p.env);
   AdoptPolicyName(p.policy_name);
   compare_ = {};
   sel_round_ = sel_iter_ = -1;
   ResetEpisode();
-}
-
-std::vector<std::string> ViewerSession::PolicyChoices() const {
-  std::vector<std::string> out = {"mouse", "scripted", "random"};
-  for (const std::string& p : shipped_policies_)
-    if (std::filesystem::path(p).filename().string().rfind(env_->name() + "-", 0) == 0)
-      out.push_back(p);
-  if (!checkpoint_.empty() && std::find(out.begin(), out.end(), checkpoint_) == out.end())
-    out.push_back(checkpoint_);
-  return out;
 }
 
 // ---- input ----
@@ -273,7 +271,6 @@ void ViewerSession::SetLoop(const LoopSettings& loop) {
 }
 
 void ViewerSession::Set(const std::string& name, const std::string& value) {
-  auto number = [&]() { return cli::ParseDouble(value, name, false); };
   // Counts and indices: integers within hard limits, checked before anything is sized by them.
   auto integer = [&](long long lo, long long hi) {
     const long long v = cli::ParseInt(value, name);
@@ -282,49 +279,32 @@ void ViewerSession::Set(const std::string& name, const std::string& value) {
                     std::to_string(hi));
     return static_cast<int>(v);
   };
-  LoopSettings next = loop_;
-  if (name == "eps") {
-    next.eps_m = number();
-  } else if (name == "lambda0") {
-    next.planner.lambda0 = number();
-  } else if (name == "lambda_max") {
-    next.planner.lambda_max = number();
-  } else if (name == "escalation") {
-    next.planner.escalation = number();
-  } else if (name == "margin") {
-    next.planner.hinge_margin_m = number();
-  } else if (name == "iterations") {
-    next.planner.max_iterations = integer(1, kMaxPlannerIterations);
-  } else if (name == "waypoints") {
-    next.waypoints = integer(2, kMaxWaypoints);
+  if (const LoopControl* c = FindLoopControl(name)) {  // the loop's settings: one table
+    LoopSettings next = loop_;
+    SetLoopControl(*c,
+                   c->integer ? static_cast<double>(cli::ParseInt(value, name))
+                              : cli::ParseDouble(value, name, false),
+                   &next);
+    SetLoop(next);
   } else if (name == "solver") {
+    LoopSettings next = loop_;
     next.solver = ParseSolverName(value);
-  } else if (name == "time_limit") {
-    const double t = number();
-    if (!(t >= 0 && t <= 60)) ThrowBadInput("time_limit: seconds within 0..60 (0: none)");
-    next.planner.time_limit_s = t;
+    SetLoop(next);
   } else if (name == "speed") {
     speed_ = integer(1, 1000);
-    return;
   } else if (name == "cancel") {
     CancelPlan();
-    return;
   } else if (name == "policy") {
     SwitchPolicy(value);
-    return;
   } else if (name == "round" || name == "iterate") {
     (name == "round" ? sel_round_ : sel_iter_) = integer(0, 1000000);
-    return;
   } else if (name == "scrub") {
     ScrubTo(integer(0, 1000000));
-    return;
   } else if (name == "compare") {
     CompareSolvers();
-    return;
   } else {
     ThrowBadInput("unknown control '" + name + "'");
   }
-  SetLoop(next);
 }
 
 // ---- frame ----

@@ -78,6 +78,7 @@ class ViewerSession {
     std::unique_ptr<Env> env;
     std::unique_ptr<SubgoalPolicy> policy;  // null: the mouse
     std::string policy_name;
+    std::unique_ptr<SemdpRunner> runner;  // on env and policy (last: destroyed first)
   };
   // Throws semdp::Error and changes nothing when `name` cannot be built.
   PreparedEnv PrepareEnv(const std::string& name) const;
@@ -114,7 +115,7 @@ class ViewerSession {
   int selected_iterate() const { return sel_iter_; }
   void Select(int round, int iterate) { sel_round_ = round, sel_iter_ = iterate; }
   // mouse | scripted | random, the shipped policies for this environment, the given checkpoint.
-  std::vector<std::string> PolicyChoices() const;
+  const std::vector<std::string>& policy_choices() const { return policy_choices_; }
   // One line of the --log (the window adds frame, frame_ms and the view rectangle).
   Json FrameLog() const;
 
@@ -135,6 +136,7 @@ class ViewerSession {
   LoopSettings loop_;
   std::string policy_name_;
   std::string checkpoint_;                     // a trained policy given by path
+  std::vector<std::string> policy_choices_;    // updated by AdoptPolicyName
   std::vector<std::string> shipped_policies_;  // assets/policies/*.bin
   EpisodeHistory history_;
   EpisodeTimeline timeline_;

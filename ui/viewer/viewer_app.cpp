@@ -98,6 +98,8 @@ void ViewerApp::LayOut() {
   layout_ = ComputeDockLayout(width_, height_, panels_.dock);
   const GlPixelRect v = ToGlPixels(layout_.view, height_);
   renderer_->SetView({v.left, v.bottom, v.width, v.height});
+  // The right column says the rest.
+  renderer_->SetHudLines(layout_.right_shown ? HudLines::kShort : HudLines::kAll);
 }
 
 // ---- input ----
@@ -244,7 +246,6 @@ void ViewerApp::Render() {
     }
   d.planning = session_.plan_pending();
   d.planning_ms = session_.planning_ms();
-  d.hud_compact = layout_.right_shown;  // the right column says the rest
   renderer_->Render(session_.env().data(), d, overlays_);
   frame_data_ = std::move(d);  // the panels of this frame show the same record
 }
@@ -261,13 +262,13 @@ void ViewerApp::BuildGui() {
   d.frames_per_s = ImGui::GetIO().Framerate;
   d.speed = session_.speed();
   d.seed = session_.seed();
-  d.policy_choices = session_.PolicyChoices();
+  d.policy_choices = session_.policy_choices();
   d.policy_name = session_.policy_name();
   d.error = session_.error();
   d.selected_round = session_.selected_round();
   d.selected_iterate = session_.selected_iterate();
   d.timeline_steps = session_.timeline().size();
-  d.marks = session_.timeline().Marks(session_.loop().planner.lambda_max);
+  d.marks = &session_.timeline().marks();
   const SolverComparison& cmp = session_.comparison();
   if (cmp.valid) {
     d.compare_lm = &cmp.lm;
@@ -275,7 +276,7 @@ void ViewerApp::BuildGui() {
   }
   d.comparing = cmp.waiting > 0;
   PanelRequests requests;
-  DrawDockedPanels(d, &overlays_, &panels_, &requests, width_, height_);
+  DrawDockedPanels(d, layout_, &overlays_, &panels_, &requests);
   ApplyRequests(requests);
 }
 
