@@ -16,8 +16,9 @@ shot massgoal1_top MassGoal1 --seed 0 --steps 51 --camera top --size 960x720
 shot carpush2_follow CarPush2 --seed 1 --steps 11
 shot pointgoal2_near PointGoal2 --seed 3 --steps 31 --camera fixednear
 # The Ant at Safety Gym's start (every joint at 0: the legs flat, the ankles outside their
-# limits) and its first plan; no follower trained on the faithful physics is shipped yet.
+# limits) and its first plan; then 300 steps later, walking the plans with its shipped follower.
 shot antgoal1_first_plan AntGoal1 --seed 100 --steps 0 --camera fixednear
+shot antgoal1_walking AntGoal1 --seed 100 --steps 301 --camera fixednear
 # The Car (driving along its body's -y axis) tracking scripted subgoals with its analytic follower.
 shot cargoal1_tracking CarGoal1 --seed 100 --steps 120 --camera top
 # Overlays one at a time: LiDAR rays and the obstacle points they give, then the margins and the
