@@ -92,6 +92,7 @@ void RenderSession::RenderFrame(std::vector<uint8_t>* rgb) {
     ui::OverlaySet shown = choice_.overlays;
     ui::PanelData panel_data = ui::PanelDataFromRunner(runner_, data, history_);
     panel_data.seed = seed_;
+    ui::UseFontScale(layout.font_scale);
     // ImGui lays new windows out over their first frame: the first image is drawn twice.
     for (int pass = imgui_frames_ == 0 ? 0 : 1; pass < 2; ++pass) {
       imgui_->BeginFrame(choice_.width, choice_.height, 1.0f / 30.0f);

@@ -13,6 +13,7 @@
 #include "engine/loop/semdp_runner.h"
 #include "ui/headless/osmesa_context.h"
 #include "ui/panels/docked_panels.h"
+#include "ui/panels/font_atlas.h"
 #include "ui/panels/imgui_layer.h"
 #include "ui/render/scene_renderer.h"
 

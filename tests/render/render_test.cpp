@@ -2,6 +2,7 @@
 // them and vanish when switched off, the heat map stays under the margin rings, and the
 // screenshot and record commands produce what they promise. No display, no GPU.
 #include <gtest/gtest.h>
+#include <imgui.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -14,6 +15,8 @@
 #include "test_util.h"
 #include "ui/headless/osmesa_context.h"
 #include "ui/io/image_io.h"
+#include "ui/panels/font_atlas.h"
+#include "ui/panels/imgui_layer.h"
 #include "ui/render/overlay_geoms.h"
 #include "ui/render/scene_renderer.h"
 
@@ -298,6 +301,33 @@ TEST(RecordCommand, MissingFfmpegOrUnwritablePathFailsBeforeAnyWork) {
   const auto r = testing::RunSemdp("record PointGoal1 --frames 5 --out /nonexistent/dir/v.mp4");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("/nonexistent/dir"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace semdp::ui
+
+namespace semdp::ui {
+namespace {
+
+// The panels' font is rasterised at the layout's size: 13 px at scale 1, round(13 * 1.5) = 20 px
+// at 1080p; the atlas is rebuilt only when that size changes, and text measures its size.
+TEST(FontAtlas, IsBuiltAtTheLayoutsSizeAndOnlyWhenItChanges) {
+  unsetenv("DISPLAY");
+  OsMesaContext gl(320, 240);
+  ImGuiLayer layer;
+  EXPECT_EQ(FontPxFor(1.0f), 13);
+  EXPECT_EQ(FontPxFor(1.5f), 20);
+  EXPECT_FALSE(UseFontScale(1.0f));  // the built-in 13 px
+  EXPECT_EQ(AtlasFontPx(), 13);
+  EXPECT_TRUE(UseFontScale(1.5f));
+  EXPECT_EQ(AtlasFontPx(), 20);
+  EXPECT_FALSE(UseFontScale(1.52f));  // 19.76 px: still 20
+  layer.BeginFrame(320, 240, 1.0f / 30);
+  EXPECT_EQ(ImGui::GetFontSize(), 20);
+  EXPECT_EQ(ImGui::CalcTextSize("Hg").y, 20);
+  layer.DiscardFrame();
+  EXPECT_TRUE(UseFontScale(0.75f));  // 9.75 px: 10
+  EXPECT_EQ(AtlasFontPx(), 10);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include "ui/panels/controls_panel.h"
 #include "ui/panels/episode_panels.h"
+#include "ui/panels/font_atlas.h"
 #include "ui/panels/planner_panels.h"
 
 namespace semdp::ui {
@@ -43,7 +44,8 @@ void Help(const PixelRect& view) {
 
 void DrawDockedPanels(const PanelData& d, const DockLayout& layout, OverlaySet* overlays,
                       PanelState* state, PanelRequests* out) {
-  ImGui::GetIO().FontGlobalScale = layout.font_scale;
+  // Sharp when the caller built the atlas at this scale (UseFontScale), scaled up otherwise.
+  ImGui::GetIO().FontGlobalScale = FontPxFor(layout.font_scale) / AtlasFontPx();
   ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0.09f, 0.09f, 0.11f, 1.0f));
   if (layout.left_shown) {
     const ImVec2 size = BeginDock("##controls", layout.left);

@@ -9,8 +9,9 @@
 namespace semdp::ui {
 
 // Inside an ImGui frame, at `layout` (ComputeDockLayout of state->dock, computed once per frame
-// by the caller, who also draws the scene in its view). Sets the font scale for the layout; a
-// column the user resized is kept in state->dock (used from the next frame on).
+// by the caller, who also draws the scene in its view, and calls UseFontScale(layout.font_scale)
+// before the frame for sharp text). A column the user resized is kept in state->dock (used from
+// the next frame on).
 void DrawDockedPanels(const PanelData& d, const DockLayout& layout, OverlaySet* overlays,
                       PanelState* state, PanelRequests* out);
 

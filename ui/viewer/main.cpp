@@ -18,6 +18,7 @@
 #include "engine/env/env_spec.h"
 #include "engine/learn/learned_follower.h"
 #include "ui/io/image_io.h"
+#include "ui/panels/font_atlas.h"
 #include "ui/render/gl_headers.h"
 #include "ui/session/input_script.h"
 #include "ui/viewer/viewer_app.h"
@@ -188,6 +189,7 @@ int Run(int argc, char** argv) {
       const bool held = next_event < script.size() && script[next_event].frame <= frame;
       app.Update(!held);
       app.Render();
+      ui::UseFontScale(app.view_layout().font_scale);  // between frames: may rebuild the atlas
       ImGui_ImplOpenGL2_NewFrame();
       ImGui_ImplGlfw_NewFrame();
       ImGui::NewFrame();

@@ -48,6 +48,7 @@ class ViewerApp {
   const ViewerSession& session() const { return session_; }
   // The rectangle the scene is drawn in this frame (window pixels, y from the top).
   PixelRect view() const { return layout_.view; }
+  const DockLayout& view_layout() const { return layout_; }  // this frame's, set by Render
 
  private:
   bool FloorPoint(double x, double y, Vec2* world);
