@@ -230,7 +230,15 @@ TEST(LoopControls, EachWritesItsOwnFieldAndRefusesOutOfRangeValues) {
     if (c.integer) {
       EXPECT_THROW(SetLoopControl(c, v + 0.5, &s), Error) << c.name;
     }
+    // A control whose 0 means "no limit" takes 0, and its slider starts above it.
+    if (c.zero_means != nullptr) {
+      SetLoopControl(c, 0, &s);
+      EXPECT_EQ(c.get(s), 0) << c.name;
+      EXPECT_GT(c.slider_lo, 0) << c.name;
+    }
   }
+  EXPECT_STREQ(FindLoopControl("time_limit")->zero_means, "none");
+  EXPECT_EQ(FindLoopControl("eps")->zero_means, nullptr);
   EXPECT_EQ(FindLoopControl("nope"), nullptr);
   EXPECT_EQ(FindLoopControl("eps")->group, ControlGroup::kPlanner);
   EXPECT_EQ(FindLoopControl("d_min")->group, ControlGroup::kFollower);

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <stdlib.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <thread>
@@ -217,6 +218,21 @@ TEST(ViewerSession, SwitchingEnvironmentBuildsFirstAndABadNameChangesNothing) {
   EXPECT_EQ(s.timeline().size(), 1);
   Frame(&s);
   EXPECT_TRUE(s.runner().has_plan());
+  // The subgoal choices follow the environment: the built-in ones, then the policies shipped
+  // for it, each labelled by its file name.
+  const std::vector<std::string> builtin = {"mouse", "scripted", "random"};
+  EXPECT_EQ(s.policy_choices(), builtin);
+  EXPECT_EQ(s.policy_labels(), builtin);
+  s.AdoptEnv(s.PrepareEnv("MassPush1"));
+  const std::string shipped =
+      std::filesystem::weakly_canonical(AssetPath("policies/MassPush1-semdp-9M-seed0.bin"))
+          .string();
+  const std::vector<std::string>& choices = s.policy_choices();
+  ASSERT_EQ(s.policy_labels().size(), choices.size());
+  const auto at = std::find(choices.begin(), choices.end(), shipped);
+  ASSERT_NE(at, choices.end());
+  EXPECT_EQ(s.policy_labels()[at - choices.begin()], "MassPush1-semdp-9M-seed0.bin");
+  EXPECT_EQ(std::vector<std::string>(choices.begin(), choices.begin() + 3), builtin);
 }
 
 TEST(PersistedSettings, RoundTripsAndToleratesOldOrCorruptFiles) {

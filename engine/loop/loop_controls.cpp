@@ -45,7 +45,7 @@ const std::vector<LoopControl>& LoopControls() {
       // 0: no limit. The slider starts above 0 (a limit of 0.01 s would stop every plan).
       {ControlGroup::kPlanner, "time_limit", "time limit s", "%.2f", false, 0, 60, 0.05, 10,
        nullptr, [](const LoopSettings& s) { return s.planner.time_limit_s; },
-       [](LoopSettings* s, double v) { s->planner.time_limit_s = v; }},
+       [](LoopSettings* s, double v) { s->planner.time_limit_s = v; }, "none"},
       {ControlGroup::kFollower, "d_min", "d_min m", "%.3f", false, 0.01, 2, 0.05, 0.6, nullptr,
        [](const LoopSettings& s) { return s.tracking_min_dist_m; },
        [](LoopSettings* s, double v) { s->tracking_min_dist_m = v; }},

@@ -23,6 +23,7 @@ struct LoopControl {
   bool (*applies)(Robot);       // null: every robot (the gains of one follower kind otherwise)
   double (*get)(const LoopSettings&);
   void (*set)(LoopSettings*, double);
+  const char* zero_means = nullptr;  // the slider's text for 0 when 0 is not a value ("none")
 };
 
 // In the panels' order.

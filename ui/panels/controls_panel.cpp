@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "engine/core/error.h"
 #include "engine/loop/loop_controls.h"
 
 namespace semdp::ui {
@@ -29,15 +30,17 @@ bool ControlSliders(ControlGroup group, Robot robot, LoopSettings* s) {
       next = i;
     } else {
       float f = static_cast<float>(v);
-      // A limit of 0 is none (time_limit): say so rather than print 0.
       moved = ImGui::SliderFloat(c.label, &f, static_cast<float>(c.slider_lo),
                                  static_cast<float>(c.slider_hi),
-                                 v == 0 && c.lo == 0 && c.slider_lo > 0 ? "none" : c.format);
+                                 v == 0 && c.zero_means != nullptr ? c.zero_means : c.format);
       next = f;
     }
-    if (moved && next >= c.lo && next <= c.hi) {  // ctrl+click can type any number
-      c.set(s, next);
+    if (!moved) continue;
+    // Ctrl+click can type any number; the table's limits decide, as for a script.
+    try {
+      SetLoopControl(c, next, s);
       changed = true;
+    } catch (const Error&) {
     }
   }
   return changed;
@@ -71,16 +74,17 @@ void EnvironmentSection(const PanelData& d, PanelState* state, PanelRequests* ou
 }
 
 void PolicySection(const PanelData& d, PanelRequests* out) {
-  // Long checkpoint paths show as their file names.
-  std::vector<std::string> labels;
-  int current = 0;
-  for (size_t i = 0; i < d.policy_choices.size(); ++i) {
-    labels.push_back(std::filesystem::path(d.policy_choices[i]).filename().string());
+  // The labels are the choices' short forms (a checkpoint's file name), one per choice.
+  int current = -1;
+  for (size_t i = 0; i < d.policy_choices.size(); ++i)
     if (d.policy_choices[i] == d.policy_name) current = static_cast<int>(i);
-  }
-  if (ImGui::BeginCombo("subgoals", labels.empty() ? "" : labels[current].c_str())) {
-    for (size_t i = 0; i < labels.size(); ++i)
-      if (ImGui::Selectable(labels[i].c_str(), static_cast<int>(i) == current))
+  const bool labelled = d.policy_labels.size() == d.policy_choices.size();
+  const std::string preview = current >= 0 && labelled
+                                  ? d.policy_labels[current]
+                                  : std::filesystem::path(d.policy_name).filename().string();
+  if (ImGui::BeginCombo("subgoals", preview.c_str())) {
+    for (size_t i = 0; labelled && i < d.policy_choices.size(); ++i)
+      if (ImGui::Selectable(d.policy_labels[i].c_str(), static_cast<int>(i) == current))
         out->policy = d.policy_choices[i];
     ImGui::EndCombo();
   }

@@ -17,7 +17,6 @@ PanelData PanelDataFromRunner(const SemdpRunner& runner, const OverlayData& fram
   d.plans = runner.plans();
   d.seed = 0;
   d.policy_name = frame.policy_name;
-  d.policy_choices = {frame.policy_name};
   d.current_step = runner.env().step_count();
   d.timeline_steps = d.current_step + 1;
   return d;

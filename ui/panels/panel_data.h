@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -34,7 +35,9 @@ struct PanelData {
   double planning_ms = 0, frames_per_s = 0;
   int speed = 1;
   uint64_t seed = 0;
-  std::vector<std::string> policy_choices;
+  // The subgoal sources to pick from and their labels (a checkpoint's file name); kept by the
+  // caller. Empty: the panel shows policy_name only.
+  std::span<const std::string> policy_choices, policy_labels;
   std::string policy_name, error;
   // The lambda round and iterate picked (-1: none).
   int selected_round = -1, selected_iterate = -1;

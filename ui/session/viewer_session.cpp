@@ -165,6 +165,9 @@ void ViewerSession::AdoptPolicyName(const std::string& name) {
   if (!checkpoint_.empty() && std::find(policy_choices_.begin(), policy_choices_.end(),
                                         checkpoint_) == policy_choices_.end())
     policy_choices_.push_back(checkpoint_);
+  policy_labels_.clear();
+  for (const std::string& p : policy_choices_)
+    policy_labels_.push_back(std::filesystem::path(p).filename().string());
 }
 
 std::string ViewerSession::policy_label() const {

@@ -116,6 +116,8 @@ class ViewerSession {
   void Select(int round, int iterate) { sel_round_ = round, sel_iter_ = iterate; }
   // mouse | scripted | random, the shipped policies for this environment, the given checkpoint.
   const std::vector<std::string>& policy_choices() const { return policy_choices_; }
+  // The choices as the panel shows them: a checkpoint by its file name.
+  const std::vector<std::string>& policy_labels() const { return policy_labels_; }
   // One line of the --log (the window adds frame, frame_ms and the view rectangle).
   Json FrameLog() const;
 
@@ -137,6 +139,7 @@ class ViewerSession {
   std::string policy_name_;
   std::string checkpoint_;                     // a trained policy given by path
   std::vector<std::string> policy_choices_;    // updated by AdoptPolicyName
+  std::vector<std::string> policy_labels_;     // one per choice
   std::vector<std::string> shipped_policies_;  // assets/policies/*.bin
   EpisodeHistory history_;
   EpisodeTimeline timeline_;

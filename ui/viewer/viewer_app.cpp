@@ -263,6 +263,7 @@ void ViewerApp::BuildGui() {
   d.speed = session_.speed();
   d.seed = session_.seed();
   d.policy_choices = session_.policy_choices();
+  d.policy_labels = session_.policy_labels();
   d.policy_name = session_.policy_name();
   d.error = session_.error();
   d.selected_round = session_.selected_round();
