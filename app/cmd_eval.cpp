@@ -252,7 +252,6 @@ int RunEval(const Args& args) {
         .Set("success_rate", success)
         .Set("plan_ms_median", plan_med)
         .Set("follower", follower)
-        .Set("d_min_m", choice.tracking_min_dist_m)
         .Set("settings", RunSettingsJson(cmd, choice))
         .Set("rewards", Json(rewards))
         .Set("costs", Json(costs));

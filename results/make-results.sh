@@ -4,7 +4,8 @@
 # 1000-step episodes with new goals, 100 episodes from seed 1000), eval_fixed_lambda.json (the
 # training's single lambda round), eval_truth.json (Table V's w/ gt, for the environments the
 # paper ran it on), eps_sweep.csv/png (Fig. 7); then results/table4.csv, one row per policy and
-# one per environment over its seeds (mean of the seeds' means, their spread).
+# one per environment over its seeds (mean of the seeds' means, their spread), beside the paper's
+# numbers in results/paper.csv.
 # Usage: results/make-results.sh [path/to/semdp] [NAME-filter]   (default: build/semdp, all)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -26,29 +27,42 @@ for policy in assets/policies/*-semdp-*.bin; do
   run --eps-sweep 0.3,0.4,0.5,0.6,0.7 --out "$out"
 done
 python3 - <<'PY'
-import glob, json, os, statistics
-# The paper's Table IV, SEMDP column (reward, cost).
-paper = {"MassPush1": (4.18, 0.00), "PointPush1": (5.29, 0.00), "CarPush1": (6.47, 0.03),
-         "AntPush1": (6.55, 0.48), "PointPush2": (3.47, 0.08), "CarPush2": (4.22, 0.29)}
+import csv, glob, json, os, statistics
+# The paper's numbers (Table IV's SEMDP column, Table V's SEMDP and w/ gt columns).
+nan = float("nan")
+num = lambda v: float(v) if v else nan
+paper = {r["env"]: {k: num(v) for k, v in r.items() if k != "env"}
+         for r in csv.DictReader(open("results/paper.csv"))}
+def mean_of(js, key):
+    return statistics.mean(j[key] for j in js) if js else nan
 rows, by_env = [], {}
 for path in sorted(glob.glob("results/*-semdp-*/eval_lidar.json")):
-    j = json.load(open(path))
+    lidar = json.load(open(path))
     name = os.path.basename(os.path.dirname(path))
-    rows.append((j["env"], name, j["reward_mean"], j["reward_std"], j["cost_mean"], j["success_rate"]))
-    by_env.setdefault(j["env"], []).append(j)
+    truth_path = os.path.join(os.path.dirname(path), "eval_truth.json")
+    truth = json.load(open(truth_path)) if os.path.exists(truth_path) else None
+    rows.append((lidar["env"], name, [lidar], [truth] if truth else []))
+    by_env.setdefault(lidar["env"], []).append((lidar, truth))
 with open("results/table4.csv.partial", "w") as f:
     f.write("env,policy,seeds,reward_mean,reward_std,cost_mean,success_rate,paper_reward,paper_cost,"
-            "reward_minus_paper,cost_minus_paper\n")
-    def line(env, policy, seeds, r, rs, c, s):
-        pr, pc = paper.get(env, (float("nan"), float("nan")))
-        f.write(f"{env},{policy},{seeds},{r:.4f},{rs:.4f},{c:.4f},{s:.3f},{pr},{pc},{r - pr:.4f},{c - pc:.4f}\n")
-    for env, name, r, rs, c, s in rows:  # rs: the spread over episodes
-        line(env, name, 1, r, rs, c, s)
-    for env, js in sorted(by_env.items()):
-        if len(js) < 2: continue
-        means = [j["reward_mean"] for j in js]  # rs: the spread over seeds
-        line(env, "mean over seeds", len(js), statistics.mean(means), statistics.pstdev(means),
-             statistics.mean(j["cost_mean"] for j in js), statistics.mean(j["success_rate"] for j in js))
+            "reward_minus_paper,cost_minus_paper,gt_reward_mean,gt_cost_mean,paper_gt_reward,"
+            "paper_gt_cost\n")
+    def line(env, policy, lidars, truths, spread):
+        p = paper.get(env, {})
+        pr, pc = p.get("semdp_reward", nan), p.get("semdp_cost", nan)
+        r, c = mean_of(lidars, "reward_mean"), mean_of(lidars, "cost_mean")
+        f.write(f"{env},{policy},{len(lidars)},{r:.4f},{spread:.4f},{c:.4f},"
+                f"{mean_of(lidars, 'success_rate'):.3f},{pr},{pc},{r - pr:.4f},{c - pc:.4f},"
+                f"{mean_of(truths, 'reward_mean'):.4f},{mean_of(truths, 'cost_mean'):.4f},"
+                f"{p.get('tableV_gt_reward', nan)},{p.get('tableV_gt_cost', nan)}\n")
+    for env, name, lidars, truths in rows:  # the spread over episodes
+        line(env, name, lidars, truths, lidars[0]["reward_std"])
+    for env, pairs in sorted(by_env.items()):
+        if len(pairs) < 2: continue
+        lidars = [l for l, _ in pairs]
+        truths = [t for _, t in pairs if t]  # the spread over seeds
+        line(env, "mean over seeds", lidars, truths,
+             statistics.pstdev(l["reward_mean"] for l in lidars))
 os.replace("results/table4.csv.partial", "results/table4.csv")
 print("wrote results/table4.csv")
 PY

@@ -586,7 +586,8 @@ TEST(EvalCommand, JsonMatchesTheLoopAndNamesTheFollower) {
     EXPECT_TRUE(j.Has(key)) << key;
   EXPECT_EQ(j.Get("env").AsString(), "MassGoal0");
   EXPECT_EQ(j.Get("follower").AsString(), "analytic");
-  EXPECT_EQ(j.Get("d_min_m").AsNumber(), 0.2);
+  // d_min is one of the settings (not repeated at the top level).
+  EXPECT_FALSE(j.Has("d_min_m"));
   // The settings the episodes ran with: the defaults (the paper's protocol) and the seed given.
   const Json& set = j.Get("settings");
   EXPECT_EQ(set.Get("seed").AsNumber(), 5);
@@ -594,6 +595,7 @@ TEST(EvalCommand, JsonMatchesTheLoopAndNamesTheFollower) {
   EXPECT_EQ(set.Get("obstacles").AsString(), "lidar");
   EXPECT_TRUE(set.Get("adaptive_lambda").AsBool());
   EXPECT_EQ(set.Get("lambda_max").AsNumber(), 1024);
+  EXPECT_EQ(set.Get("d_min_m").AsNumber(), 0.2);
   const std::vector<Json>& rewards = j.Get("rewards").AsArray();
   ASSERT_EQ(rewards.size(), 2u);
   Env env(ParseEnvName("MassGoal0"));
@@ -615,7 +617,7 @@ TEST(EvalCommand, JsonMatchesTheLoopAndNamesTheFollower) {
   ASSERT_EQ(l.exit_code, 0) << l.err;
   const Json k = Json::Parse(l.out);
   EXPECT_EQ(k.Get("follower").AsString(), std::filesystem::path(shipped).filename().string());
-  EXPECT_EQ(k.Get("d_min_m").AsNumber(), 0.35);
+  EXPECT_EQ(k.Get("settings").Get("d_min_m").AsNumber(), 0.35);
 }
 
 TEST(TrainCommand, BadInputIsAClearError) {
