@@ -79,7 +79,8 @@ add_custom_target(semdp_layering ALL
                           -P ${CMAKE_SOURCE_DIR}/cmake/check-layers.cmake
                   COMMENT "Checking the module layering" VERBATIM)
 
-semdp_module(core engine/core LIBS Eigen3::Eigen PkgConfig::STB)
+find_package(Threads REQUIRED)
+semdp_module(core engine/core LIBS Eigen3::Eigen PkgConfig::STB Threads::Threads)
 target_compile_definitions(semdp_core PUBLIC SEMDP_SOURCE_ROOT="${SEMDP_SOURCE_ROOT}")
 semdp_module(env engine/env DEPS core LIBS mujoco::mujoco)
 semdp_module(planner engine/planner DEPS env LIBS PkgConfig::IPOPT)

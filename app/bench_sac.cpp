@@ -33,8 +33,8 @@ int BenchSac(const Args& args) {
   cli::Command cmd(
       "bench sac",
       "SAC updates per second (twin critics, actor, temperature, targets) at the\n"
-      "PointPush1 observation size, and the float GEMM rate of this machine in the\n"
-      "same run as the baseline.",
+      "PointPush1 observation size, on one thread and with the twin critics on two (train\n"
+      "--threads 2), and the float GEMM rate of this machine in the same run as the baseline.",
       {},
       {{"batch", "B", "minibatch size (1..65536)", "256"},
        {"hidden", "H", "hidden units per layer, two layers (1..4096)", "256"},
@@ -47,7 +47,6 @@ int BenchSac(const Args& args) {
   c.batch = cmd.GetInt("batch", 1, static_cast<int>(learn::kMaxBatch));
   c.hidden = cmd.GetInt("hidden", 1, static_cast<int>(learn::kMaxHidden));
   const int n = cmd.GetInt("updates", 1, 1000000);
-  learn::SacAgent agent(c, 1);
   learn::ReplayBuffer buf(c.obs_dim, c.act_dim, 20000);
   Rng rng(2);
   for (int i = 0; i < 20000; ++i) {
@@ -57,20 +56,29 @@ int BenchSac(const Args& args) {
     for (double& v : a) v = rng.Uniform(-1, 1);
     buf.Add(o, a, rng.Uniform(-1, 1), o2, false);
   }
-  for (int i = 0; i < 20; ++i) agent.Update(buf.Sample(c.batch, &rng));
-  std::vector<double> per_update;
-  const double t0 = NowSeconds();
-  for (int i = 0; i < n; ++i) {
-    const learn::Batch b = buf.Sample(c.batch, &rng);
-    const double t = NowSeconds();
-    agent.Update(b);
-    per_update.push_back(NowSeconds() - t);
-    if ((i + 1) % 50 == 0)
-      std::fprintf(stderr, "\rbench sac: %d/%d updates, ETA %.0f s   ", i + 1, n,
-                   (NowSeconds() - t0) / (i + 1) * (n - i - 1));
-  }
+  // Median seconds per update with the twin critics on `threads` threads; the same batches
+  // for both (the sampler's seed is reset).
+  auto seconds_per_update = [&](int threads) {
+    learn::SacAgent agent(c, 1, threads);
+    Rng sampler(3);
+    for (int i = 0; i < 20; ++i) agent.Update(buf.Sample(c.batch, &sampler));
+    std::vector<double> per_update;
+    const double t0 = NowSeconds();
+    for (int i = 0; i < n; ++i) {
+      const learn::Batch b = buf.Sample(c.batch, &sampler);
+      const double t = NowSeconds();
+      agent.Update(b);
+      per_update.push_back(NowSeconds() - t);
+      if ((i + 1) % 50 == 0)
+        std::fprintf(stderr, "\rbench sac: %d thread%s, %d/%d updates, ETA %.0f s   ", threads,
+                     threads == 1 ? "" : "s", i + 1, n,
+                     (NowSeconds() - t0) / (i + 1) * (n - i - 1));
+    }
+    return Median(per_update);
+  };
+  const double ups = 1.0 / seconds_per_update(1);
+  const double ups2 = 1.0 / seconds_per_update(2);
   std::fprintf(stderr, "\n");
-  const double ups = 1.0 / Median(per_update);
 
   // Flops per update: target actor + 2 target critics forward; 2 critics forward + backward
   // (x3); actor forward + backward (x3) and 2 critics forward + backward through the action.
@@ -100,6 +108,8 @@ int BenchSac(const Args& args) {
     j.Set("updates_per_s", ups)
         .Set("batch", B)
         .Set("hidden", H)
+        .Set("updates_per_s_2_threads", ups2)
+        .Set("two_threads_ratio", ups2 / ups)
         .Set("gflop_per_update", flops / 1e9)
         .Set("achieved_gflops", achieved)
         .Set("gemm_gflops", gemm_gflops)
@@ -110,6 +120,8 @@ int BenchSac(const Args& args) {
     std::printf("bench sac: obs %d, action %d, batch %d, hidden %d (%s)\n", c.obs_dim, c.act_dim, B,
                 H, learn::BlasSummary().c_str());
     std::printf("  updates/s (median)         %8.1f\n", ups);
+    std::printf("  updates/s, twin critics on 2 threads %8.1f (%.2fx; the same results)\n", ups2,
+                ups2 / ups);
     std::printf("  flop per update            %8.3f G\n", flops / 1e9);
     std::printf("  achieved                   %8.1f GFLOPS\n", achieved);
     std::printf("  baseline: Eigen %dx%d x %dx%d GEMM %6.1f GFLOPS (ratio %.2f)\n", H, H, H, B,

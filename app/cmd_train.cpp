@@ -56,11 +56,17 @@ void ReportEnd(bool finished, const learn::TrainOptions& o, const char* command)
         command, o.out_dir.c_str());
 }
 
+// The kernels and the update's threads, for the banner.
+std::string RunThreadsSummary(const learn::TrainOptions& o) {
+  return learn::BlasSummary() + (o.threads == 2 ? ", twin critics on 2 threads" : "");
+}
+
 // The options both training commands read the same way (their defaults differ).
 void ReadRunOptions(const cli::Command& cmd, learn::TrainOptions* o) {
   o->env_steps = cmd.GetInt64("steps", 1, 1000000000000LL);
   o->seed = static_cast<uint64_t>(cmd.GetInt64("seed", 0));
   o->resume = cmd.Has("resume");
+  o->threads = cmd.GetInt("threads", 1, 2);
   o->eval_every = cmd.GetInt64("eval-every", 0, 1000000000000LL);
   o->eval_episodes = cmd.GetInt("eval-episodes", 1, 1000);
   o->checkpoint_every = cmd.GetInt64("checkpoint-every", 1, 1000000000000LL);
@@ -80,6 +86,7 @@ int RunTrain(const Args& args) {
       {"out", "DIR", "run directory: log.csv, checkpoint.bin, replay.bin, curves.png",
        "runs/ENV-METHOD-SEED"},
       {"resume", "", "continue the run in DIR from its checkpoint", ""},
+      {"threads", "N", "1 | 2: the SAC update's twin critics on two cores (same results)", "1"},
       {"eval-every", "N", "env steps between evaluations (0: none)", "100000"},
       {"eval-episodes", "N", "episodes per evaluation (mean action, adaptive lambda)", "5"},
       {"checkpoint-every", "N", "env steps between checkpoints (at the next episode end)",
@@ -125,7 +132,7 @@ int RunTrain(const Args& args) {
     std::fprintf(stderr, "train: %s, method %s, seed %llu, to %lld env steps, run in %s (%s)\n",
                  o.env.c_str(), learn::MethodName(o.method),
                  static_cast<unsigned long long>(o.seed), o.env_steps, o.out_dir.c_str(),
-                 learn::BlasSummary().c_str());
+                 RunThreadsSummary(o).c_str());
   };
   const bool finished = trainer.Run([&](const learn::TrainProgress& p) {
     print_banner();
@@ -155,6 +162,7 @@ int RunTrainFollower(const Args& args) {
        {"out", "DIR", "run directory: log.csv, checkpoint.bin, replay.bin, curves.png",
         "runs/follower-ROBOT-SEED"},
        {"resume", "", "continue the run in DIR from its checkpoint", ""},
+       {"threads", "N", "1 | 2: the SAC update's twin critics on two cores (same results)", "1"},
        {"eval-every", "N", "env steps between evaluations (0: none)", "50000"},
        {"eval-episodes", "N", "episodes per evaluation (mean action)", "3"},
        {"checkpoint-every", "N", "env steps between checkpoints (at the next episode end)",
@@ -184,7 +192,7 @@ int RunTrainFollower(const Args& args) {
     banner = true;
     std::fprintf(stderr, "train-follower: %s, seed %llu, to %lld env steps, run in %s (%s)\n",
                  robot.c_str(), static_cast<unsigned long long>(o.seed), o.env_steps,
-                 o.out_dir.c_str(), learn::BlasSummary().c_str());
+                 o.out_dir.c_str(), RunThreadsSummary(o).c_str());
   };
   const bool finished = trainer.Run([&](const learn::TrainProgress& p) {
     print_banner();

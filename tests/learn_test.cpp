@@ -287,6 +287,13 @@ TEST(Trainer, ShortSemdpRunLogsCheckpointsAndResumesExactly) {
   EXPECT_EQ(replay.Load(dir + "/replay.bin"), 3000);
   EXPECT_GT(replay.size(), 250);
   EXPECT_LE(replay.size(), 300);
+  // The twin critics on two threads (train --threads 2): the same run, bit for bit.
+  TrainOptions two = ShortRun(dir2, 3000);
+  two.threads = 2;
+  Trainer(two).Run([](const TrainProgress&) {});
+  EXPECT_EQ(LogRows(dir2), rows);
+  EXPECT_EQ(RunWeights(dir2), RunWeights(dir));
+  std::filesystem::remove_all(dir2);
   // A stop request is honoured at the next episode end (here: the first), with a checkpoint.
   TrainOptions stop = ShortRun(dir2, 4000);
   stop.stop_requested = [] { return true; };

@@ -215,7 +215,7 @@ TEST(ReplayBuffer, OverwritesTheOldestAndSamplesStoredTransitions) {
 // A one-step problem: reward = -(a - 0.5)^2 whatever the observation, gamma 0. SAC must learn
 // a mean action near 0.5 (the entropy bonus pulls it only slightly toward 0).
 TEST(SacAgent, LearnsABanditAndIsDeterministicForASeed) {
-  auto train = [](uint64_t seed) {
+  auto train = [](uint64_t seed, int threads) {
     SacConfig c;
     c.obs_dim = 2;
     c.act_dim = 1;
@@ -223,7 +223,7 @@ TEST(SacAgent, LearnsABanditAndIsDeterministicForASeed) {
     c.gamma = 0.0;
     c.batch = 64;
     c.lr = 3e-3;
-    SacAgent agent(c, seed);
+    SacAgent agent(c, seed, threads);
     ReplayBuffer buf(2, 1, 5000);
     Rng rng(seed + 100);
     for (int i = 0; i < 1500; ++i) {
@@ -232,11 +232,20 @@ TEST(SacAgent, LearnsABanditAndIsDeterministicForASeed) {
       buf.Add(obs, a, -(a[0] - 0.5) * (a[0] - 0.5), obs, true);
       if (buf.size() >= 64) agent.Update(buf.Sample(64, &agent.rng()));
     }
-    return agent.Act({0.2, -0.3}, true)[0];
+    std::vector<Mat<float>> weights;  // every matrix and bias vector, with Adam's moments
+    for (const Mat<float>* m : agent.StateMatrices()) weights.push_back(*m);
+    for (const Vec<float>* v : agent.StateVectors()) weights.push_back(*v);
+    return std::make_pair(agent.Act({0.2, -0.3}, true)[0], weights);
   };
-  const double a = train(1);
+  const auto [a, state] = train(1, 1);
   EXPECT_NEAR(a, 0.5, 0.12);
-  EXPECT_EQ(train(1), a);
+  EXPECT_EQ(train(1, 1).first, a);
+  // The twin critics on two threads: the same agent bit for bit (weights and Adam moments).
+  const auto [a2, state2] = train(1, 2);
+  EXPECT_EQ(a2, a);
+  ASSERT_EQ(state2.size(), state.size());
+  for (size_t i = 0; i < state.size(); ++i) EXPECT_TRUE(state2[i] == state[i]) << "matrix " << i;
+  EXPECT_THROW(SacAgent(SmallConfig(), 0, 3), Error);
   EXPECT_THROW(SacAgent(SmallConfig(), 0).Act({1, 2, std::nan(""), 4}, true), Error);
 }
 

@@ -6,7 +6,7 @@
 
 namespace semdp::learn {
 
-SacAgent::SacAgent(const SacConfig& c, uint64_t seed)
+SacAgent::SacAgent(const SacConfig& c, uint64_t seed, int threads)
     : config_(c),
       rng_(seed),
       nets_(c, &rng_),
@@ -15,6 +15,8 @@ SacAgent::SacAgent(const SacConfig& c, uint64_t seed)
       q2_opt_(&nets_.q2, c.lr),
       log_alpha_(std::log(c.initial_alpha)),
       alpha_opt_(c.lr) {
+  if (threads != 1 && threads != 2) ThrowBadInput("SAC runs on 1 or 2 threads");
+  pair_ = std::make_unique<PairRunner>(threads == 2);
   if (c.obs_dim < 1 || c.act_dim < 1 || c.hidden < 1 || c.batch < 1)
     ThrowBadInput("SAC needs positive observation, action, hidden and batch sizes");
   if (!(c.initial_alpha > 0)) ThrowBadInput("SAC's initial temperature must be positive");
@@ -48,20 +50,24 @@ std::vector<double> SacAgent::Act(const std::vector<double>& obs, bool determini
 SacStats SacAgent::Update(const Batch& b) {
   const int batch = static_cast<int>(b.obs.cols());
   const float alpha = static_cast<float>(std::exp(log_alpha_));
+  PairRunner& pair = *pair_;
+  const auto both = [&pair](const std::function<void()>& f, const std::function<void()>& g) {
+    pair.Run(f, g);
+  };
   SacStats st;
   st.critic_loss = CriticLossAndGrad<float>(&nets_, b.obs, b.action, b.reward, b.next_obs, b.done,
                                             Noise(config_.act_dim, batch), alpha,
-                                            static_cast<float>(config_.gamma));
-  q1_opt_.Step();
-  q2_opt_.Step();
+                                            static_cast<float>(config_.gamma), both);
+  both([this] { q1_opt_.Step(); }, [this] { q2_opt_.Step(); });
   float mean_log_prob = 0;
-  st.actor_loss =
-      ActorLossAndGrad<float>(&nets_, b.obs, Noise(config_.act_dim, batch), alpha, &mean_log_prob);
+  st.actor_loss = ActorLossAndGrad<float>(&nets_, b.obs, Noise(config_.act_dim, batch), alpha,
+                                          &mean_log_prob, both);
   actor_opt_.Step();
   // Temperature: L = -log_alpha (log pi + target entropy), so dL/dlog_alpha = -(E log pi + H).
   log_alpha_ = alpha_opt_.Step(log_alpha_, -(mean_log_prob + config_.TargetEntropy()));
-  nets_.q1_target.Polyak(nets_.q1, static_cast<float>(config_.tau));
-  nets_.q2_target.Polyak(nets_.q2, static_cast<float>(config_.tau));
+  const float tau = static_cast<float>(config_.tau);
+  both([&] { nets_.q1_target.Polyak(nets_.q1, tau); },
+       [&] { nets_.q2_target.Polyak(nets_.q2, tau); });
   ++updates_;
   st.alpha = std::exp(log_alpha_);
   st.entropy = -mean_log_prob;

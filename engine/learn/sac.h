@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/core/pair_runner.h"
 #include "engine/core/rng.h"
 #include "engine/learn/adam.h"
 #include "engine/learn/mlp.h"
@@ -51,47 +52,63 @@ Mat<T> Stack(const Mat<T>& top, const Mat<T>& bottom) {
 }
 
 // ---- losses ----
+// The twin critics' passes are independent; `both(f, g)` runs two such pieces of work (in order
+// here, at once with a PairRunner). The results do not depend on which: each piece touches its
+// own network, and the sums over both are taken afterwards in a fixed order.
+struct InOrder {
+  template <typename F, typename G>
+  void operator()(F&& f, G&& g) const {
+    f();
+    g();
+  }
+};
+
 // Critic: y = r + gamma (1 - done) (min_j Q'_j(s', a') - alpha log pi(a'|s')), a' from the actor
 // with noise eps_next; loss = mean (Q1 - y)^2 + mean (Q2 - y)^2. Leaves gradients in q1, q2.
-template <typename T>
+template <typename T, typename Both = InOrder>
 T CriticLossAndGrad(SacNets<T>* n, const Mat<T>& obs, const Mat<T>& action, const Vec<T>& reward,
                     const Mat<T>& next_obs, const Vec<T>& done, const Mat<T>& eps_next, T alpha,
-                    T gamma) {
+                    T gamma, const Both& both = Both()) {
   const int batch = static_cast<int>(obs.cols());
   const SquashedSample<T> next = SampleSquashed<T>(n->actor.Predict(next_obs), eps_next);
   const Mat<T> next_in = Stack<T>(next_obs, next.a);
-  const Mat<T> tq1 = n->q1_target.Predict(next_in), tq2 = n->q2_target.Predict(next_in);
+  Mat<T> tq1, tq2;
+  both([&] { tq1 = n->q1_target.Predict(next_in); }, [&] { tq2 = n->q2_target.Predict(next_in); });
   Vec<T> y(batch);
   for (int b = 0; b < batch; ++b)
     y(b) = reward(b) +
            gamma * (T(1) - done(b)) * (std::min(tq1(0, b), tq2(0, b)) - alpha * next.log_prob(b));
   const Mat<T> in = Stack<T>(obs, action);
-  T loss = 0;
-  for (Mlp<T>* q : {&n->q1, &n->q2}) {
-    const Mat<T> out = q->Forward(in);
+  Vec<T> e1(batch), e2(batch);  // Q_j - y
+  auto fit = [&](Mlp<T>* q, Vec<T>* e) {
+    const Mat<T>& out = q->Forward(in);
     Mat<T> d(1, batch);
     for (int b = 0; b < batch; ++b) {
-      const T e = out(0, b) - y(b);
-      loss += e * e / batch;
-      d(0, b) = T(2) * e / batch;
+      (*e)(b) = out(0, b) - y(b);
+      d(0, b) = T(2) * (*e)(b) / batch;
     }
     q->ZeroGrad();
     q->Backward(d, true, false);
-  }
+  };
+  both([&] { fit(&n->q1, &e1); }, [&] { fit(&n->q2, &e2); });
+  T loss = 0;
+  for (const Vec<T>* e : {&e1, &e2})
+    for (int b = 0; b < batch; ++b) loss += (*e)(b) * (*e)(b) / batch;
   return loss;
 }
 
 // Actor: loss = mean (alpha log pi(a|s) - min_j Q_j(s, a)), a reparameterised with eps. Leaves
 // gradients in the actor; the critics' weight gradients are left alone. Returns the loss;
 // `mean_log_prob` receives mean log pi for the temperature.
-template <typename T>
-T ActorLossAndGrad(SacNets<T>* n, const Mat<T>& obs, const Mat<T>& eps, T alpha, T* mean_log_prob) {
+template <typename T, typename Both = InOrder>
+T ActorLossAndGrad(SacNets<T>* n, const Mat<T>& obs, const Mat<T>& eps, T alpha, T* mean_log_prob,
+                   const Both& both = Both()) {
   const int batch = static_cast<int>(obs.cols()), act = static_cast<int>(eps.rows());
   const Mat<T> head = n->actor.Forward(obs);
   const SquashedSample<T> s = SampleSquashed<T>(head, eps);
   const Mat<T> in = Stack<T>(obs, s.a);
-  const Mat<T> o1 = n->q1.Forward(in);
-  const Mat<T> o2 = n->q2.Forward(in);
+  Mat<T> o1, o2;
+  both([&] { o1 = n->q1.Forward(in); }, [&] { o2 = n->q2.Forward(in); });
   Mat<T> d1 = Mat<T>::Zero(1, batch), d2 = Mat<T>::Zero(1, batch);
   T loss = 0, lp = 0;
   for (int b = 0; b < batch; ++b) {
@@ -101,7 +118,9 @@ T ActorLossAndGrad(SacNets<T>* n, const Mat<T>& obs, const Mat<T>& eps, T alpha,
     (first ? d1 : d2)(0, b) = T(-1) / batch;
   }
   // Only the action gradient is needed from the critics here, not their weight gradients.
-  const Mat<T> g1 = n->q1.Backward(d1, false, true), g2 = n->q2.Backward(d2, false, true);
+  Mat<T> g1, g2;
+  both([&] { g1 = n->q1.Backward(d1, false, true); },
+       [&] { g2 = n->q2.Backward(d2, false, true); });
   const Mat<T> g_a = g1.bottomRows(act) + g2.bottomRows(act);
   const Vec<T> w = Vec<T>::Constant(batch, alpha / batch);
   n->actor.ZeroGrad();
@@ -117,7 +136,9 @@ struct SacStats {
 
 class SacAgent {
  public:
-  SacAgent(const SacConfig& config, uint64_t seed);
+  // threads 2: the twin critics' passes, optimiser steps and target updates run at once on two
+  // cores (PairRunner); the results are the same bit for bit as with 1.
+  SacAgent(const SacConfig& config, uint64_t seed, int threads = 1);
 
   // Mean action (deterministic) or a sample; obs of size obs_dim. Throws for NaN input.
   std::vector<double> Act(const std::vector<double>& obs, bool deterministic);
@@ -126,6 +147,7 @@ class SacAgent {
   const SacConfig& config() const { return config_; }
   double alpha() const { return std::exp(log_alpha_); }
   long long updates() const { return updates_; }
+  int threads() const { return pair_->parallel() ? 2 : 1; }
   SacNets<float>& nets() { return nets_; }
   Rng& rng() { return rng_; }
 
@@ -148,6 +170,7 @@ class SacAgent {
   double log_alpha_;
   ScalarAdam alpha_opt_;
   long long updates_ = 0;
+  std::unique_ptr<PairRunner> pair_;
 };
 
 }  // namespace semdp::learn

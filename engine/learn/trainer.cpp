@@ -7,12 +7,14 @@
 #include <cstdlib>
 #include <deque>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 #include "engine/core/clock.h"
 #include "engine/core/error.h"
 #include "engine/core/files.h"
 #include "engine/core/line_plot.h"
+#include "engine/core/pair_runner.h"
 #include "engine/learn/follower_task.h"
 #include "engine/learn/gemm.h"
 #include "engine/learn/learned_follower.h"
@@ -62,6 +64,8 @@ struct Trainer::Impl {
   std::unique_ptr<ReplayBuffer> replay;
   PendingActionPolicy pending;
   std::unique_ptr<SemdpRunner> runner;
+  // --threads 2 in the SE-MDP: the SAC update beside the step's planning and following.
+  std::unique_ptr<PairRunner> overlap;
   Rng explore_rng{0};
   long long env_steps = 0, high_steps = 0, episodes = 0;
   double lagrange = 0;
@@ -73,6 +77,7 @@ struct Trainer::Impl {
   explicit Impl(const TrainOptions& opt) : o(opt), spec(ParseEnvName(opt.env)) {
     if (o.env_steps < 1) ThrowBadInput("--steps must be positive");
     if (o.eval_episodes < 1) ThrowBadInput("--eval-episodes must be positive");
+    if (o.threads != 1 && o.threads != 2) ThrowBadInput("--threads must be 1 or 2");
     if (o.method == Method::kFollower) {
       if (spec.robot == Robot::kMass)
         ThrowBadInput("the Mass robot's follower is analytic: nothing to train");
@@ -100,7 +105,12 @@ struct Trainer::Impl {
     if (have && !o.resume)
       ThrowBadInput(o.out_dir + " already holds a run: pass --resume or choose another --out");
     if (o.resume && !have) ThrowBadInput("--resume: no checkpoint at " + ckpt_path);
-    agent = std::make_unique<SacAgent>(o.sac, o.seed);
+    // The second core: in the SE-MDP the update runs beside the env steps (about as long as
+    // it); a plain or follower run takes one env step per update, so there the twin critics
+    // share the update instead. Either way the run is the same bit for bit.
+    const bool two = o.threads == 2;
+    agent = std::make_unique<SacAgent>(o.sac, o.seed, two && o.method != Method::kSemdp ? 2 : 1);
+    overlap = std::make_unique<PairRunner>(two && o.method == Method::kSemdp);
     replay = std::make_unique<ReplayBuffer>(o.sac.obs_dim, o.sac.act_dim, o.sac.replay_capacity);
     explore_rng = Rng(o.seed ^ 0xe5c0ULL);
     if (o.resume) {
@@ -162,35 +172,43 @@ struct Trainer::Impl {
     if (replay->size() > o.sac.batch) agent->Update(replay->Sample(o.sac.batch, &agent->rng()));
   }
 
-  // One high-level step of the SE-MDP: plan once, follow for k env steps.
+  // One high-level step of the SE-MDP: plan once, follow for k env steps. The step's SAC
+  // update draws its minibatch from the transitions stored before this step, so it needs
+  // nothing the step computes and runs beside it (at once with --threads 2, else after it):
+  // the update touches the agent, the step the env, runner and follower.
   void SemdpStep(double* ep_r, double* ep_c, int* goals) {
     const std::vector<double> obs = env->observation();
     const std::vector<double> a =
         high_steps < o.sac.random_steps ? Explore(2) : agent->Act(obs, false);
     pending.next = {a[0], a[1]};
-    runner->PlanNow();
+    std::optional<Batch> batch;
+    if (replay->size() > o.sac.batch) batch = replay->Sample(o.sac.batch, &agent->rng());
     double r = 0, c = 0;
     const int k = o.loop.env_steps_per_high_step;
     int taken = 0;
     std::vector<int> goal_steps;
-    for (int i = 0; i < k; ++i) {
-      const LoopStep& s = runner->Step();
-      r += s.env.reward;
-      c += s.env.cost;
-      ++env_steps;
-      ++taken;
-      if (s.env.info.goal_met) {
-        ++*goals;
-        goal_steps.push_back(i);
+    const auto follow = [&] {
+      runner->PlanNow();
+      for (int i = 0; i < k; ++i) {
+        const LoopStep& s = runner->Step();
+        r += s.env.reward;
+        c += s.env.cost;
+        ++taken;
+        if (s.env.info.goal_met) goal_steps.push_back(i);
+        if (s.env.done) break;
       }
-      if (s.env.done) break;
-    }
+    };
+    const auto update = [&] {
+      if (batch) agent->Update(*batch);
+    };
+    overlap->Run(follow, update);
+    env_steps += taken;
+    *goals += static_cast<int>(goal_steps.size());
     if (KeepHighLevelTransition(taken, k, goal_steps))
       replay->Add(obs, a, r, env->observation(), false);  // terminal mask always 1
     ++high_steps;
     *ep_r += r;
     *ep_c += c;
-    MaybeUpdate();
   }
 
   // One env step of plain SAC / SAC-Lagrangian on the raw actions.
