@@ -47,6 +47,11 @@ bool ControlSliders(ControlGroup group, Robot robot, LoopSettings* s) {
 }
 
 void RunSection(const PanelData& d, PanelRequests* out) {
+  if (!d.interactive) {  // a recorded frame: its place in the episode, no buttons to press
+    ImGui::Text("step %d of the episode, seed %llu", d.current_step,
+                static_cast<unsigned long long>(d.seed));
+    return;
+  }
   const float w = ImGui::GetContentRegionAvail().x;
   const ImVec2 half((w - ImGui::GetStyle().ItemSpacing.x) / 2, 0);
   if (ImGui::Button(d.paused ? "Run (space)" : "Pause (space)", half)) out->toggle_pause = true;
@@ -65,6 +70,10 @@ void RunSection(const PanelData& d, PanelRequests* out) {
 }
 
 void EnvironmentSection(const PanelData& d, PanelState* state, PanelRequests* out) {
+  if (!d.interactive) {
+    ImGui::TextUnformatted(d.frame != nullptr ? d.frame->env_name.c_str() : "");
+    return;
+  }
   ImGui::InputText("##env", state->env_field.data(), state->env_field.size());
   ImGui::SameLine();
   if (ImGui::Button("switch")) out->env = std::string(state->env_field.data());
@@ -88,6 +97,7 @@ void PolicySection(const PanelData& d, PanelRequests* out) {
         out->policy = d.policy_choices[i];
     ImGui::EndCombo();
   }
+  if (!d.interactive) return;
   ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
   ImGui::TextWrapped("or left-drag on the floor: the mouse picks");
   ImGui::PopStyleColor();
@@ -128,6 +138,10 @@ bool PlannerSection(const PanelData& d, LoopSettings* s, PanelRequests* out) {
 
 bool FollowerSection(const PanelData& d, LoopSettings* s, PanelState* state) {
   bool changed = ControlSliders(ControlGroup::kFollower, d.robot, s);
+  if (!d.interactive) {
+    ImGui::TextWrapped("%s", d.follower_name.c_str());
+    return changed;
+  }
   ImGui::InputText("##follower", state->follower_field.data(), state->follower_field.size());
   ImGui::SameLine();
   if (ImGui::Button(s->follower_path.empty() ? "learned" : "analytic")) {
