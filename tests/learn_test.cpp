@@ -14,6 +14,7 @@
 #include "engine/learn/gemm.h"
 #include "engine/learn/learned_follower.h"
 #include "engine/learn/replay_buffer.h"
+#include "engine/learn/resume_state.h"
 #include "engine/learn/sac_policies.h"
 #include "engine/learn/trainer.h"
 #include "engine/loop/semdp_runner.h"
@@ -351,6 +352,19 @@ TEST(Trainer, ShortSemdpRunLogsCheckpointsAndResumesExactly) {
   notice.clear();
   Trainer(rest).Run([&](const TrainProgress& p) { notice += p.notice; });
   EXPECT_NE(notice.find("used OpenBLAS's OtherKernels kernels"), std::string::npos) << notice;
+  EXPECT_EQ(notice.find("update first"), std::string::npos) << notice;
+  // A run of an older semdp (its transition stored before the step's update) says so.
+  {
+    SacAgent agent(SacConfigFromJson(ReadCheckpointHeader(ckpt).Get("config")), 0);
+    CheckpointInfo info = LoadCheckpoint(ckpt, &agent);
+    EXPECT_EQ(info.extra.Get("update_order").AsString(), kSemdpUpdateOrder);
+    info.extra.Set("update_order", "store_first");
+    SaveCheckpoint(ckpt, &agent, info);
+  }
+  rest.env_steps = 4000;
+  notice.clear();
+  Trainer(rest).Run([&](const TrainProgress& p) { notice += p.notice; });
+  EXPECT_NE(notice.find("continues with the update first"), std::string::npos) << notice;
   std::filesystem::remove_all(dir);
   std::filesystem::remove_all(dir2);
 }

@@ -48,6 +48,12 @@ std::string ResumeNotices(const CheckpointInfo& info, const std::string& path) {
         (physics.empty() ? std::string("has no physics record (written before semdp kept one)")
                          : "was on physics '" + physics + "'") +
         "; it continues on '" + kPhysicsId + "'");
+  // semdp before session 10 stored a high-level step's transition before that step's update.
+  const std::string order = extra.Has("update_order") ? extra.Get("update_order").AsString() : "";
+  if (info.method == "semdp" && order != kSemdpUpdateOrder)
+    add("the run so far stored each high-level transition before that step's update (an older "
+        "semdp); it continues with the update first (" +
+        std::string(kSemdpUpdateOrder) + "), so not bit for bit as it would have");
   if (extra.Has("mid_episode") && extra.Get("mid_episode").AsBool())
     add(path + " was written in the middle of episode " + std::to_string(info.episodes) +
         ": that episode starts again");

@@ -1,6 +1,7 @@
 // What a checkpoint's "extra" record carries for resuming a run exactly, beyond the networks:
 // the exploration generator's state, and what to tell the user when the resumed process differs
-// from the one that wrote it (BLAS kernels, physics, a checkpoint taken mid-episode).
+// from the one that wrote it (BLAS kernels, physics, the SE-MDP's update order, a checkpoint
+// taken mid-episode).
 #pragma once
 #include <string>
 
@@ -9,6 +10,11 @@
 #include "engine/learn/checkpoint.h"
 
 namespace semdp::learn {
+
+// How an SE-MDP step orders its SAC update and the storing of its transition, recorded in the
+// checkpoint (extra.update_order): "update_first" draws the step's minibatch from the
+// transitions stored before the step (so the update can run beside it, train --threads 2).
+inline constexpr const char* kSemdpUpdateOrder = "update_first";
 
 // Four hex strings (JSON numbers cannot hold 64 bits).
 Json RngStateToJson(const Rng& rng);

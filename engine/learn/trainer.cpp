@@ -302,7 +302,8 @@ struct Trainer::Impl {
         .Set("blas_core", BlasKernels())
         .Set("blas_threads", BlasThreads());
     if (o.method == Method::kSemdp)
-      info.extra.Set("follower", o.loop.follower_path.empty() ? "analytic" : o.loop.follower_path);
+      info.extra.Set("follower", o.loop.follower_path.empty() ? "analytic" : o.loop.follower_path)
+          .Set("update_order", kSemdpUpdateOrder);
     SaveCheckpoint(ckpt_path, agent.get(), info);
   }
 
