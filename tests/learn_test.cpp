@@ -341,29 +341,29 @@ TEST(Trainer, ShortSemdpRunLogsCheckpointsAndResumesExactly) {
 
   // The checkpoint records OpenBLAS's kernel set; resuming under another one says so.
   const std::string ckpt = dir2 + "/checkpoint.bin";
-  EXPECT_EQ(ReadCheckpointHeader(ckpt).Get("extra").Get("blas_core").AsString(), BlasKernels());
-  {
+  // Rewrites one field of the checkpoint's extra record; returns what it held.
+  auto set_extra = [&](const std::string& key, const std::string& value) {
     SacAgent agent(SacConfigFromJson(ReadCheckpointHeader(ckpt).Get("config")), 0);
     CheckpointInfo info = LoadCheckpoint(ckpt, &agent);
-    info.extra.Set("blas_core", "OtherKernels");
+    const std::string was = info.extra.Get(key).AsString();
+    info.extra.Set(key, value);
     SaveCheckpoint(ckpt, &agent, info);
-  }
-  rest.env_steps = 3000;
-  notice.clear();
-  Trainer(rest).Run([&](const TrainProgress& p) { notice += p.notice; });
+    return was;
+  };
+  // Resumes to `steps` env steps; returns the notices.
+  auto resume_to = [&](long long steps) {
+    rest.env_steps = steps;
+    std::string said;
+    Trainer(rest).Run([&](const TrainProgress& p) { said += p.notice; });
+    return said;
+  };
+  EXPECT_EQ(set_extra("blas_core", "OtherKernels"), BlasKernels());
+  notice = resume_to(3000);
   EXPECT_NE(notice.find("used OpenBLAS's OtherKernels kernels"), std::string::npos) << notice;
   EXPECT_EQ(notice.find("update first"), std::string::npos) << notice;
   // A run of an older semdp (its transition stored before the step's update) says so.
-  {
-    SacAgent agent(SacConfigFromJson(ReadCheckpointHeader(ckpt).Get("config")), 0);
-    CheckpointInfo info = LoadCheckpoint(ckpt, &agent);
-    EXPECT_EQ(info.extra.Get("update_order").AsString(), kSemdpUpdateOrder);
-    info.extra.Set("update_order", "store_first");
-    SaveCheckpoint(ckpt, &agent, info);
-  }
-  rest.env_steps = 4000;
-  notice.clear();
-  Trainer(rest).Run([&](const TrainProgress& p) { notice += p.notice; });
+  EXPECT_EQ(set_extra("update_order", "store_first"), kSemdpUpdateOrder);
+  notice = resume_to(4000);
   EXPECT_NE(notice.find("continues with the update first"), std::string::npos) << notice;
   std::filesystem::remove_all(dir);
   std::filesystem::remove_all(dir2);
