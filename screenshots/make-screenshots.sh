@@ -7,10 +7,13 @@ semdp=${1:-build/semdp}
 out=screenshots
 shot() { local name=$1; shift; "$semdp" screenshot "$@" --out "$out/$name.png"; }
 
-# The debugger: a PointPush2 plan that needed five lambda rounds (ghosts), with the panels.
+# The debugger: a PointPush2 plan that needed three lambda rounds (ghosts), with the panels.
 shot pointpush2_debugger PointPush2 --seed 4 --steps 231 --ui
 # Scripted subgoals pushing the box (Safety Gym's box with its corner blocks), with the panels.
 shot pointpush1_pushing PointPush1 --seed 100 --steps 301 --ui
+# The shipped PointPush1 agent (9e6 env steps on the Point follower) pushing the box.
+shot pointpush1_trained PointPush1 --seed 1000 --steps 400 --ui \
+  --policy assets/policies/PointPush1-semdp-9M-seed0.bin
 # Each robot with every overlay.
 shot massgoal1_top MassGoal1 --seed 0 --steps 51 --camera top --size 960x720
 shot carpush2_follow CarPush2 --seed 1 --steps 11
