@@ -4,7 +4,7 @@ namespace semdp {
 
 namespace {
 
-std::exception_ptr Attempt(const std::function<void()>& work) {
+std::exception_ptr Attempt(const WorkRef& work) {
   try {
     work();
   } catch (...) {
@@ -34,7 +34,7 @@ void PairRunner::Serve() {
   for (;;) {
     wake_.wait(lock, [this] { return quit_ || task_ != nullptr; });
     if (task_ == nullptr) return;  // quit with nothing left to do
-    const std::function<void()>* task = task_;
+    const WorkRef* task = task_;
     lock.unlock();
     const std::exception_ptr error = Attempt(*task);
     lock.lock();
@@ -44,7 +44,7 @@ void PairRunner::Serve() {
   }
 }
 
-void PairRunner::Run(const std::function<void()>& first, const std::function<void()>& second) {
+void PairRunner::Run(WorkRef first, WorkRef second) {
   std::exception_ptr first_error, second_error;
   if (!worker_.joinable()) {
     first_error = Attempt(first);

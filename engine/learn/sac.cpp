@@ -50,10 +50,7 @@ std::vector<double> SacAgent::Act(const std::vector<double>& obs, bool determini
 SacStats SacAgent::Update(const Batch& b) {
   const int batch = static_cast<int>(b.obs.cols());
   const float alpha = static_cast<float>(std::exp(log_alpha_));
-  PairRunner& pair = *pair_;
-  const auto both = [&pair](const std::function<void()>& f, const std::function<void()>& g) {
-    pair.Run(f, g);
-  };
+  PairRunner& both = *pair_;  // both(f, g): the twin critics' pieces, at once with 2 threads
   SacStats st;
   st.critic_loss = CriticLossAndGrad<float>(&nets_, b.obs, b.action, b.reward, b.next_obs, b.done,
                                             Noise(config_.act_dim, batch), alpha,

@@ -53,8 +53,8 @@ Mat<T> Stack(const Mat<T>& top, const Mat<T>& bottom) {
 
 // ---- losses ----
 // The twin critics' passes are independent; `both(f, g)` runs two such pieces of work (in order
-// here, at once with a PairRunner). The results do not depend on which: each piece touches its
-// own network, and the sums over both are taken afterwards in a fixed order.
+// here, at once with a PairRunner, which is such a functor). The results do not depend on which:
+// each piece touches its own network, and the sums over both are taken afterwards in a fixed order.
 struct InOrder {
   template <typename F, typename G>
   void operator()(F&& f, G&& g) const {
@@ -68,7 +68,7 @@ struct InOrder {
 template <typename T, typename Both = InOrder>
 T CriticLossAndGrad(SacNets<T>* n, const Mat<T>& obs, const Mat<T>& action, const Vec<T>& reward,
                     const Mat<T>& next_obs, const Vec<T>& done, const Mat<T>& eps_next, T alpha,
-                    T gamma, const Both& both = Both()) {
+                    T gamma, Both&& both = Both()) {
   const int batch = static_cast<int>(obs.cols());
   const SquashedSample<T> next = SampleSquashed<T>(n->actor.Predict(next_obs), eps_next);
   const Mat<T> next_in = Stack<T>(next_obs, next.a);
@@ -102,7 +102,7 @@ T CriticLossAndGrad(SacNets<T>* n, const Mat<T>& obs, const Mat<T>& action, cons
 // `mean_log_prob` receives mean log pi for the temperature.
 template <typename T, typename Both = InOrder>
 T ActorLossAndGrad(SacNets<T>* n, const Mat<T>& obs, const Mat<T>& eps, T alpha, T* mean_log_prob,
-                   const Both& both = Both()) {
+                   Both&& both = Both()) {
   const int batch = static_cast<int>(obs.cols()), act = static_cast<int>(eps.rows());
   const Mat<T> head = n->actor.Forward(obs);
   const SquashedSample<T> s = SampleSquashed<T>(head, eps);

@@ -168,6 +168,9 @@ struct Trainer::Impl {
     return a;
   }
 
+  // Plain SAC, SAC-Lagrangian and follower runs: store the step's transition, then update (so
+  // the newest transition can be in the minibatch). Their steps are too short to overlap with
+  // an update; SemdpStep below draws its minibatch first instead, to run the update beside it.
   void MaybeUpdate() {
     if (replay->size() > o.sac.batch) agent->Update(replay->Sample(o.sac.batch, &agent->rng()));
   }
