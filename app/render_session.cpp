@@ -27,9 +27,7 @@ RenderChoice ParseRenderOptions(const cli::Command& cmd) {
   RenderChoice c;
   cli::ParseSize(cmd.Get("size"), "--size", &c.width, &c.height);
   c.camera = cmd.Get("camera");
-  bool known = false;
-  for (const std::string& n : ui::CameraNames()) known = known || n == c.camera;
-  if (!known) ThrowBadInput("--camera: unknown camera '" + c.camera + "'");
+  ui::CheckCameraName(c.camera, "--camera: ");
   c.ui = cmd.Has("ui");
   c.quality = cmd.Has("quality");
   c.overlays = ui::OverlaySet::Parse(cmd.Get("overlays"));
@@ -39,19 +37,6 @@ RenderChoice ParseRenderOptions(const cli::Command& cmd) {
   return c;
 }
 
-namespace {
-
-ui::RenderConfig ConfigFrom(const RenderChoice& c) {
-  ui::RenderConfig r;
-  r.width = c.width;
-  r.height = c.height;
-  r.quality = c.quality;
-  r.camera = c.camera;
-  return r;
-}
-
-}  // namespace
-
 RenderSession::RenderSession(const EnvSpec& spec, const RenderChoice& render,
                              const LoopSettings& loop)
     : choice_(render),
@@ -59,7 +44,8 @@ RenderSession::RenderSession(const EnvSpec& spec, const RenderChoice& render,
       policy_(learn::MakeAnySubgoalPolicy(render.policy, render.seed, spec.Name())),
       runner_(&env_, policy_.get(), loop),
       gl_(render.width, render.height),
-      renderer_(env_.model(), ConfigFrom(render)) {
+      renderer_(env_.model(), ui::OffscreenRenderConfig(render.width, render.height, render.camera,
+                                                        render.quality)) {
   renderer_.SetCamera(render.camera, env_.robot_body());
   if (render.ui) imgui_ = std::make_unique<ui::ImGuiLayer>();
   std::snprintf(panels_.env_field.data(), panels_.env_field.size(), "%s", spec.Name().c_str());

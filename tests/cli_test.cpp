@@ -72,6 +72,8 @@ TEST(Cli, BadInputGivesOneLineAndExitCode2) {
   ExpectBadInput("plan PointPush1 --subgoal 1,0 --lambda0 4 --lambda-max 2", "lambda_max");
   ExpectBadInput("plan PointPush1 --subgoal 1,0 --solver sqp", "valid: lm, ipopt");
   ExpectBadInput("bench nothing", "valid: env, plan");
+  ExpectBadInput("screenshot PointPush1 --camera side --out /tmp/semdp-cli-side.png",
+                 "--camera: unknown camera 'side' (valid: follow, fixednear, fixedfar, top)");
   ExpectBadInput("frobnicate", "unknown command");
 }
 

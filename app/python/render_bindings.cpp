@@ -22,7 +22,7 @@ class FrameRenderer {
         request_(r),
         overlays_(ui::OverlaySet::Parse(r.overlays)),
         gl_(r.width, r.height),
-        scene_(env.model(), ConfigOf(r)) {
+        scene_(env.model(), ui::OffscreenRenderConfig(r.width, r.height, r.camera, r.quality)) {
     scene_.SetCamera(r.camera, env.robot_body());
   }
 
@@ -53,18 +53,6 @@ class FrameRenderer {
   }
 
  private:
-  static ui::RenderConfig ConfigOf(const RenderRequest& r) {
-    bool known = false;
-    for (const std::string& n : ui::CameraNames()) known = known || n == r.camera;
-    if (!known) ThrowBadInput("unknown camera '" + r.camera + "'");
-    ui::RenderConfig c;
-    c.width = r.width;
-    c.height = r.height;
-    c.camera = r.camera;
-    c.quality = r.quality;
-    return c;
-  }
-
   const mjModel* model_;
   RenderRequest request_;
   ui::OverlaySet overlays_;

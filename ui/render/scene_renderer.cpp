@@ -16,6 +16,26 @@ std::vector<std::string> CameraNames() {
   return {"follow", "fixednear", "fixedfar", "top"};
 }
 
+void CheckCameraName(const std::string& name, const std::string& what) {
+  std::string valid;
+  for (const std::string& n : CameraNames()) {
+    if (n == name) return;
+    valid += (valid.empty() ? "" : ", ") + n;
+  }
+  ThrowBadInput(what + "unknown camera '" + name + "' (valid: " + valid + ")");
+}
+
+RenderConfig OffscreenRenderConfig(int width, int height, const std::string& camera, bool quality) {
+  CheckCameraName(camera, "");
+  RenderConfig c;
+  c.width = width;
+  c.height = height;
+  c.camera = camera;
+  c.quality = quality;
+  c.offscreen = true;
+  return c;
+}
+
 SceneRenderer::SceneRenderer(const mjModel* model, const RenderConfig& config)
     : model_(model), config_(config), view_{0, 0, config.width, config.height} {
   if (config.width < 16 || config.height < 16 || config.width > 8192 || config.height > 8192)
@@ -63,12 +83,9 @@ void SceneRenderer::SetCamera(const std::string& name, int robot_body) {
     cam_.elevation = -60;
     cam_.azimuth = 90;
   } else {
+    CheckCameraName(name, "");
     const int id = mj_name2id(model_, mjOBJ_CAMERA, name.c_str());
-    if (name == "follow" || id < 0) {
-      std::string valid;
-      for (const std::string& n : CameraNames()) valid += (valid.empty() ? "" : ", ") + n;
-      ThrowBadInput("unknown camera '" + name + "' (valid: " + valid + ")");
-    }
+    if (id < 0) ThrowBadInput("the arena has no camera '" + name + "'");
     cam_.type = mjCAMERA_FIXED;
     cam_.fixedcamid = id;
   }

@@ -34,6 +34,10 @@ struct RenderConfig {
 
 // Camera names `--camera` takes.
 std::vector<std::string> CameraNames();
+// Throws a bad-input Error that starts with `what` (e.g. "--camera: ") and lists the valid names.
+void CheckCameraName(const std::string& name, const std::string& what);
+// Settings of one offscreen frame (record, screenshot, the Python renderer); checks the camera.
+RenderConfig OffscreenRenderConfig(int width, int height, const std::string& camera, bool quality);
 
 class SceneRenderer {
  public:
