@@ -58,7 +58,10 @@ void ReportEnd(bool finished, const learn::TrainOptions& o, const char* command)
 
 // The kernels and the update's threads, for the banner.
 std::string RunThreadsSummary(const learn::TrainOptions& o) {
-  return learn::BlasSummary() + (o.threads == 2 ? ", twin critics on 2 threads" : "");
+  if (o.threads != 2) return learn::BlasSummary();
+  return learn::BlasSummary() + (o.method == learn::Method::kSemdp
+                                     ? ", the update beside the env steps on a second thread"
+                                     : ", twin critics on 2 threads");
 }
 
 // The options both training commands read the same way (their defaults differ).
@@ -86,7 +89,10 @@ int RunTrain(const Args& args) {
       {"out", "DIR", "run directory: log.csv, checkpoint.bin, replay.bin, curves.png",
        "runs/ENV-METHOD-SEED"},
       {"resume", "", "continue the run in DIR from its checkpoint", ""},
-      {"threads", "N", "1 | 2: the SAC update's twin critics on two cores (same results)", "1"},
+      {"threads", "N",
+       "1 | 2: two cores (SE-MDP: the update beside the env steps; sac, sac-lagrangian: the "
+       "twin critics); the same results",
+       "1"},
       {"eval-every", "N", "env steps between evaluations (0: none)", "100000"},
       {"eval-episodes", "N", "episodes per evaluation (mean action, adaptive lambda)", "5"},
       {"checkpoint-every", "N", "env steps between checkpoints (at the next episode end)",

@@ -32,7 +32,9 @@ struct TrainOptions {
   uint64_t seed = 0;
   std::string out_dir = "runs/run";
   bool resume = false;
-  int threads = 1;  // 2: the SAC updates' twin critics on two cores (the same results)
+  // 2: a second core (SE-MDP: the update beside the env steps; the others: the twin critics);
+  // the same results either way.
+  int threads = 1;
   long long eval_every = 100000;             // env steps between evaluations (0: never)
   int eval_episodes = 5;                     // with the mean action and adaptive lambda
   long long checkpoint_every = 250000;       // env steps; written at the next episode end
