@@ -1,6 +1,7 @@
 // The program's commands end to end: output formats, exit codes and one-line errors.
 #include <gtest/gtest.h>
 
+#include "engine/core/files.h"
 #include "engine/core/json.h"
 #include "test_util.h"
 
@@ -75,6 +76,23 @@ TEST(Cli, BadInputGivesOneLineAndExitCode2) {
   ExpectBadInput("screenshot PointPush1 --camera side --out /tmp/semdp-cli-side.png",
                  "--camera: unknown camera 'side' (valid: follow, fixednear, fixedfar, top)");
   ExpectBadInput("frobnicate", "unknown command");
+}
+
+// A shipped policy (and its learned follower) acts the same under two OpenBLAS kernel sets
+// that round differently (Haswell's use FMA, Prescott's do not): before acting took a
+// fixed-order product, episode 1 of this evaluation earned 1.04 with one and 9.12 with the other.
+TEST(Cli, EvaluationDoesNotDependOnTheBlasKernels) {
+  std::string rewards[2];
+  const char* kernels[2] = {"Haswell", "Prescott"};
+  for (int i = 0; i < 2; ++i) {
+    const auto r = semdp::testing::RunShell(std::string("OPENBLAS_CORETYPE=") + kernels[i] + " " +
+                                            SEMDP_BINARY + " eval PointPush1 --policy " +
+                                            AssetPath("policies/PointPush1-semdp-9M-seed0.bin") +
+                                            " --episodes 2 --seed 1000 --json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    rewards[i] = Json::Parse(r.out).Get("rewards").Dump();
+  }
+  EXPECT_EQ(rewards[0], rewards[1]);
 }
 
 TEST(Cli, EveryCommandHasHelp) {

@@ -3,7 +3,9 @@
 // hand-computed step, the replay buffer, and a small learning problem.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "engine/core/error.h"
 #include "engine/learn/adam.h"
@@ -78,6 +80,37 @@ TEST(Mlp, BackwardMatchesFiniteDifferences) {
       xp(r, c) = x(r, c);
       EXPECT_NEAR((lp - lm) / (2 * h), dx(r, c), 1e-6) << r << "," << c;
     }
+}
+
+// Acting (one column) must not depend on OpenBLAS's kernel set: the product is summed in a
+// fixed order. Reference: scalar loops in that order (bit for bit), and the BLAS batch path
+// (to rounding).
+TEST(Mlp, OneColumnPredictIsAFixedOrderProduct) {
+  Rng rng(3);
+  Mlp<float> net({37, 64, 64, 4}, &rng);
+  for (Linear<float>& l : net.layers())
+    for (int i = 0; i < l.b.size(); ++i) l.b(i) = static_cast<float>(rng.Uniform(-0.3, 0.3));
+  Mat<float> x(37, 2);
+  for (int i = 0; i < x.size(); ++i) x.data()[i] = static_cast<float>(rng.Uniform(-2, 2));
+  std::vector<float> h(x.data(), x.data() + 37);
+  for (size_t n = 0; n < net.layers().size(); ++n) {
+    const Linear<float>& l = net.layers()[n];
+    std::vector<float> y(l.W.rows(), 0.0f);
+    for (int k = 0; k < l.W.cols(); ++k)
+      for (int i = 0; i < l.W.rows(); ++i) y[i] += l.W(i, k) * h[k];
+    for (int i = 0; i < l.W.rows(); ++i) {
+      y[i] += l.b(i);
+      if (n + 1 < net.layers().size()) y[i] = std::max(y[i], 0.0f);
+    }
+    h = y;
+  }
+  const Mat<float> one = net.Predict(x.col(0));
+  const Mat<float> batch = net.Predict(x);
+  ASSERT_EQ(one.rows(), 4);
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_EQ(one(i, 0), h[i]) << i;
+    EXPECT_NEAR(batch(i, 0), h[i], 1e-4f * (1 + std::fabs(h[i]))) << i;
+  }
 }
 
 TEST(Mlp, XavierUniformWeightsAndZeroBiases) {

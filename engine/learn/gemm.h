@@ -52,6 +52,14 @@ inline void Gemm(const Mat<float>& A, bool ta, const Mat<float>& B, bool tb, flo
               beta, C->data(), m);
 }
 
+// y = A x for one column x, each entry summed over k = 0, 1, ... in turn (the SIMD lanes run
+// across the entries, never across k), so the result is the same on every CPU and kernel set.
+template <typename T>
+void FixedOrderMatVec(const Mat<T>& A, const Mat<T>& x, Mat<T>* y) {
+  y->setZero(A.rows(), 1);
+  for (Eigen::Index k = 0; k < A.cols(); ++k) y->col(0) += A.col(k) * x(k, 0);
+}
+
 inline void Gemm(const Mat<double>& A, bool ta, const Mat<double>& B, bool tb, double alpha,
                  double beta, Mat<double>* C) {
   EigenGemm(A, ta, B, tb, alpha, beta, C);

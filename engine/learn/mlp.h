@@ -64,12 +64,18 @@ class Mlp {
     return acts_.back();
   }
 
-  // Forward without keeping anything (targets, acting).
+  // Forward without keeping anything (targets, acting). One column (acting) takes a
+  // fixed-order product instead of the BLAS: OpenBLAS's kernel sets round differently (the
+  // chosen one depends on the CPU and OPENBLAS_CORETYPE), and an episode amplifies the last bit
+  // of an action, so a policy would act differently on another machine.
   Mat<T> Predict(const Mat<T>& x) const {
     Mat<T> h = x;
     for (size_t i = 0; i < layers_.size(); ++i) {
       Mat<T> next;
-      Gemm(layers_[i].W, false, h, false, T(1), T(0), &next);
+      if (h.cols() == 1)
+        FixedOrderMatVec(layers_[i].W, h, &next);
+      else
+        Gemm(layers_[i].W, false, h, false, T(1), T(0), &next);
       next.colwise() += layers_[i].b;
       if (i + 1 < layers_.size()) next = next.cwiseMax(T(0));
       h = std::move(next);
