@@ -12,16 +12,20 @@ shot pointpush2_debugger PointPush2 --seed 4 --steps 231 --ui
 # Scripted subgoals pushing the box (Safety Gym's box with its corner blocks), with the panels.
 shot pointpush1_pushing PointPush1 --seed 100 --steps 301 --ui
 # The shipped PointPush1 agent (9e6 env steps on the Point follower) pushing the box.
-shot pointpush1_trained PointPush1 --seed 1000 --steps 400 --ui \
+shot pointpush1_trained PointPush1 --seed 1000 --steps 120 --ui \
   --policy assets/policies/PointPush1-semdp-9M-seed0.bin
+# The shipped PointPush2 agent on the level-2 arena (hazards and vases).
+shot pointpush2_trained PointPush2 --seed 1000 --steps 300 --ui \
+  --policy assets/policies/PointPush2-semdp-9M-seed0.bin
 # Each robot with every overlay.
 shot massgoal1_top MassGoal1 --seed 0 --steps 51 --camera top --size 960x720
 shot carpush2_follow CarPush2 --seed 1 --steps 11
 shot pointgoal2_near PointGoal2 --seed 3 --steps 31 --camera fixednear
 # The Ant at Safety Gym's start (every joint at 0: the legs flat, the ankles outside their
-# limits) and its first plan; then 300 steps later, walking the plans with its shipped follower.
+# limits) and its first plan; then 131 steps later, walking the plans with its shipped follower
+# (this episode ends at step 162, when the Ant flips).
 shot antgoal1_first_plan AntGoal1 --seed 100 --steps 0 --camera fixednear
-shot antgoal1_walking AntGoal1 --seed 100 --steps 301 --camera fixednear
+shot antgoal1_walking AntGoal1 --seed 100 --steps 131 --camera fixednear
 # The Car (driving along its body's -y axis) tracking scripted subgoals with its analytic follower.
 shot cargoal1_tracking CarGoal1 --seed 100 --steps 120 --camera top
 # Overlays one at a time: LiDAR rays and the obstacle points they give, then the margins and the
