@@ -26,8 +26,7 @@ void CheckCameraName(const std::string& name, const std::string& what) {
 }
 
 RenderConfig OffscreenRenderConfig(int width, int height, const std::string& camera, bool quality) {
-  CheckCameraName(camera, "");
-  RenderConfig c;
+  RenderConfig c;  // the camera is checked where it is used: SetCamera
   c.width = width;
   c.height = height;
   c.camera = camera;

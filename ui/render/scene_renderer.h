@@ -36,7 +36,7 @@ struct RenderConfig {
 std::vector<std::string> CameraNames();
 // Throws a bad-input Error that starts with `what` (e.g. "--camera: ") and lists the valid names.
 void CheckCameraName(const std::string& name, const std::string& what);
-// Settings of one offscreen frame (record, screenshot, the Python renderer); checks the camera.
+// Settings of one offscreen frame (record, screenshot, the Python renderer).
 RenderConfig OffscreenRenderConfig(int width, int height, const std::string& camera, bool quality);
 
 class SceneRenderer {
