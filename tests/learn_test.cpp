@@ -456,7 +456,8 @@ TEST(Trainer, ShortRunBeatsRandomSubgoals) {
 }
 
 // Every shipped policy was trained on this build's physics, loads for the environment it names
-// and drives the loop without cost; every shipped follower (a file named after its robot)
+// and drives the loop without cost with the follower it was trained with (its recorded
+// extra.follower, as eval uses it); every shipped follower (a file named after its robot)
 // reaches a goal of its robot's Goal1 arena in one episode of scripted subgoals (a 1e5-step
 // Point follower fails this).
 TEST(ShippedPolicies, LoadAndRunInTheirEnvironment) {
@@ -489,7 +490,14 @@ TEST(ShippedPolicies, LoadAndRunInTheirEnvironment) {
     EXPECT_EQ(entry.path().filename().string().rfind(env_name, 0), 0u) << path;
     CheckpointSubgoalPolicy policy(path, env_name);
     Env env(ParseEnvName(env_name));
-    SemdpRunner runner(&env, &policy);
+    LoopSettings loop;
+    loop.load_follower = LoadLearnedFollower;
+    if (h.Has("extra") && h.Get("extra").Has("follower") &&
+        h.Get("extra").Get("follower").AsString() != "analytic") {
+      loop.follower_path = FindRecordedFollower(h.Get("extra").Get("follower").AsString());
+      ASSERT_FALSE(loop.follower_path.empty()) << path << ": its recorded follower is not shipped";
+    }
+    SemdpRunner runner(&env, &policy, loop);
     runner.Reset(100);
     for (int i = 0; i < 300; ++i) runner.Step();
     EXPECT_TRUE(std::isfinite(runner.episode_reward()));
