@@ -195,14 +195,16 @@ int RunEval(const Args& args) {
     };
     if (checkpoint) {
       // A checkpoint: the mean action; the SE-MDP with adaptive lambda, or raw actions.
-      for (const learn::EvalEpisode& ep : learn::EvaluateCheckpoint(
-               policy_name, spec.Name(), episodes, seed, env_options.single_goal, c)) {
+      // Each episode is counted and reported as it ends (a Car or Ant episode takes seconds).
+      auto add = [&](int e, const learn::EvalEpisode& ep) {
         st.rewards.push_back(ep.reward);
         st.costs.push_back(ep.cost);
         st.successes += ep.success;
         st.plan_ms.insert(st.plan_ms.end(), ep.plan_ms.begin(), ep.plan_ms.end());
-        report(static_cast<int>(st.rewards.size()) - 1);
-      }
+        report(e);
+      };
+      learn::EvaluateCheckpoint(policy_name, spec.Name(), episodes, seed, env_options.single_goal,
+                                c, add);
     } else {
       Env env(spec, env_options);
       std::unique_ptr<SubgoalPolicy> policy = MakeSubgoalPolicy(policy_name, seed);

@@ -440,9 +440,19 @@ TEST(Trainer, ShortRunBeatsRandomSubgoals) {
   Trainer(o).Run([](const TrainProgress&) {});
   LoopSettings loop;
   double trained = 0, random = 0;
-  for (const EvalEpisode& e :
-       EvaluateCheckpoint(dir + "/checkpoint.bin", "MassGoal1", 5, 50, false, loop))
-    trained += e.reward / 5;
+  // Each episode is handed to the callback as it ends, in order, as it is returned.
+  std::vector<std::pair<int, double>> seen;
+  const std::vector<EvalEpisode> episodes = EvaluateCheckpoint(
+      dir + "/checkpoint.bin", "MassGoal1", 5, 50, false, loop, [&](int i, const EvalEpisode& e) {
+        seen.push_back({i, e.reward});
+      });
+  ASSERT_EQ(episodes.size(), 5u);
+  ASSERT_EQ(seen.size(), 5u);
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_EQ(seen[i].first, i);
+    EXPECT_EQ(seen[i].second, episodes[i].reward);
+    trained += episodes[i].reward / 5;
+  }
   Env env(ParseEnvName("MassGoal1"));
   RandomSubgoalPolicy policy(50);
   SemdpRunner runner(&env, &policy, loop);

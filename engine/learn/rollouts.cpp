@@ -1,5 +1,7 @@
 #include "engine/learn/rollouts.h"
 
+#include <utility>
+
 #include "engine/core/error.h"
 #include "engine/learn/checkpoint.h"
 #include "engine/learn/follower_task.h"
@@ -9,8 +11,13 @@
 namespace semdp::learn {
 
 std::vector<EvalEpisode> PolicyEpisodes(Env* env, SacAgent* agent, bool semdp,
-                                        const LoopSettings& loop, int n, uint64_t seed) {
+                                        const LoopSettings& loop, int n, uint64_t seed,
+                                        const EpisodeDone& on_episode) {
   std::vector<EvalEpisode> out;
+  auto done = [&](EvalEpisode ep) {
+    out.push_back(std::move(ep));
+    if (on_episode) on_episode(static_cast<int>(out.size()) - 1, out.back());
+  };
   if (semdp) {
     SacSubgoalPolicy policy(agent, true);
     LoopSettings with_loader = loop;
@@ -19,8 +26,8 @@ std::vector<EvalEpisode> PolicyEpisodes(Env* env, SacAgent* agent, bool semdp,
     for (int e = 0; e < n; ++e) {
       r.Reset(seed + e);
       while (!env->done()) r.Step();
-      out.push_back({r.episode_reward(), r.episode_cost(), env->goals_reached() > 0,
-                     env->goals_reached(), r.plan_ms()});
+      done({r.episode_reward(), r.episode_cost(), env->goals_reached() > 0, env->goals_reached(),
+            r.plan_ms()});
     }
     return out;
   }
@@ -33,7 +40,7 @@ std::vector<EvalEpisode> PolicyEpisodes(Env* env, SacAgent* agent, bool semdp,
       ep.cost += s.cost;
     }
     ep.success = env->goals_reached() > 0;
-    out.push_back(ep);
+    done(std::move(ep));
   }
   return out;
 }
@@ -61,7 +68,8 @@ std::vector<EvalEpisode> FollowerEpisodes(Robot robot, SacAgent* agent, int n, u
 
 std::vector<EvalEpisode> EvaluateCheckpoint(const std::string& path, const std::string& env_name,
                                             int episodes, uint64_t seed, bool single_goal,
-                                            const LoopSettings& loop) {
+                                            const LoopSettings& loop,
+                                            const EpisodeDone& on_episode) {
   const Json header = ReadCheckpointHeader(path);
   const SacConfig cfg = SacConfigFromJson(header.Get("config"));
   const EnvSpec spec = ParseEnvName(env_name);
@@ -74,7 +82,7 @@ std::vector<EvalEpisode> EvaluateCheckpoint(const std::string& path, const std::
   eo.single_goal = single_goal;
   Env env(spec, eo);
   return PolicyEpisodes(&env, &agent, header.Get("method").AsString() == "semdp", loop, episodes,
-                        seed);
+                        seed, on_episode);
 }
 
 }  // namespace semdp::learn

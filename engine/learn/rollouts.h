@@ -3,6 +3,7 @@
 // raw actions (SAC baselines), or on the follower task.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -19,9 +20,14 @@ struct EvalEpisode {
   std::vector<double> plan_ms;
 };
 
+// Called after each episode (index from 0) as soon as it ends, so that long evaluations can
+// show progress; the episodes are returned all the same.
+using EpisodeDone = std::function<void(int index, const EvalEpisode& episode)>;
+
 // Episodes seed, seed+1, ... of `env`: through the SE-MDP when `semdp`, else on raw actions.
 std::vector<EvalEpisode> PolicyEpisodes(Env* env, SacAgent* agent, bool semdp,
-                                        const LoopSettings& loop, int n, uint64_t seed);
+                                        const LoopSettings& loop, int n, uint64_t seed,
+                                        const EpisodeDone& on_episode = {});
 // Episodes of the follower task of `robot`: reward and targets reached.
 std::vector<EvalEpisode> FollowerEpisodes(Robot robot, SacAgent* agent, int n, uint64_t seed);
 
@@ -29,6 +35,7 @@ std::vector<EvalEpisode> FollowerEpisodes(Robot robot, SacAgent* agent, int n, u
 // `loop` says so. Throws semdp::Error (bad input) for a checkpoint of another environment.
 std::vector<EvalEpisode> EvaluateCheckpoint(const std::string& path, const std::string& env,
                                             int episodes, uint64_t seed, bool single_goal,
-                                            const LoopSettings& loop);
+                                            const LoopSettings& loop,
+                                            const EpisodeDone& on_episode = {});
 
 }  // namespace semdp::learn
