@@ -145,6 +145,8 @@ int RunEval(const Args& args) {
        "and write DIR/eps_sweep.csv and DIR/eps_sweep.png",
        ""},
       {"out", "DIR", "where --eps-sweep writes its CSV and plot", "eps-sweep"},
+      {"threads", "N", "episodes on N threads (1..64), each with its own env: the same episodes",
+       "1"},
       {"json", "", "print one JSON object", ""}};
   std::vector<cli::Option> planner_options = PlannerOptions();
   for (const cli::Option& o : LoopOptions()) planner_options.push_back(o);
@@ -164,6 +166,7 @@ int RunEval(const Args& args) {
   env_options.single_goal = cmd.Has("single-goal");
   const std::string policy_name = cmd.Get("policy");
   const bool checkpoint = policy_name != "scripted" && policy_name != "random";
+  const int threads = cmd.GetInt("threads", 1, 64);
   if (checkpoint) {
     if (!std::filesystem::exists(policy_name))
       ThrowBadInput("--policy: no such checkpoint '" + policy_name + "' (or use scripted, random)");
@@ -193,31 +196,40 @@ int RunEval(const Args& args) {
                    c.eps_m, e + 1, episodes, st.rewards.back(), st.costs.back(), rate,
                    (episodes - e - 1) / rate);
     };
+    // Each episode is counted and reported as it ends (a Car or Ant episode takes seconds).
+    auto add = [&](int e, const learn::EvalEpisode& ep) {
+      st.rewards.push_back(ep.reward);
+      st.costs.push_back(ep.cost);
+      st.successes += ep.success;
+      st.plan_ms.insert(st.plan_ms.end(), ep.plan_ms.begin(), ep.plan_ms.end());
+      report(e);
+    };
     if (checkpoint) {
       // A checkpoint: the mean action; the SE-MDP with adaptive lambda, or raw actions.
-      // Each episode is counted and reported as it ends (a Car or Ant episode takes seconds).
-      auto add = [&](int e, const learn::EvalEpisode& ep) {
-        st.rewards.push_back(ep.reward);
-        st.costs.push_back(ep.cost);
-        st.successes += ep.success;
-        st.plan_ms.insert(st.plan_ms.end(), ep.plan_ms.begin(), ep.plan_ms.end());
-        report(e);
-      };
       learn::EvaluateCheckpoint(policy_name, spec.Name(), episodes, seed, env_options.single_goal,
-                                c, add);
+                                c, add, threads);
     } else {
-      Env env(spec, env_options);
-      std::unique_ptr<SubgoalPolicy> policy = MakeSubgoalPolicy(policy_name, seed);
-      SemdpRunner runner(&env, policy.get(), c);
-      for (int e = 0; e < episodes; ++e) {
-        runner.Reset(seed + static_cast<uint64_t>(e));
-        while (!env.done()) runner.Step();
-        st.rewards.push_back(runner.episode_reward());
-        st.costs.push_back(runner.episode_cost());
-        st.successes += env.goals_reached() > 0;
-        st.plan_ms.insert(st.plan_ms.end(), runner.plan_ms().begin(), runner.plan_ms().end());
-        report(e);
-      }
+      // The scripted or random policy: each thread its own env, policy and runner.
+      struct Loop {
+        Loop(const EnvSpec& spec, const EnvOptions& options) : env(spec, options) {}
+        Env env;
+        std::unique_ptr<SubgoalPolicy> policy;
+        std::unique_ptr<SemdpRunner> runner;
+      };
+      auto make_worker = [&]() -> learn::EpisodeWorker {
+        auto loop = std::make_shared<Loop>(spec, env_options);
+        loop->policy = MakeSubgoalPolicy(policy_name, seed);
+        loop->runner = std::make_unique<SemdpRunner>(&loop->env, loop->policy.get(), c);
+        return [loop, seed](int e) {
+          SemdpRunner& r = *loop->runner;
+          r.Reset(seed + static_cast<uint64_t>(e));
+          while (!loop->env.done()) r.Step();
+          return learn::EvalEpisode{r.episode_reward(), r.episode_cost(),
+                                    loop->env.goals_reached() > 0, loop->env.goals_reached(),
+                                    r.plan_ms()};
+        };
+      };
+      learn::RunEpisodes(episodes, threads, make_worker, add);
     }
     std::fprintf(stderr, "\n");
     return st;

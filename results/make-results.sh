@@ -20,7 +20,7 @@ for policy in assets/policies/*-semdp-*.bin; do
   out=results/$name
   mkdir -p "$out"
   echo "== $name ($env)"
-  run() { "$semdp" eval "$env" --policy "$policy" --episodes $episodes --seed $seed "$@"; }
+  run() { "$semdp" eval "$env" --policy "$policy" --episodes $episodes --seed $seed --threads 2 "$@"; }
   run --json > "$out/eval_lidar.json"
   run --json --fixed-lambda > "$out/eval_fixed_lambda.json"
   case $env in MassPush1 | PointPush1 | CarPush1) run --json --obstacles truth > "$out/eval_truth.json" ;; esac

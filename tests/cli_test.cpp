@@ -95,6 +95,27 @@ TEST(Cli, EvaluationDoesNotDependOnTheBlasKernels) {
   EXPECT_EQ(rewards[0], rewards[1]);
 }
 
+// eval --threads: the same episodes as on one thread, for a checkpoint and for the scripted and
+// random policies (each thread has its own env, policy and runner; an episode depends on its
+// seed only).
+TEST(Cli, EvalOnThreadsGivesTheSameEpisodes) {
+  const std::string policies[3] = {AssetPath("policies/PointPush1-semdp-9M-seed0.bin"), "scripted",
+                                   "random"};
+  for (const std::string& policy : policies) {
+    std::string runs[2];
+    for (int i = 0; i < 2; ++i) {
+      const auto r = RunSemdp("eval PointPush1 --policy " + policy +
+                              " --episodes 3 --seed 1000 --json --threads " + (i ? "3" : "1"));
+      ASSERT_EQ(r.exit_code, 0) << r.err;
+      const Json j = Json::Parse(r.out);
+      runs[i] = j.Get("rewards").Dump() + j.Get("costs").Dump();
+    }
+    EXPECT_EQ(runs[0], runs[1]) << policy;
+  }
+  ExpectBadInput("eval PointPush1 --threads 0", "--threads");
+  ExpectBadInput("eval PointPush1 --threads 65", "--threads");
+}
+
 TEST(Cli, EveryCommandHasHelp) {
   for (const char* c : {"envs", "inspect", "plan", "bench env", "bench plan"}) {
     const auto r = RunSemdp(std::string(c) + " --help");

@@ -2,10 +2,13 @@
 // log rows, checkpoint header, resume, determinism for a seed.
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include "engine/core/error.h"
 #include "engine/core/files.h"
@@ -15,6 +18,7 @@
 #include "engine/learn/learned_follower.h"
 #include "engine/learn/replay_buffer.h"
 #include "engine/learn/resume_state.h"
+#include "engine/learn/rollouts.h"
 #include "engine/learn/sac_policies.h"
 #include "engine/learn/trainer.h"
 #include "engine/loop/semdp_runner.h"
@@ -425,6 +429,53 @@ TEST(Checkpoint, ExportedPolicyActsAsItsCheckpointAndCannotResume) {
   std::filesystem::remove_all(dir);
 }
 
+// RunEpisodes: results in index order whatever finishes first, the callback in index order on
+// the calling thread, and a worker's exception reaches the caller (after every thread joined).
+TEST(RunEpisodes, DeliversInOrderAndPassesErrorsOn) {
+  const std::thread::id caller = std::this_thread::get_id();
+  for (int threads : {1, 2, 4}) {
+    std::atomic<int> workers{0};
+    auto make = [&]() -> EpisodeWorker {
+      ++workers;
+      return [](int i) {
+        // Early episodes take longer, so later ones finish first on several threads.
+        std::this_thread::sleep_for(std::chrono::milliseconds(i < 2 ? 20 : 1));
+        EvalEpisode e;
+        e.reward = 10.0 * i;
+        return e;
+      };
+    };
+    std::vector<int> order;
+    bool on_caller = true;
+    const std::vector<EvalEpisode> out =
+        RunEpisodes(7, threads, make, [&](int i, const EvalEpisode& e) {
+          order.push_back(i);
+          on_caller = on_caller && std::this_thread::get_id() == caller;
+          EXPECT_EQ(e.reward, 10.0 * i);
+        });
+    EXPECT_EQ(workers.load(), threads);
+    ASSERT_EQ(out.size(), 7u);
+    for (int i = 0; i < 7; ++i) EXPECT_EQ(out[i].reward, 10.0 * i) << threads;
+    EXPECT_EQ(order, (std::vector<int>{0, 1, 2, 3, 4, 5, 6})) << threads;
+    EXPECT_TRUE(on_caller) << threads;
+
+    auto failing = [&]() -> EpisodeWorker {
+      return [](int i) {
+        if (i == 3) ThrowRuntime("episode 3 failed");
+        return EvalEpisode{};
+      };
+    };
+    EXPECT_THROW(RunEpisodes(20, threads, failing), Error) << threads;
+    // An exception from the callback stops the workers and reaches the caller too.
+    EXPECT_THROW(RunEpisodes(20, threads, make,
+                             [](int i, const EvalEpisode&) {
+                               if (i == 1) ThrowRuntime("stop");
+                             }),
+                 Error)
+        << threads;
+  }
+}
+
 TEST(Trainer, ShortRunBeatsRandomSubgoals) {
   const std::string dir = TempDir("beat");
   TrainOptions o;
@@ -452,6 +503,15 @@ TEST(Trainer, ShortRunBeatsRandomSubgoals) {
     EXPECT_EQ(seen[i].first, i);
     EXPECT_EQ(seen[i].second, episodes[i].reward);
     trained += episodes[i].reward / 5;
+  }
+  // On three threads (each its own env and agent): the same episodes, bit for bit.
+  const std::vector<EvalEpisode> threaded =
+      EvaluateCheckpoint(dir + "/checkpoint.bin", "MassGoal1", 5, 50, false, loop, {}, 3);
+  ASSERT_EQ(threaded.size(), 5u);
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_EQ(threaded[i].reward, episodes[i].reward) << i;
+    EXPECT_EQ(threaded[i].cost, episodes[i].cost) << i;
+    EXPECT_EQ(threaded[i].goals, episodes[i].goals) << i;
   }
   Env env(ParseEnvName("MassGoal1"));
   RandomSubgoalPolicy policy(50);

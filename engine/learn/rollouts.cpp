@@ -1,5 +1,12 @@
 #include "engine/learn/rollouts.h"
 
+#include <algorithm>
+#include <atomic>
+#include <condition_variable>
+#include <exception>
+#include <memory>
+#include <mutex>
+#include <thread>
 #include <utility>
 
 #include "engine/core/error.h"
@@ -66,23 +73,88 @@ std::vector<EvalEpisode> FollowerEpisodes(Robot robot, SacAgent* agent, int n, u
   return out;
 }
 
+std::vector<EvalEpisode> RunEpisodes(int n, int threads,
+                                     const std::function<EpisodeWorker()>& make_worker,
+                                     const EpisodeDone& on_episode) {
+  std::vector<EvalEpisode> out(std::max(n, 0));
+  threads = std::clamp(threads, 1, std::max(1, n));
+  if (threads == 1) {
+    const EpisodeWorker run = make_worker();
+    for (int i = 0; i < n; ++i) {
+      out[i] = run(i);
+      if (on_episode) on_episode(i, out[i]);
+    }
+    return out;
+  }
+  // Built here, one after the other (MuJoCo's model compiler is not documented as thread-safe).
+  std::vector<EpisodeWorker> workers;
+  for (int t = 0; t < threads; ++t) workers.push_back(make_worker());
+  std::vector<char> ready(n, 0);
+  std::atomic<int> next{0};
+  std::mutex mu;
+  std::condition_variable cv;
+  std::exception_ptr error;
+  auto work = [&](int t) {
+    try {
+      for (int i = next++; i < n; i = next++) {
+        EvalEpisode ep = workers[t](i);
+        std::lock_guard<std::mutex> lock(mu);
+        out[i] = std::move(ep);
+        ready[i] = 1;
+        cv.notify_one();
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mu);
+      if (!error) error = std::current_exception();
+      next = n;  // the other workers stop after their episode
+      cv.notify_one();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t) pool.emplace_back(work, t);
+  try {
+    std::unique_lock<std::mutex> lock(mu);
+    for (int delivered = 0; delivered < n; ++delivered) {
+      cv.wait(lock, [&] { return ready[delivered] || error; });
+      if (error) break;
+      if (on_episode) {
+        lock.unlock();  // out[delivered] is final: no worker writes it again
+        on_episode(delivered, out[delivered]);
+        lock.lock();
+      }
+    }
+  } catch (...) {  // from on_episode: stop the workers before passing it on
+    std::lock_guard<std::mutex> lock(mu);
+    if (!error) error = std::current_exception();
+    next = n;
+  }
+  for (std::thread& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+  return out;
+}
+
 std::vector<EvalEpisode> EvaluateCheckpoint(const std::string& path, const std::string& env_name,
                                             int episodes, uint64_t seed, bool single_goal,
-                                            const LoopSettings& loop,
-                                            const EpisodeDone& on_episode) {
+                                            const LoopSettings& loop, const EpisodeDone& on_episode,
+                                            int threads) {
   const Json header = ReadCheckpointHeader(path);
   const SacConfig cfg = SacConfigFromJson(header.Get("config"));
   const EnvSpec spec = ParseEnvName(env_name);
   if (header.Get("env").AsString() != spec.Name())
     ThrowBadInput(path + " was trained on " + header.Get("env").AsString() + ", not " +
                   spec.Name());
-  SacAgent agent(cfg, 0);
-  LoadCheckpoint(path, &agent);
+  const bool semdp = header.Get("method").AsString() == "semdp";
   EnvOptions eo;
   eo.single_goal = single_goal;
-  Env env(spec, eo);
-  return PolicyEpisodes(&env, &agent, header.Get("method").AsString() == "semdp", loop, episodes,
-                        seed, on_episode);
+  auto make_worker = [&]() -> EpisodeWorker {
+    auto agent = std::make_shared<SacAgent>(cfg, 0);
+    LoadCheckpoint(path, agent.get());
+    auto env = std::make_shared<Env>(spec, eo);
+    return [=, &loop](int i) {
+      return PolicyEpisodes(env.get(), agent.get(), semdp, loop, 1, seed + i)[0];
+    };
+  };
+  return RunEpisodes(episodes, threads, make_worker, on_episode);
 }
 
 }  // namespace semdp::learn

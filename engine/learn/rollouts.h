@@ -24,6 +24,16 @@ struct EvalEpisode {
 // show progress; the episodes are returned all the same.
 using EpisodeDone = std::function<void(int index, const EvalEpisode& episode)>;
 
+// Runs episodes 0..n-1 on `threads` threads (1: on the calling thread). `make_worker` is called
+// on the calling thread once per thread and returns what runs episode i there (with its own env
+// and policy: an episode must depend only on its index). `on_episode` sees the episodes in
+// index order, from the calling thread; the result is in index order too. An exception from a
+// worker stops the others after their episode and is rethrown here.
+using EpisodeWorker = std::function<EvalEpisode(int index)>;
+std::vector<EvalEpisode> RunEpisodes(int n, int threads,
+                                     const std::function<EpisodeWorker()>& make_worker,
+                                     const EpisodeDone& on_episode = {});
+
 // Episodes seed, seed+1, ... of `env`: through the SE-MDP when `semdp`, else on raw actions.
 std::vector<EvalEpisode> PolicyEpisodes(Env* env, SacAgent* agent, bool semdp,
                                         const LoopSettings& loop, int n, uint64_t seed,
@@ -33,9 +43,11 @@ std::vector<EvalEpisode> FollowerEpisodes(Robot robot, SacAgent* agent, int n, u
 
 // Evaluates a checkpoint: episodes with the mean action, adaptive lambda for the SE-MDP when
 // `loop` says so. Throws semdp::Error (bad input) for a checkpoint of another environment.
+// `threads` > 1 runs the episodes on that many threads (RunEpisodes), each with its own env and
+// copy of the agent: every episode depends only on its seed, so they are the same episodes.
 std::vector<EvalEpisode> EvaluateCheckpoint(const std::string& path, const std::string& env,
                                             int episodes, uint64_t seed, bool single_goal,
                                             const LoopSettings& loop,
-                                            const EpisodeDone& on_episode = {});
+                                            const EpisodeDone& on_episode = {}, int threads = 1);
 
 }  // namespace semdp::learn
