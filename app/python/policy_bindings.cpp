@@ -1,10 +1,15 @@
 // semdp.Policy: a `semdp train` or `semdp train-follower` checkpoint (the shipped ones too),
-// acting deterministically (the mean action, as `semdp eval` does) or by sampling.
+// acting deterministically (the mean action, as `semdp eval` does) or by sampling; and
+// semdp.evaluate: `semdp eval` of a checkpoint, the paper's protocol by default.
+#include <cmath>
 #include <filesystem>
 
 #include "app/python/py_common.h"
 #include "engine/core/error.h"
+#include "engine/core/files.h"
 #include "engine/learn/checkpoint.h"
+#include "engine/learn/learned_follower.h"
+#include "engine/learn/rollouts.h"
 
 namespace semdp::python {
 namespace {
@@ -63,6 +68,89 @@ class PyPolicy {
   learn::CheckpointInfo info_;
 };
 
+// Mean and population standard deviation, as `semdp eval` reports them.
+std::pair<double, double> MeanStd(const std::vector<double>& v) {
+  double s = 0, s2 = 0;
+  for (double x : v) s += x;
+  const double mean = v.empty() ? 0 : s / static_cast<double>(v.size());
+  for (double x : v) s2 += (x - mean) * (x - mean);
+  return {mean, v.size() < 2 ? 0 : std::sqrt(s2 / static_cast<double>(v.size()))};
+}
+
+// `semdp eval ENV --policy PATH --episodes N --seed S` with the planner's settings: the same
+// episodes (the mean action; adaptive lambda unless the planner is fixed_lambda).
+py::dict Evaluate(const std::string& path, const std::string& env_arg, int episodes, uint64_t seed,
+                  const py::object& planner, const py::object& follower, double d_min,
+                  bool single_goal, int threads) {
+  if (!std::filesystem::is_regular_file(path))
+    ThrowBadInput("policy: no such checkpoint '" + path + "'");
+  if (episodes < 1 || episodes > 100000) ThrowBadInput("episodes must be within 1..100000");
+  if (threads < 1 || threads > 64) ThrowBadInput("threads must be within 1..64");
+  if (!(d_min > 0)) ThrowBadInput("d_min must be a positive distance in m");
+  const Json header = learn::ReadCheckpointHeader(path);
+  const std::string env_name =
+      env_arg.empty() ? header.Get("env").AsString() : ParseEnvName(env_arg).Name();
+  LoopSettings s = SettingsOfPlanner(planner);
+  s.tracking_min_dist_m = d_min;
+  s.load_follower = learn::LoadLearnedFollower;
+  if (follower.is_none()) {  // the one it was trained with, as `semdp eval` finds it
+    const bool recorded = header.Has("extra") && header.Get("extra").Has("follower");
+    const std::string name = recorded ? header.Get("extra").Get("follower").AsString() : "";
+    if (recorded && name != "analytic") {
+      s.follower_path = learn::FindRecordedFollower(name);
+      if (s.follower_path.empty())
+        ThrowBadInput(path + " was trained with follower " + name +
+                      ", which is not here (nor in assets/policies): pass follower=PATH");
+    }
+  } else {
+    s.follower_path = follower.cast<std::string>();
+    if (!s.follower_path.empty() && !std::filesystem::is_regular_file(s.follower_path))
+      ThrowBadInput("follower: no such file '" + s.follower_path + "'");
+  }
+  std::vector<learn::EvalEpisode> eps;
+  {
+    py::gil_scoped_release release;
+    eps = learn::EvaluateCheckpoint(path, env_name, episodes, seed, single_goal, s, {}, threads);
+  }
+  std::vector<double> rewards, costs, plan_ms;
+  std::vector<bool> success;
+  std::vector<int> goals;
+  for (const learn::EvalEpisode& e : eps) {
+    rewards.push_back(e.reward);
+    costs.push_back(e.cost);
+    success.push_back(e.success);
+    goals.push_back(e.goals);
+    plan_ms.insert(plan_ms.end(), e.plan_ms.begin(), e.plan_ms.end());
+  }
+  const auto [rm, rs] = MeanStd(rewards);
+  const auto [cm, cs] = MeanStd(costs);
+  int successes = 0;
+  for (bool b : success) successes += b;
+  std::string follower_name = "none";  // a baseline acts on raw actions
+  if (header.Get("method").AsString() == "semdp") {
+    const std::string f = learn::ResolveFollowerPath(ParseEnvName(env_name).robot, s.follower_path,
+                                                     AssetPath("policies"));
+    follower_name = f.empty() ? "analytic" : std::filesystem::path(f).filename().string();
+  }
+  py::dict d;
+  d["env"] = env_name;
+  d["policy"] = path;
+  d["episodes"] = episodes;
+  d["seed"] = seed;
+  d["rewards"] = ToArray(rewards);
+  d["costs"] = ToArray(costs);
+  d["success"] = success;
+  d["goals"] = goals;
+  d["reward_mean"] = rm;
+  d["reward_std"] = rs;
+  d["cost_mean"] = cm;
+  d["cost_std"] = cs;
+  d["success_rate"] = static_cast<double>(successes) / episodes;
+  d["plans"] = plan_ms.size();
+  d["follower"] = follower_name;
+  return d;
+}
+
 }  // namespace
 
 void BindPolicy(py::module_& m) {
@@ -91,6 +179,15 @@ void BindPolicy(py::module_& m) {
       .def_property_readonly("follower", &PyPolicy::Follower,
                              "the follower it was trained with: a path here, '' (analytic) or "
                              "None (not recorded, or not found)");
+  m.def("evaluate", &Evaluate, py::arg("policy"), py::arg("env") = "", py::arg("episodes") = 100,
+        py::arg("seed") = 1000, py::arg("planner") = py::none(), py::arg("follower") = py::none(),
+        py::arg("d_min") = kTrackingMinDistM, py::arg("single_goal") = false,
+        py::arg("threads") = 1,
+        "evaluate(policy_path, env='' (the checkpoint's), episodes=100, seed=1000, "
+        "planner=semdp.Planner() (eps' 0.5, adaptive lambda), follower=None (the one it was "
+        "trained with; '' analytic; or a path), d_min=0.2, single_goal=False, threads=1) -> dict: "
+        "the episodes of `semdp eval` (the paper's protocol by default; the same episodes on any "
+        "number of threads) with rewards, costs, success, goals and their summary");
 }
 
 }  // namespace semdp::python

@@ -174,6 +174,32 @@ def test_a_shipped_policy_in_make_semdp_earns_what_semdp_eval_reports():
         policy.act(np.zeros(5))
 
 
+def test_evaluate_gives_the_episodes_of_semdp_eval():
+    path = os.path.join(ROOT, "assets", "policies", "PointPush1-semdp-9M-seed0.bin")
+    cli = cli_json("eval", "PointPush1", "--policy", path, "--episodes", "3", "--seed", "1000")
+    for threads in (1, 2):
+        r = semdp.evaluate(path, episodes=3, threads=threads)  # seed 1000, eps' 0.5: the paper's
+        assert r["env"] == "PointPush1" and r["seed"] == 1000
+        np.testing.assert_array_equal(r["rewards"], cli["rewards"])
+        np.testing.assert_array_equal(r["costs"], cli["costs"])
+        assert r["reward_mean"] == pytest.approx(cli["reward_mean"], abs=1e-12)
+        assert r["reward_std"] == pytest.approx(cli["reward_std"], abs=1e-12)
+        assert r["success_rate"] == cli["success_rate"]
+        assert r["follower"] == cli["follower"] == "Point-follower-1M-seed0.bin"
+        assert len(r["goals"]) == 3 and r["plans"] == 300
+    # A planner setting reaches the episodes as `--eps` does.
+    wide = semdp.evaluate(path, episodes=1, planner=semdp.Planner(eps=0.7))
+    cli_wide = cli_json("eval", "PointPush1", "--policy", path, "--episodes", "1", "--seed",
+                        "1000", "--eps", "0.7")
+    np.testing.assert_array_equal(wide["rewards"], cli_wide["rewards"])
+    with pytest.raises(ValueError, match="no such checkpoint"):
+        semdp.evaluate("missing.bin")
+    with pytest.raises(ValueError, match="was trained on PointPush1, not PointGoal1"):
+        semdp.evaluate(path, env="PointGoal1", episodes=1)
+    with pytest.raises(ValueError, match="threads"):
+        semdp.evaluate(path, threads=0)
+
+
 def test_render_gives_rgb_and_the_overlays_change_it():
     env = semdp.make_semdp("PointGoal1", seed=0)
     env.reset()

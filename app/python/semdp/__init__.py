@@ -8,11 +8,11 @@
 Every array is float64 NumPy; images are uint8 (height, width, 3). Bad input raises ValueError
 with the message the `semdp` command line gives.
 """
-from ._semdp import (Box, Env, Planner, Policy, Recorder, SemdpEnv, VectorEnv, env_names, make,
-                     make_semdp, save_png)
+from ._semdp import (Box, Env, Planner, Policy, Recorder, SemdpEnv, VectorEnv, env_names,
+                     evaluate, make, make_semdp, save_png)
 
 __all__ = ["Box", "Env", "GymnasiumEnv", "Planner", "Policy", "Recorder", "SemdpEnv",
-           "VectorEnv", "env_names", "make", "make_semdp", "save_png"]
+           "VectorEnv", "env_names", "evaluate", "make", "make_semdp", "save_png"]
 
 try:  # gymnasium is not packaged by Debian; use its classes where it is installed
     import gymnasium as _gym
