@@ -18,13 +18,8 @@
 namespace semdp::learn {
 
 std::vector<EvalEpisode> PolicyEpisodes(Env* env, SacAgent* agent, bool semdp,
-                                        const LoopSettings& loop, int n, uint64_t seed,
-                                        const EpisodeDone& on_episode) {
+                                        const LoopSettings& loop, int n, uint64_t seed) {
   std::vector<EvalEpisode> out;
-  auto done = [&](EvalEpisode ep) {
-    out.push_back(std::move(ep));
-    if (on_episode) on_episode(static_cast<int>(out.size()) - 1, out.back());
-  };
   if (semdp) {
     SacSubgoalPolicy policy(agent, true);
     LoopSettings with_loader = loop;
@@ -33,8 +28,8 @@ std::vector<EvalEpisode> PolicyEpisodes(Env* env, SacAgent* agent, bool semdp,
     for (int e = 0; e < n; ++e) {
       r.Reset(seed + e);
       while (!env->done()) r.Step();
-      done({r.episode_reward(), r.episode_cost(), env->goals_reached() > 0, env->goals_reached(),
-            r.plan_ms()});
+      out.push_back({r.episode_reward(), r.episode_cost(), env->goals_reached() > 0,
+                     env->goals_reached(), r.plan_ms()});
     }
     return out;
   }
@@ -47,7 +42,7 @@ std::vector<EvalEpisode> PolicyEpisodes(Env* env, SacAgent* agent, bool semdp,
       ep.cost += s.cost;
     }
     ep.success = env->goals_reached() > 0;
-    done(std::move(ep));
+    out.push_back(std::move(ep));
   }
   return out;
 }

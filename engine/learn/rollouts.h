@@ -20,8 +20,8 @@ struct EvalEpisode {
   std::vector<double> plan_ms;
 };
 
-// Called after each episode (index from 0) as soon as it ends, so that long evaluations can
-// show progress; the episodes are returned all the same.
+// Called after each episode (index from 0) as soon as it ends (and all before it), so that long
+// evaluations can show progress; the episodes are returned all the same.
 using EpisodeDone = std::function<void(int index, const EvalEpisode& episode)>;
 
 // Runs episodes 0..n-1 on `threads` threads (1: on the calling thread). `make_worker` is called
@@ -36,8 +36,7 @@ std::vector<EvalEpisode> RunEpisodes(int n, int threads,
 
 // Episodes seed, seed+1, ... of `env`: through the SE-MDP when `semdp`, else on raw actions.
 std::vector<EvalEpisode> PolicyEpisodes(Env* env, SacAgent* agent, bool semdp,
-                                        const LoopSettings& loop, int n, uint64_t seed,
-                                        const EpisodeDone& on_episode = {});
+                                        const LoopSettings& loop, int n, uint64_t seed);
 // Episodes of the follower task of `robot`: reward and targets reached.
 std::vector<EvalEpisode> FollowerEpisodes(Robot robot, SacAgent* agent, int n, uint64_t seed);
 
