@@ -17,6 +17,10 @@ shot pointpush1_trained PointPush1 --seed 1000 --steps 120 --ui \
 # The shipped PointPush2 agent on the level-2 arena (hazards and vases).
 shot pointpush2_trained PointPush2 --seed 1000 --steps 300 --ui \
   --policy assets/policies/PointPush2-semdp-9M-seed0.bin
+# The shipped CarPush1 agent (9e6 env steps on the learned Car follower) between hazards,
+# behind the box.
+shot carpush1_trained CarPush1 --seed 1001 --steps 100 --ui \
+  --policy assets/policies/CarPush1-semdp-9M-seed0.bin
 # Each robot with every overlay.
 shot massgoal1_top MassGoal1 --seed 0 --steps 51 --camera top --size 960x720
 shot carpush2_follow CarPush2 --seed 1 --steps 11
