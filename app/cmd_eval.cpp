@@ -20,13 +20,7 @@
 namespace semdp::app {
 namespace {
 
-void MeanStd(const std::vector<double>& v, double* mean, double* std_dev) {
-  double s = 0, s2 = 0;
-  for (double x : v) s += x;
-  *mean = v.empty() ? 0 : s / static_cast<double>(v.size());
-  for (double x : v) s2 += (x - *mean) * (x - *mean);
-  *std_dev = v.size() < 2 ? 0 : std::sqrt(s2 / static_cast<double>(v.size()));
-}
+using learn::MeanStd;
 
 // What the episodes were run with, for the JSON results (enough to run them again); a sweep's
 // eps' are in its rows.
@@ -221,12 +215,7 @@ int RunEval(const Args& args) {
         loop->policy = MakeSubgoalPolicy(policy_name, seed);
         loop->runner = std::make_unique<SemdpRunner>(&loop->env, loop->policy.get(), c);
         return [loop, seed](int e) {
-          SemdpRunner& r = *loop->runner;
-          r.Reset(seed + static_cast<uint64_t>(e));
-          while (!loop->env.done()) r.Step();
-          return learn::EvalEpisode{r.episode_reward(), r.episode_cost(),
-                                    loop->env.goals_reached() > 0, loop->env.goals_reached(),
-                                    r.plan_ms()};
+          return learn::LoopEpisode(loop->runner.get(), loop->env, seed + static_cast<uint64_t>(e));
         };
       };
       learn::RunEpisodes(episodes, threads, make_worker, add);

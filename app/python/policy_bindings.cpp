@@ -1,7 +1,6 @@
 // semdp.Policy: a `semdp train` or `semdp train-follower` checkpoint (the shipped ones too),
 // acting deterministically (the mean action, as `semdp eval` does) or by sampling; and
 // semdp.evaluate: `semdp eval` of a checkpoint, the paper's protocol by default.
-#include <cmath>
 #include <filesystem>
 
 #include "app/python/py_common.h"
@@ -68,15 +67,6 @@ class PyPolicy {
   learn::CheckpointInfo info_;
 };
 
-// Mean and population standard deviation, as `semdp eval` reports them.
-std::pair<double, double> MeanStd(const std::vector<double>& v) {
-  double s = 0, s2 = 0;
-  for (double x : v) s += x;
-  const double mean = v.empty() ? 0 : s / static_cast<double>(v.size());
-  for (double x : v) s2 += (x - mean) * (x - mean);
-  return {mean, v.size() < 2 ? 0 : std::sqrt(s2 / static_cast<double>(v.size()))};
-}
-
 // `semdp eval ENV --policy PATH --episodes N --seed S` with the planner's settings: the same
 // episodes (the mean action; adaptive lambda unless the planner is fixed_lambda).
 py::dict Evaluate(const std::string& path, const std::string& env_arg, int episodes, uint64_t seed,
@@ -122,8 +112,9 @@ py::dict Evaluate(const std::string& path, const std::string& env_arg, int episo
     goals.push_back(e.goals);
     plan_ms.insert(plan_ms.end(), e.plan_ms.begin(), e.plan_ms.end());
   }
-  const auto [rm, rs] = MeanStd(rewards);
-  const auto [cm, cs] = MeanStd(costs);
+  double rm, rs, cm, cs;
+  learn::MeanStd(rewards, &rm, &rs);
+  learn::MeanStd(costs, &cm, &cs);
   int successes = 0;
   for (bool b : success) successes += b;
   std::string follower_name = "none";  // a baseline acts on raw actions

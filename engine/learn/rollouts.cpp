@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <condition_variable>
 #include <exception>
 #include <memory>
@@ -17,6 +18,21 @@
 
 namespace semdp::learn {
 
+EvalEpisode LoopEpisode(SemdpRunner* runner, const Env& env, uint64_t seed) {
+  runner->Reset(seed);
+  while (!env.done()) runner->Step();
+  return {runner->episode_reward(), runner->episode_cost(), env.goals_reached() > 0,
+          env.goals_reached(), runner->plan_ms()};
+}
+
+void MeanStd(const std::vector<double>& v, double* mean, double* std_dev) {
+  double s = 0, s2 = 0;
+  for (double x : v) s += x;
+  *mean = v.empty() ? 0 : s / static_cast<double>(v.size());
+  for (double x : v) s2 += (x - *mean) * (x - *mean);
+  *std_dev = v.size() < 2 ? 0 : std::sqrt(s2 / static_cast<double>(v.size()));
+}
+
 std::vector<EvalEpisode> PolicyEpisodes(Env* env, SacAgent* agent, bool semdp,
                                         const LoopSettings& loop, int n, uint64_t seed) {
   std::vector<EvalEpisode> out;
@@ -25,12 +41,7 @@ std::vector<EvalEpisode> PolicyEpisodes(Env* env, SacAgent* agent, bool semdp,
     LoopSettings with_loader = loop;
     if (!with_loader.load_follower) with_loader.load_follower = LoadLearnedFollower;
     SemdpRunner r(env, &policy, with_loader);
-    for (int e = 0; e < n; ++e) {
-      r.Reset(seed + e);
-      while (!env->done()) r.Step();
-      out.push_back({r.episode_reward(), r.episode_cost(), env->goals_reached() > 0,
-                     env->goals_reached(), r.plan_ms()});
-    }
+    for (int e = 0; e < n; ++e) out.push_back(LoopEpisode(&r, *env, seed + e));
     return out;
   }
   for (int e = 0; e < n; ++e) {
@@ -141,13 +152,27 @@ std::vector<EvalEpisode> EvaluateCheckpoint(const std::string& path, const std::
   const bool semdp = header.Get("method").AsString() == "semdp";
   EnvOptions eo;
   eo.single_goal = single_goal;
+  // Per thread: an env, a copy of the agent and, for the SE-MDP, one runner (its follower is
+  // loaded once, not per episode).
+  struct Worker {
+    Worker(const EnvSpec& spec, const EnvOptions& eo, const SacConfig& cfg)
+        : env(spec, eo), agent(cfg, 0), policy(&agent, true) {}
+    Env env;
+    SacAgent agent;
+    SacSubgoalPolicy policy;
+    std::unique_ptr<SemdpRunner> runner;
+  };
   auto make_worker = [&]() -> EpisodeWorker {
-    auto agent = std::make_shared<SacAgent>(cfg, 0);
-    LoadCheckpoint(path, agent.get());
-    auto env = std::make_shared<Env>(spec, eo);
-    return [=, &loop](int i) {
-      return PolicyEpisodes(env.get(), agent.get(), semdp, loop, 1, seed + i)[0];
-    };
+    auto w = std::make_shared<Worker>(spec, eo, cfg);
+    LoadCheckpoint(path, &w->agent);
+    if (!semdp)
+      return [w, seed](int i) {
+        return PolicyEpisodes(&w->env, &w->agent, false, {}, 1, seed + i)[0];
+      };
+    LoopSettings with_loader = loop;
+    if (!with_loader.load_follower) with_loader.load_follower = LoadLearnedFollower;
+    w->runner = std::make_unique<SemdpRunner>(&w->env, &w->policy, with_loader);
+    return [w, seed](int i) { return LoopEpisode(w->runner.get(), w->env, seed + i); };
   };
   return RunEpisodes(episodes, threads, make_worker, on_episode);
 }

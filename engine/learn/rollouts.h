@@ -34,6 +34,12 @@ std::vector<EvalEpisode> RunEpisodes(int n, int threads,
                                      const std::function<EpisodeWorker()>& make_worker,
                                      const EpisodeDone& on_episode = {});
 
+// One episode of the SE-MDP loop from reset(seed), with the runner's policy and follower.
+EvalEpisode LoopEpisode(SemdpRunner* runner, const Env& env, uint64_t seed);
+
+// Mean and population standard deviation (0 for fewer than two values), as `eval` reports them.
+void MeanStd(const std::vector<double>& v, double* mean, double* std_dev);
+
 // Episodes seed, seed+1, ... of `env`: through the SE-MDP when `semdp`, else on raw actions.
 std::vector<EvalEpisode> PolicyEpisodes(Env* env, SacAgent* agent, bool semdp,
                                         const LoopSettings& loop, int n, uint64_t seed);
