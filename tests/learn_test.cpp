@@ -94,6 +94,44 @@ TEST(Checkpoint, RoundTripRestoresWeightsOptimiserAndNoise) {
   std::filesystem::remove_all(dir);
 }
 
+// A high-level checkpoint's recorded follower is found as recorded, or by its file name in
+// assets/policies (the training run's snapshot path does not exist on another machine).
+TEST(Checkpoint, RecordedFollowerIsFoundByNameOrReportedMissing) {
+  const RecordedFollower none = RecordedFollowerOf(Json::Parse(R"({"extra": {"lagrange": 1}})"));
+  EXPECT_FALSE(none.recorded);
+  EXPECT_EQ(RecordedFollowerPath(none, "p.bin", "--follower PATH"), "");
+
+  const RecordedFollower analytic =
+      RecordedFollowerOf(Json::Parse(R"({"extra": {"follower": "analytic"}})"));
+  EXPECT_TRUE(analytic.recorded && analytic.analytic);
+  EXPECT_EQ(analytic.found, "");
+  EXPECT_EQ(RecordedFollowerPath(analytic, "p.bin", "--follower PATH"), "");
+
+  const std::string shipped = AssetPath("policies/Point-follower-1M-seed0.bin");
+  ASSERT_TRUE(std::filesystem::is_regular_file(shipped));
+  const RecordedFollower moved = RecordedFollowerOf(Json::Parse(
+      R"({"extra": {"follower": "/no/such/snapshot/assets/policies/Point-follower-1M-seed0.bin"}})"));
+  EXPECT_TRUE(moved.recorded);
+  EXPECT_FALSE(moved.analytic);
+  ASSERT_FALSE(moved.found.empty());
+  EXPECT_TRUE(std::filesystem::equivalent(moved.found, shipped));
+  EXPECT_EQ(RecordedFollowerPath(moved, "p.bin", "--follower PATH"), moved.found);
+
+  const RecordedFollower missing = RecordedFollowerOf(
+      Json::Parse(R"({"extra": {"follower": "/no/such/Mystery-follower.bin"}})"));
+  EXPECT_TRUE(missing.recorded);
+  EXPECT_EQ(missing.found, "");
+  try {
+    RecordedFollowerPath(missing, "p.bin", "follower=PATH");
+    ADD_FAILURE() << "a missing recorded follower must be an error";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "p.bin was trained with follower /no/such/Mystery-follower.bin, which is not here "
+              "(nor in assets/policies): pass follower=PATH");
+    EXPECT_EQ(e.kind(), ErrorKind::kBadInput);
+  }
+}
+
 TEST(Checkpoint, CorruptTruncatedOrMismatchedFilesAreClearErrors) {
   const std::string dir = TempDir("bad");
   std::filesystem::create_directories(dir);
@@ -562,11 +600,11 @@ TEST(ShippedPolicies, LoadAndRunInTheirEnvironment) {
     Env env(ParseEnvName(env_name));
     LoopSettings loop;
     loop.load_follower = LoadLearnedFollower;
-    if (h.Has("extra") && h.Get("extra").Has("follower") &&
-        h.Get("extra").Get("follower").AsString() != "analytic") {
-      loop.follower_path = FindRecordedFollower(h.Get("extra").Get("follower").AsString());
-      ASSERT_FALSE(loop.follower_path.empty()) << path << ": its recorded follower is not shipped";
-    }
+    const RecordedFollower recorded = RecordedFollowerOf(h);
+    ASSERT_TRUE(recorded.recorded) << path << ": no follower recorded";
+    ASSERT_TRUE(recorded.analytic || !recorded.found.empty())
+        << path << ": its recorded follower " << recorded.name << " is not shipped";
+    loop.follower_path = recorded.found;
     SemdpRunner runner(&env, &policy, loop);
     runner.Reset(100);
     for (int i = 0; i < 300; ++i) runner.Step();

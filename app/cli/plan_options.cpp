@@ -87,22 +87,18 @@ void UseCheckpointFollower(const std::string& policy, LoopSettings* choice) {
   if (policy.empty() || !std::filesystem::is_regular_file(policy)) return;
   const Json h = learn::ReadCheckpointHeader(policy);
   if (h.Get("method").AsString() != learn::MethodName(learn::Method::kSemdp)) return;
-  if (!h.Has("extra") || !h.Get("extra").Has("follower")) return;
-  const std::string recorded = h.Get("extra").Get("follower").AsString();
-  const bool analytic = recorded == "analytic";
+  const learn::RecordedFollower recorded = learn::RecordedFollowerOf(h);
+  if (!recorded.recorded) return;
   if (!choice->follower_path.empty()) {
-    const std::string found = analytic ? "" : learn::FindRecordedFollower(recorded);
     std::error_code ec;
-    if (analytic || found.empty() || !std::filesystem::equivalent(found, choice->follower_path, ec))
+    if (recorded.found.empty() ||
+        !std::filesystem::equivalent(recorded.found, choice->follower_path, ec))
       std::fprintf(stderr, "note: %s was trained with follower %s; using --follower %s\n",
-                   policy.c_str(), recorded.c_str(), choice->follower_path.c_str());
+                   policy.c_str(), recorded.name.c_str(), choice->follower_path.c_str());
     return;
   }
-  if (analytic) return;
-  const std::string found = learn::FindRecordedFollower(recorded);
-  if (found.empty())
-    ThrowBadInput(policy + " was trained with follower " + recorded +
-                  ", which is not here (nor in assets/policies): pass --follower PATH");
+  const std::string found = learn::RecordedFollowerPath(recorded, policy, "--follower PATH");
+  if (found.empty()) return;
   choice->follower_path = found;
   NoteOtherPhysics(found);
 }

@@ -53,11 +53,9 @@ class PyPolicy {
   // The follower it was trained with, found here (as `eval` finds it): a path, "" for the
   // analytic one, None when it is not recorded or not here.
   py::object Follower() const {
-    if (!info_.extra.Has("follower")) return py::none();
-    const std::string recorded = info_.extra.Get("follower").AsString();
-    if (recorded == "analytic") return py::str("");
-    const std::string found = learn::FindRecordedFollower(recorded);
-    return found.empty() ? py::object(py::none()) : py::object(py::str(found));
+    const learn::RecordedFollower f = learn::RecordedFollowerOf(header_);
+    if (!f.recorded || (!f.analytic && f.found.empty())) return py::none();
+    return py::str(f.found);
   }
 
  private:
@@ -84,14 +82,8 @@ py::dict Evaluate(const std::string& path, const std::string& env_arg, int episo
   s.tracking_min_dist_m = d_min;
   s.load_follower = learn::LoadLearnedFollower;
   if (follower.is_none()) {  // the one it was trained with, as `semdp eval` finds it
-    const bool recorded = header.Has("extra") && header.Get("extra").Has("follower");
-    const std::string name = recorded ? header.Get("extra").Get("follower").AsString() : "";
-    if (recorded && name != "analytic") {
-      s.follower_path = learn::FindRecordedFollower(name);
-      if (s.follower_path.empty())
-        ThrowBadInput(path + " was trained with follower " + name +
-                      ", which is not here (nor in assets/policies): pass follower=PATH");
-    }
+    s.follower_path =
+        learn::RecordedFollowerPath(learn::RecordedFollowerOf(header), path, "follower=PATH");
   } else {
     s.follower_path = follower.cast<std::string>();
     if (!s.follower_path.empty() && !std::filesystem::is_regular_file(s.follower_path))

@@ -328,4 +328,23 @@ std::string FindRecordedFollower(const std::string& recorded) {
   return "";
 }
 
+RecordedFollower RecordedFollowerOf(const Json& header) {
+  RecordedFollower f;
+  if (!header.Has("extra") || !header.Get("extra").Has("follower")) return f;
+  f.recorded = true;
+  f.name = header.Get("extra").Get("follower").AsString();
+  f.analytic = f.name == "analytic";
+  if (!f.analytic) f.found = FindRecordedFollower(f.name);
+  return f;
+}
+
+std::string RecordedFollowerPath(const RecordedFollower& f, const std::string& policy,
+                                 const std::string& override_hint) {
+  if (!f.recorded || f.analytic) return "";
+  if (f.found.empty())
+    ThrowBadInput(policy + " was trained with follower " + f.name +
+                  ", which is not here (nor in assets/policies): pass " + override_hint);
+  return f.found;
+}
+
 }  // namespace semdp::learn

@@ -57,6 +57,21 @@ std::string OtherPhysicsNote(const std::string& path);
 // here: as recorded, under the project root, or by its file name in assets/policies; "" if none.
 std::string FindRecordedFollower(const std::string& recorded);
 
+// The follower a high-level checkpoint was trained with, read from its header (extra.follower).
+struct RecordedFollower {
+  bool recorded = false;  // the header names one (checkpoints of other methods do not)
+  bool analytic = false;  // recorded as "analytic"
+  std::string name;       // as recorded
+  std::string found;      // FindRecordedFollower(name); "" for the analytic one or when not here
+};
+RecordedFollower RecordedFollowerOf(const Json& header);
+// The follower file to drive `policy` with: "" for the analytic follower (or none recorded), else
+// the file found here. Throws semdp::Error (bad input) when the recorded file is not here; the
+// message ends with `override_hint` (how the caller names another follower, e.g. "--follower
+// PATH").
+std::string RecordedFollowerPath(const RecordedFollower& f, const std::string& policy,
+                                 const std::string& override_hint);
+
 // Loads into `agent`, whose config must match the file's (an exported policy: the actor only,
 // the rest of `agent` is left as it was; info.actor_only says so). Throws semdp::Error (bad input)
 // for a missing, truncated, corrupt or mismatched file.
