@@ -82,7 +82,7 @@ int EpsSweep(const cli::Command& cmd, const EnvSpec& spec, const std::string& po
                   .Set("cost_std", cs)
                   .Set("success_rate", success));
     if (!cmd.Has("json"))
-      std::printf("eps' %.2f m  reward %.3f +- %.3f  cost %.2f +- %.2f  success %.0f%%\n", eps, rm,
+      std::printf("eps' %g m  reward %.3f +- %.3f  cost %.2f +- %.2f  success %.0f%%\n", eps, rm,
                   rs, cm, cs, 100 * success);
   }
   WriteFileAtomic(dir + "/eps_sweep.csv", csv.str());
@@ -97,7 +97,7 @@ int EpsSweep(const cli::Command& cmd, const EnvSpec& spec, const std::string& po
   trade.y = reward.y;
   for (double eps : sweep) {
     char t[16];
-    std::snprintf(t, sizeof t, "%.2g", eps);
+    std::snprintf(t, sizeof t, "%g", eps);
     trade.point_labels.push_back(t);
   }
   reward.dots = cost.dots = true;
@@ -185,7 +185,7 @@ int RunEval(const Args& args) {
     auto report = [&](int e) {
       const double rate = (e + 1) / (NowSeconds() - t0);
       std::fprintf(stderr,
-                   "\reval: eps' %.2f, episode %d/%d, reward %.2f, cost %.0f, %.2f episodes/s, "
+                   "\reval: eps' %g, episode %d/%d, reward %.2f, cost %.0f, %.2f episodes/s, "
                    "ETA %.0f s ",
                    c.eps_m, e + 1, episodes, st.rewards.back(), st.costs.back(), rate,
                    (episodes - e - 1) / rate);
@@ -260,7 +260,7 @@ int RunEval(const Args& args) {
         .Set("costs", Json(costs));
     std::printf("%s\n", out.Dump().c_str());
   } else {
-    std::printf("%s, policy %s, %d episodes (seeds %llu..%llu), solver %s, eps' %.2f m\n",
+    std::printf("%s, policy %s, %d episodes (seeds %llu..%llu), solver %s, eps' %g m\n",
                 spec.Name().c_str(), policy_name.c_str(), episodes,
                 static_cast<unsigned long long>(seed),
                 static_cast<unsigned long long>(seed + episodes - 1), SolverName(choice.solver),

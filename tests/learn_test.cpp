@@ -853,6 +853,12 @@ TEST(EvalCommand, EpsSweepRowsAreTheEvalsAtEachEps) {
               std::round(j.Get("reward_mean").AsNumber() * 1e6) / 1e6);
   }
   EXPECT_GT(std::filesystem::file_size(dir + "/eps_sweep.png"), 1000u);
+  // The text report and the progress name each eps' as given (0.325 is not rounded to 0.33).
+  const auto text =
+      testing::RunSemdp("eval MassGoal1 --episodes 1 --seed 3 --eps-sweep 0.325 --out " + dir);
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_EQ(text.out.rfind("eps' 0.325 m  reward ", 0), 0u) << text.out;
+  EXPECT_NE(text.err.find("eval: eps' 0.325, episode 1/1"), std::string::npos) << text.err;
   EXPECT_EQ(testing::RunSemdp("eval MassGoal1 --eps-sweep 0.3,0 --out " + dir).exit_code, 2);
   std::filesystem::remove_all(dir);
 }
