@@ -5,6 +5,7 @@
 #include <stb_image.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -28,6 +29,26 @@ TEST(LinePlot, TrailingMeanAveragesTheLastWindowPoints) {
   for (size_t i = 0; i < expect.size(); ++i) EXPECT_NEAR(m.y[i], expect[i], 1e-12) << i;
   EXPECT_EQ(TrailingMean(s, 1, "", {0, 0, 0}).y, s.y);
   EXPECT_THROW(TrailingMean(s, 0, "", {0, 0, 0}), Error);
+}
+
+// Ticks at round values inside the axis, worked out by hand: the step is the smallest of 1, 2, 5
+// times a power of ten giving at most 6 intervals over the span.
+TEST(LinePlot, TicksAreRoundMultiplesInsideTheAxis) {
+  auto expect_ticks = [](double lo, double hi, const std::vector<double>& want) {
+    const std::vector<double> got = RoundTicks(lo, hi);
+    ASSERT_EQ(got.size(), want.size()) << lo << ".." << hi;
+    for (size_t i = 0; i < want.size(); ++i) EXPECT_NEAR(got[i], want[i], 1e-12 * (hi - lo)) << i;
+  };
+  // A cost axis padded below 0 (span 5.26, span / 6 = 0.88 -> step 1).
+  expect_ticks(-0.239, 5.02, {0, 1, 2, 3, 4, 5});
+  // Training steps 0..9e6 (1.5e6 -> step 2e6).
+  expect_ticks(0, 9e6, {0, 2e6, 4e6, 6e6, 8e6});
+  // eps' 0.3225..0.3775 (0.0092 -> step 0.01).
+  expect_ticks(0.3225, 0.3775, {0.33, 0.34, 0.35, 0.36, 0.37});
+  // A negative reward axis (span 3, 0.5 -> step 0.5), ends on ticks included.
+  expect_ticks(-2, 1, {-2, -1.5, -1, -0.5, 0, 0.5, 1});
+  // Exactly 0, never -0, so the label is "0".
+  EXPECT_FALSE(std::signbit(RoundTicks(-1, 1)[2]));
 }
 
 TEST(LinePlot, WritesAPngOfTheAskedSize) {

@@ -71,6 +71,23 @@ std::string Tick(double v) {
 
 }  // namespace
 
+std::vector<double> RoundTicks(double lo, double hi) {
+  const double span = hi - lo;
+  const double rough = span / 6;
+  const double decade = std::pow(10.0, std::floor(std::log10(rough)));
+  double step = 10 * decade;
+  for (double m : {1.0, 2.0, 5.0})
+    if (m * decade >= rough * (1 - 1e-9)) {
+      step = m * decade;
+      break;
+    }
+  std::vector<double> ticks;
+  // Integer multiples (k * step, not a running sum), so 0.3 + 0.1 does not drift; -0 is 0.
+  for (double k = std::ceil(lo / step - 1e-9); k * step <= hi + 1e-9 * span; ++k)
+    ticks.push_back(k == 0 ? 0.0 : k * step);
+  return ticks;
+}
+
 void WritePlotPng(const std::string& path, const std::vector<PlotPanel>& panels, int width,
                   int panel_height) {
   if (panels.empty()) ThrowBadInput("a plot needs at least one panel");
@@ -105,11 +122,12 @@ void WritePlotPng(const std::string& path, const std::vector<PlotPanel>& panels,
     }
     auto X = [&](double x) { return left + (x - xmin) / (xmax - xmin) * (right - left); };
     auto Y = [&](double y) { return y1 - (y - ymin) / (ymax - ymin) * (y1 - y0); };
-    for (int k = 0; k <= 4; ++k) {
-      const double yv = ymin + k * (ymax - ymin) / 4, xv = xmin + k * (xmax - xmin) / 4;
+    for (double yv : RoundTicks(ymin, ymax)) {
       c.Line(left, Y(yv), right, Y(yv), grid);
-      c.Line(X(xv), y0, X(xv), y1, grid);
       c.Text(5, static_cast<int>(Y(yv)) - 4, Tick(yv));
+    }
+    for (double xv : RoundTicks(xmin, xmax)) {
+      c.Line(X(xv), y0, X(xv), y1, grid);
       c.Text(static_cast<int>(X(xv)) - 10, y1 + 6, Tick(xv));
     }
     c.Line(left, y1, right, y1, axis);
