@@ -18,7 +18,7 @@
 #include "engine/core/json.h"
 #include "engine/core/rng.h"
 #include "engine/env/env.h"
-#include "engine/learn/sac_policies.h"
+#include "engine/loop/high_level_step.h"
 #include "engine/loop/semdp_runner.h"
 
 namespace semdp::app {
@@ -65,7 +65,17 @@ for r in range(repeats):
         if terminated or truncated:
             senv.reset(seed=r * 100000 + i)
     semdp_rates.append(high / (time.perf_counter() - t0))
-print(json.dumps({"single": single, "vector2": vector, "semdp": semdp_rates}))
+semdp_vector = []
+svec = semdp.SemdpVectorEnv(name, 2, threads=2, seed=0)
+for r in range(repeats):
+    subgoals = rng.uniform(-1, 1, size=(high, 2, 2))
+    svec.reset()
+    t0 = time.perf_counter()
+    for i in range(high):
+        svec.step(subgoals[i])
+    semdp_vector.append(2 * high / (time.perf_counter() - t0))
+print(json.dumps({"single": single, "vector2": vector, "semdp": semdp_rates,
+                  "semdp_vector2": semdp_vector}))
 )PY";
 
 // The built package: <dir of this program>/python (the build tree), or SEMDP_PYTHONPATH.
@@ -127,9 +137,9 @@ int BenchPython(const Args& args) {
       "bench python",
       "Steps per second from Python (the semdp module in /usr/bin/python3) against the C++\n"
       "loop in the same run: one env (goal: at least 0.8x C++), a VectorEnv of 2 on 2 threads\n"
-      "(goal: at least 1.6x one Python env on 2 cores), and SE-MDP steps (plan + k env steps)\n"
-      "per second against the C++ SemdpRunner. Medians of repeats; random actions drawn up\n"
-      "front on both sides.",
+      "(goal: at least 1.6x one Python env on 2 cores), SE-MDP steps (plan + k env steps)\n"
+      "per second against the C++ SemdpRunner, and a SemdpVectorEnv of 2 on 2 threads against\n"
+      "one Python SemdpEnv. Medians of repeats; random actions drawn up front on both sides.",
       {},
       {{"env", "ENV", "environment", "PointGoal1"},
        {"steps", "N", "env steps per repeat (1..10000000)", "20000"},
@@ -165,7 +175,7 @@ int BenchPython(const Args& args) {
   }
   {
     Env env(spec);
-    learn::PendingActionPolicy pending;
+    PendingActionPolicy pending;
     LoopSettings settings;
     settings.planner.record_iterates = false;  // as make_semdp's default
     SemdpRunner runner(&env, &pending, settings);
@@ -176,11 +186,7 @@ int BenchPython(const Args& args) {
       const double t0 = NowSeconds();
       for (int i = 0; i < high; ++i) {
         pending.next = subgoals[i];
-        runner.PlanNow();
-        bool done = false;
-        for (int k = 0; k < runner.settings().env_steps_per_high_step && !done; ++k)
-          done = runner.Step().env.done;
-        if (done) runner.Reset(static_cast<uint64_t>(r * 100000 + i));
+        if (RunHighLevelStep(&runner).done) runner.Reset(static_cast<uint64_t>(r * 100000 + i));
       }
       cpp_semdp.push_back(high / (NowSeconds() - t0));
     }
@@ -192,6 +198,7 @@ int BenchPython(const Args& args) {
   const double c1 = Median(cpp_single), p1 = Median(Numbers(py, "single"));
   const double p2 = Median(Numbers(py, "vector2"));
   const double cs = Median(cpp_semdp), ps = Median(Numbers(py, "semdp"));
+  const double ps2 = Median(Numbers(py, "semdp_vector2"));
   const int k = kEnvStepsPerHighStep;
   if (cmd.Has("json")) {
     Json j = Json::Object();
@@ -207,6 +214,8 @@ int BenchPython(const Args& args) {
         .Set("cpp_semdp_steps_per_s", cs)
         .Set("python_semdp_steps_per_s", ps)
         .Set("python_semdp_over_cpp", ps / cs)
+        .Set("python_semdp_vector2_steps_per_s", ps2)
+        .Set("semdp_vector2_over_python_semdp", ps2 / ps)
         .Set("cores", static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN)));
     std::printf("%s\n", j.Dump().c_str());
     return 0;
@@ -222,6 +231,8 @@ int BenchPython(const Args& args) {
               "1.00");
   std::printf("%-34s %12.1f %10.2f  (%.0f env steps/s)\n", "Python SemdpEnv.step", ps, ps / cs,
               ps * k);
+  std::printf("%-34s %12.1f %10.2f  (of one Python SemdpEnv)\n",
+              "Python SemdpVectorEnv(2, threads=2)", ps2, ps2 / ps);
   return 0;
 }
 

@@ -108,7 +108,7 @@ class PySemdpEnv {
 
  private:
   std::unique_ptr<Env> env_;
-  learn::PendingActionPolicy pending_;
+  PendingActionPolicy pending_{"python"};
   std::unique_ptr<SemdpRunner> runner_;
   uint64_t next_seed_ = 0;
   bool iterates_ = false;  // info["plan"] keeps every iterate

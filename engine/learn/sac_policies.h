@@ -1,5 +1,5 @@
-// SAC as the SE-MDP's high-level policy, and a policy that plays back an action set by the
-// trainer (so the trainer knows exactly which a' each plan came from).
+// SAC as the SE-MDP's high-level policy (the trainer sets its a' through a PendingActionPolicy,
+// engine/loop/subgoal_policy.h, so it knows exactly which a' each plan came from).
 #pragma once
 #include "engine/learn/sac.h"
 #include "engine/loop/subgoal_policy.h"
@@ -18,13 +18,6 @@ class SacSubgoalPolicy : public SubgoalPolicy {
  private:
   SacAgent* agent_;
   bool det_;
-};
-
-class PendingActionPolicy : public SubgoalPolicy {
- public:
-  std::string name() const override { return "trainer"; }
-  HighAction Act(const Env&) override { return next; }
-  HighAction next{0, 0};
 };
 
 }  // namespace semdp::learn

@@ -22,6 +22,7 @@
 #include "engine/learn/rollouts.h"
 #include "engine/learn/sac_policies.h"
 #include "engine/learn/training_log.h"
+#include "engine/loop/high_level_step.h"
 
 namespace semdp::learn {
 
@@ -62,7 +63,7 @@ struct Trainer::Impl {
   std::vector<double> task_obs;
   std::unique_ptr<SacAgent> agent;
   std::unique_ptr<ReplayBuffer> replay;
-  PendingActionPolicy pending;
+  PendingActionPolicy pending{"trainer"};
   std::unique_ptr<SemdpRunner> runner;
   // --threads 2 in the SE-MDP: the SAC update beside the step's planning and following.
   std::unique_ptr<PairRunner> overlap;
@@ -186,32 +187,19 @@ struct Trainer::Impl {
     pending.next = {a[0], a[1]};
     std::optional<Batch> batch;
     if (replay->size() > o.sac.batch) batch = replay->Sample(o.sac.batch, &agent->rng());
-    double r = 0, c = 0;
-    const int k = o.loop.env_steps_per_high_step;
-    int taken = 0;
-    std::vector<int> goal_steps;
-    const auto follow = [&] {
-      runner->PlanNow();
-      for (int i = 0; i < k; ++i) {
-        const LoopStep& s = runner->Step();
-        r += s.env.reward;
-        c += s.env.cost;
-        ++taken;
-        if (s.env.info.goal_met) goal_steps.push_back(i);
-        if (s.env.done) break;
-      }
-    };
+    HighLevelStep step;
+    const auto follow = [&] { step = RunHighLevelStep(runner.get()); };
     const auto update = [&] {
       if (batch) agent->Update(*batch);
     };
     overlap->Run(follow, update);
-    env_steps += taken;
-    *goals += static_cast<int>(goal_steps.size());
-    if (KeepHighLevelTransition(taken, k, goal_steps))
-      replay->Add(obs, a, r, env->observation(), false);  // terminal mask always 1
+    env_steps += step.env_steps;
+    *goals += static_cast<int>(step.goal_steps.size());
+    if (KeepHighLevelTransition(step.env_steps, o.loop.env_steps_per_high_step, step.goal_steps))
+      replay->Add(obs, a, step.reward, env->observation(), false);  // terminal mask always 1
     ++high_steps;
-    *ep_r += r;
-    *ep_c += c;
+    *ep_r += step.reward;
+    *ep_c += step.cost;
   }
 
   // One env step of plain SAC / SAC-Lagrangian on the raw actions.

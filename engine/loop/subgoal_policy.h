@@ -5,6 +5,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "engine/core/rng.h"
 #include "engine/env/env.h"
@@ -19,6 +20,19 @@ class SubgoalPolicy {
   virtual std::string name() const = 0;
   virtual void Reset(uint64_t /*seed*/) {}
   virtual HighAction Act(const Env& env) = 0;
+};
+
+// Plays back the a' its owner set in `next` before the plan (a trainer, a Python caller, a
+// batch of environments): the owner knows exactly which a' each plan came from.
+class PendingActionPolicy : public SubgoalPolicy {
+ public:
+  explicit PendingActionPolicy(std::string name = "external") : name_(std::move(name)) {}
+  std::string name() const override { return name_; }
+  HighAction Act(const Env&) override { return next; }
+  HighAction next{0, 0};
+
+ private:
+  std::string name_;
 };
 
 // Uniform a' (as the first 10,000 high-level training steps).

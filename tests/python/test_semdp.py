@@ -84,6 +84,50 @@ def test_vector_env_resets_finished_episodes_with_their_next_seed():
     np.testing.assert_array_equal(obs[1], single.reset(seed=3)[0])
 
 
+def test_semdp_vector_env_matches_single_semdp_envs():
+    # Three SE-MDP environments on two C++ threads step exactly as three make_semdp
+    # environments fed the same a' (clipped alike), through an auto-reset: 150-step episodes
+    # are 15 high-level steps, so each environment ends one episode and starts its next seed.
+    n, steps = 3, 20
+    actions = np.random.default_rng(1).uniform(-1.2, 1.2, size=(steps, n, 2))
+    vec = semdp.SemdpVectorEnv("PointPush1", n, threads=2, seed=5, max_steps=150)
+    assert len(vec) == n and vec.threads == 2 and vec.name == "PointPush1"
+    assert vec.follower == "point-analytic"
+    obs = vec.reset()
+    singles = [semdp.make_semdp("PointPush1", max_steps=150) for _ in range(n)]
+    np.testing.assert_array_equal(obs, np.stack([e.reset(seed=5 + i)[0] for i, e in enumerate(singles)]))
+    ends = 0
+    for t in range(steps):
+        obs, rewards, costs, terminated, truncated, info = vec.step(actions[t])
+        for i, e in enumerate(singles):
+            o, r, c, term, trunc, single_info = e.step(actions[t, i])
+            assert rewards[i] == r and costs[i] == c
+            assert terminated[i] == term and truncated[i] == trunc
+            assert info["env_steps"][i] == single_info["env_steps"]
+            assert info["lambda"][i] == single_info["plan"]["lambda"]
+            assert info["feasible"][i] == single_info["plan"]["feasible"]
+            np.testing.assert_array_equal(vec.plan(i)["waypoints"], single_info["plan"]["waypoints"])
+            if trunc:
+                ends += 1
+                np.testing.assert_array_equal(info["final_obs"][i], o)
+                o, _ = e.reset(seed=5 + i + n)  # its next seed
+            else:
+                assert info["final_obs"][i] is None
+            np.testing.assert_array_equal(obs[i], o)
+    assert ends == n
+    assert vec.seeds == [5 + i + n for i in range(n)]
+    with pytest.raises(ValueError, match=r"shape \(3, 2\)"):
+        vec.step(np.zeros((3, 3)))
+    with pytest.raises(ValueError, match="not finite"):
+        vec.step(np.full((3, 2), np.nan))
+    with pytest.raises(ValueError, match="1..1024 environments"):
+        semdp.SemdpVectorEnv("PointPush1", 0)
+    with pytest.raises(ValueError, match="not within 0..2"):
+        vec.plan(3)
+    with pytest.raises(ValueError, match="unknown environment"):
+        semdp.SemdpVectorEnv("PointPush7", 2)
+
+
 def test_plans_match_the_cli():
     env = semdp.make("PointPush1")
     env.reset(seed=2)

@@ -3,16 +3,18 @@
     import semdp
     env = semdp.make("PointGoal1", seed=0)            # Safety-Gymnasium's 6-tuple step
     senv = semdp.make_semdp("PointPush1", seed=0)     # the SE-MDP: the action is the subgoal
+    batch = semdp.SemdpVectorEnv("PointPush1", 8)     # 8 of them stepped by C++ threads
     gym_env = semdp.GymnasiumEnv(env)                 # the standard 5-tuple, cost in info
 
 Every array is float64 NumPy; images are uint8 (height, width, 3). Bad input raises ValueError
 with the message the `semdp` command line gives.
 """
-from ._semdp import (Box, Env, Planner, Policy, Recorder, SemdpEnv, VectorEnv, env_names,
-                     evaluate, make, make_semdp, save_png)
+from ._semdp import (Box, Env, Planner, Policy, Recorder, SemdpEnv, SemdpVectorEnv, VectorEnv,
+                     env_names, evaluate, make, make_semdp, save_png)
 
 __all__ = ["Box", "Env", "GymnasiumEnv", "Planner", "Policy", "Recorder", "SemdpEnv",
-           "VectorEnv", "env_names", "evaluate", "make", "make_semdp", "save_png"]
+           "SemdpVectorEnv", "VectorEnv", "env_names", "evaluate", "make", "make_semdp",
+           "save_png"]
 
 try:  # gymnasium is not packaged by Debian; use its classes where it is installed
     import gymnasium as _gym
