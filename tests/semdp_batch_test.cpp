@@ -38,8 +38,8 @@ struct LoneEnv {
   PendingActionPolicy policy;
   SemdpRunner runner;
   int episodes = 0;
-  LoneEnv(int i, const LoopSettings& s) : env(ParseEnvName("PointPush1"), ShortEpisodes()),
-                                          runner(&env, &policy, s) {
+  LoneEnv(int i, const LoopSettings& s)
+      : env(ParseEnvName("PointPush1"), ShortEpisodes()), runner(&env, &policy, s) {
     runner.Reset(kSeed + i);
   }
   struct Out {
@@ -80,8 +80,7 @@ TEST(SemdpBatch, EachEnvironmentStepsAsALoneRunnerOnAnyNumberOfThreads) {
     for (int i = 0; i < kBatch; ++i) want[t].push_back(lone[i]->Step(i, actions[t][i]));
 
   for (int threads : {1, 2, 3}) {
-    SemdpBatch batch(ParseEnvName("PointPush1"), ShortEpisodes(), kBatch, threads, kSeed,
-                     settings);
+    SemdpBatch batch(ParseEnvName("PointPush1"), ShortEpisodes(), kBatch, threads, kSeed, settings);
     EXPECT_EQ(batch.threads(), threads);
     int ends = 0;
     for (int t = 0; t < steps; ++t) {
