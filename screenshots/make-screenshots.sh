@@ -21,6 +21,10 @@ shot pointpush2_trained PointPush2 --seed 1000 --steps 300 --ui \
 # behind the box.
 shot carpush1_trained CarPush1 --seed 1001 --steps 100 --ui \
   --policy assets/policies/CarPush1-semdp-9M-seed0.bin
+# The shipped CarPush2 agent pushing the box between pillars and hazards: its plan at step 150
+# needed three lambda rounds.
+shot carpush2_trained CarPush2 --seed 1000 --steps 150 --ui \
+  --policy assets/policies/CarPush2-semdp-9M-seed0.bin
 # Each robot with every overlay.
 shot massgoal1_top MassGoal1 --seed 0 --steps 51 --camera top --size 960x720
 shot carpush2_follow CarPush2 --seed 1 --steps 11
