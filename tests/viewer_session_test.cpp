@@ -219,10 +219,22 @@ TEST(ViewerSession, SwitchingEnvironmentBuildsFirstAndABadNameChangesNothing) {
   Frame(&s);
   EXPECT_TRUE(s.runner().has_plan());
   // The subgoal choices follow the environment: the built-in ones, then the policies shipped
-  // for it, each labelled by its file name.
+  // for it (here: every assets/policies/CarPush2-*.bin, listed independently), each labelled
+  // by its file name.
   const std::vector<std::string> builtin = {"mouse", "scripted", "random"};
-  EXPECT_EQ(s.policy_choices(), builtin);
-  EXPECT_EQ(s.policy_labels(), builtin);
+  std::vector<std::string> want_labels;
+  for (const auto& entry : std::filesystem::directory_iterator(AssetPath("policies"))) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("CarPush2-", 0) == 0 && entry.path().extension() == ".bin")
+      want_labels.push_back(name);
+  }
+  ASSERT_EQ(s.policy_choices().size(), builtin.size() + want_labels.size());
+  EXPECT_EQ(std::vector<std::string>(s.policy_choices().begin(), s.policy_choices().begin() + 3),
+            builtin);
+  std::vector<std::string> labels(s.policy_labels().begin() + 3, s.policy_labels().end());
+  std::sort(labels.begin(), labels.end());
+  std::sort(want_labels.begin(), want_labels.end());
+  EXPECT_EQ(labels, want_labels);
   s.AdoptEnv(s.PrepareEnv("MassPush1"));
   const std::string shipped =
       std::filesystem::weakly_canonical(AssetPath("policies/MassPush1-semdp-9M-seed0.bin"))
