@@ -61,7 +61,13 @@ int BenchEnv(const Args& args) {
       }
       bare_rates.push_back(steps / (NowSeconds() - t1));
       mj_deleteData(d);
+      // A repeat of the Ant takes about a minute at the defaults: say where the run is.
+      const double per_repeat_s = (NowSeconds() - t0);
+      std::fprintf(stderr, "\rbench env: %s %d/%d repeats, %.0f env steps/s, ETA %.0f s   ",
+                   spec.Name().c_str(), r + 1, repeats, rates.back(),
+                   per_repeat_s * (repeats - r - 1));
     }
+    std::fprintf(stderr, "\n");
     const double rate = Median(rates), bare = Median(bare_rates);
     if (json) {
       out.Push(Json::Object()

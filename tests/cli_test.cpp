@@ -127,6 +127,18 @@ TEST(Cli, EveryCommandHasHelp) {
   EXPECT_NE(top.out.find("inspect"), std::string::npos);
 }
 
+TEST(Cli, BenchEnvJsonIsAloneOnStdoutWithProgressOnStderr) {
+  const auto r = RunSemdp("bench env --env PointPush1 --steps 50 --repeats 2 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Json j = Json::Parse(r.out);  // throws if a progress line leaked into stdout
+  ASSERT_EQ(j.AsArray().size(), 1u);
+  EXPECT_EQ(j.AsArray()[0].Get("env").AsString(), "PointPush1");
+  EXPECT_EQ(j.AsArray()[0].Get("steps").AsNumber(), 50);
+  EXPECT_EQ(j.AsArray()[0].Get("repeats").AsNumber(), 2);
+  EXPECT_GT(j.AsArray()[0].Get("steps_per_s").AsNumber(), 0);
+  EXPECT_NE(r.err.find("PointPush1 2/2 repeats"), std::string::npos) << r.err;
+}
+
 TEST(Cli, BenchSacJsonReportsItsSizesAndTheBlasKernels) {
   const auto r = RunSemdp("bench sac --batch 32 --hidden 16 --updates 5 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -28,7 +28,6 @@ PySemdpEnv::PySemdpEnv(const std::string& name, std::optional<uint64_t> seed,
   env_ = std::make_unique<Env>(ParseEnvName(name), o);
   LoopSettings s = settings;
   s.planner.record_iterates = iterates;
-  s.load_follower = learn::LoadLearnedFollower;
   runner_ = std::make_unique<SemdpRunner>(env_.get(), &pending_, s);
   next_seed_ = seed.value_or(0);
   action_space_ = {{2}, -1, 1};
@@ -56,8 +55,7 @@ py::tuple PySemdpEnv::Step(const Array& action) {
     if (!std::isfinite(action.at(i)))
       ThrowBadInput("a' value " + std::to_string(i) + " is not finite");
   if (env_->done()) ThrowBadInput("the episode has ended: reset first");
-  // Out-of-range a' is clipped, as Safety Gym clips its actions to the control range.
-  pending_.next = {std::clamp(action.at(0), -1.0, 1.0), std::clamp(action.at(1), -1.0, 1.0)};
+  pending_.next = ClipHighAction({action.at(0), action.at(1)});
   HighLevelStep step;
   {
     py::gil_scoped_release release;

@@ -57,9 +57,7 @@ void SemdpBatch::Step(const std::vector<HighAction>& actions) {
   if (static_cast<int>(actions.size()) != size())
     ThrowBadInput("a batch of " + std::to_string(size()) +
                   " environments needs as many actions, not " + std::to_string(actions.size()));
-  for (int i = 0; i < size(); ++i)
-    slots_[i]->policy.next = {std::clamp(actions[i][0], -1.0, 1.0),
-                              std::clamp(actions[i][1], -1.0, 1.0)};
+  for (int i = 0; i < size(); ++i) slots_[i]->policy.next = ClipHighAction(actions[i]);
   // A high-level step is milliseconds of planning and physics, so a thread per share and step
   // costs little beside it and keeps no pool to manage.
   std::vector<std::exception_ptr> errors(size());

@@ -2,6 +2,7 @@
 // "random" and "scripted" need no training; a trained SAC policy plugs in behind the same
 // interface.
 #pragma once
+#include <algorithm>
 #include <array>
 #include <memory>
 #include <string>
@@ -13,6 +14,12 @@
 namespace semdp {
 
 using HighAction = std::array<double, 2>;  // a', each in [-1, 1]
+
+// a' with each value clipped to [-1, 1], as Safety Gym clips actions to the control range: the
+// one rule for every caller that takes a' from outside (Python, a batch of environments).
+inline HighAction ClipHighAction(const HighAction& a) {
+  return {std::clamp(a[0], -1.0, 1.0), std::clamp(a[1], -1.0, 1.0)};
+}
 
 class SubgoalPolicy {
  public:
