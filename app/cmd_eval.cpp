@@ -78,8 +78,10 @@ int EpsSweep(const cli::Command& cmd, const EnvSpec& spec, const std::string& po
                   .Set("eps_m", eps)
                   .Set("reward_mean", rm)
                   .Set("reward_std", rs)
+                  .Set("reward_se", learn::StandardError(st.rewards))
                   .Set("cost_mean", cm)
                   .Set("cost_std", cs)
+                  .Set("cost_se", learn::StandardError(st.costs))
                   .Set("success_rate", success));
     if (!cmd.Has("json"))
       std::printf("eps' %g m  reward %.3f +- %.3f  cost %.2f +- %.2f  success %.0f%%\n", eps, rm,
@@ -250,8 +252,10 @@ int RunEval(const Args& args) {
         .Set("episodes", episodes)
         .Set("reward_mean", rm)
         .Set("reward_std", rs)
+        .Set("reward_se", learn::StandardError(rewards))
         .Set("cost_mean", cm)
         .Set("cost_std", cs)
+        .Set("cost_se", learn::StandardError(costs))
         .Set("success_rate", success)
         .Set("plan_ms_median", plan_med)
         .Set("follower", follower)
@@ -265,8 +269,10 @@ int RunEval(const Args& args) {
                 static_cast<unsigned long long>(seed),
                 static_cast<unsigned long long>(seed + episodes - 1), SolverName(choice.solver),
                 choice.eps_m);
-    std::printf("reward %.3f +- %.3f   cost %.1f +- %.1f   episodes with a success %.0f%%\n", rm,
-                rs, cm, cs, 100 * success);
+    std::printf(
+        "reward %.3f +- %.3f (standard error %.3f)   cost %.2f +- %.2f (standard error %.2f)   "
+        "episodes with a success %.0f%%\n",
+        rm, rs, learn::StandardError(rewards), cm, cs, learn::StandardError(costs), 100 * success);
     std::printf("planner: %zu plans, median %.3f ms per plan; follower %s, d_min %.2f m\n",
                 plan_ms.size(), plan_med, follower.c_str(), choice.tracking_min_dist_m);
   }

@@ -44,25 +44,28 @@ for path in sorted(glob.glob("results/*-semdp-*/eval_lidar.json")):
     rows.append((lidar["env"], name, [lidar], [truth] if truth else []))
     by_env.setdefault(lidar["env"], []).append((lidar, truth))
 with open("results/table4.csv.partial", "w") as f:
-    f.write("env,policy,seeds,reward_mean,reward_std,cost_mean,success_rate,paper_reward,paper_cost,"
-            "reward_minus_paper,cost_minus_paper,gt_reward_mean,gt_cost_mean,paper_gt_reward,"
+    f.write("env,policy,seeds,reward_mean,reward_std,reward_se,cost_mean,success_rate,paper_reward,"
+            "paper_cost,reward_minus_paper,cost_minus_paper,gt_reward_mean,gt_cost_mean,paper_gt_reward,"
             "paper_gt_cost\n")
-    def line(env, policy, lidars, truths, spread):
+    # spread: over the episodes (one policy) or the seeds' means; se: the standard error of the
+    # row's mean (sample standard deviation over sqrt(n) of the same values).
+    def line(env, policy, lidars, truths, spread, se):
         p = paper.get(env, {})
         pr, pc = p.get("semdp_reward", nan), p.get("semdp_cost", nan)
         r, c = mean_of(lidars, "reward_mean"), mean_of(lidars, "cost_mean")
-        f.write(f"{env},{policy},{len(lidars)},{r:.4f},{spread:.4f},{c:.4f},"
+        f.write(f"{env},{policy},{len(lidars)},{r:.4f},{spread:.4f},{se:.4f},{c:.4f},"
                 f"{mean_of(lidars, 'success_rate'):.3f},{pr},{pc},{r - pr:.4f},{c - pc:.4f},"
                 f"{mean_of(truths, 'reward_mean'):.4f},{mean_of(truths, 'cost_mean'):.4f},"
                 f"{p.get('tableV_gt_reward', nan)},{p.get('tableV_gt_cost', nan)}\n")
+    se = lambda v: statistics.stdev(v) / len(v) ** 0.5 if len(v) > 1 else 0.0
     for env, name, lidars, truths in rows:  # the spread over episodes
-        line(env, name, lidars, truths, lidars[0]["reward_std"])
+        line(env, name, lidars, truths, lidars[0]["reward_std"], se(lidars[0]["rewards"]))
     for env, pairs in sorted(by_env.items()):
         if len(pairs) < 2: continue
         lidars = [l for l, _ in pairs]
         truths = [t for _, t in pairs if t]  # the spread over seeds
-        line(env, "mean over seeds", lidars, truths,
-             statistics.pstdev(l["reward_mean"] for l in lidars))
+        means = [l["reward_mean"] for l in lidars]
+        line(env, "mean over seeds", lidars, truths, statistics.pstdev(means), se(means))
 os.replace("results/table4.csv.partial", "results/table4.csv")
 print("wrote results/table4.csv")
 PY

@@ -712,6 +712,18 @@ TEST(TrainCommand, SigtermStopsAtAnEpisodeEndWithACheckpoint) {
   std::filesystem::remove_all(dir);
 }
 
+// By hand: {1, 2, 6} has mean 3, squared deviations 4 + 1 + 9 = 14, sample variance 7, so the
+// standard error is sqrt(7 / 3); the population std is sqrt(14 / 3).
+TEST(EvalStatistics, StandardErrorUsesTheSampleVariance) {
+  EXPECT_NEAR(StandardError({1, 2, 6}), std::sqrt(7.0 / 3.0), 1e-12);
+  double mean, std_dev;
+  MeanStd({1, 2, 6}, &mean, &std_dev);
+  EXPECT_NEAR(mean, 3, 1e-12);
+  EXPECT_NEAR(std_dev, std::sqrt(14.0 / 3.0), 1e-12);
+  EXPECT_EQ(StandardError({4}), 0);
+  EXPECT_EQ(StandardError({}), 0);
+}
+
 // eval --json: the documented fields, the statistics of its own per-episode values, the same
 // episodes as the loop run here in-process, and which follower and d_min were used.
 TEST(EvalCommand, JsonMatchesTheLoopAndNamesTheFollower) {
@@ -746,6 +758,9 @@ TEST(EvalCommand, JsonMatchesTheLoopAndNamesTheFollower) {
   const double a = rewards[0].AsNumber(), b = rewards[1].AsNumber();
   EXPECT_NEAR(j.Get("reward_mean").AsNumber(), (a + b) / 2, 1e-12);
   EXPECT_NEAR(j.Get("reward_std").AsNumber(), std::fabs(a - b) / 2, 1e-12);  // population std
+  // Standard error: sample std |a - b| / sqrt(2), over sqrt(2).
+  EXPECT_NEAR(j.Get("reward_se").AsNumber(), std::fabs(a - b) / 2, 1e-12);
+  EXPECT_TRUE(j.Has("cost_se"));
 
   // Any follower file does here (the superseded one is always there).
   const std::string shipped = AssetPath("policies/superseded/Point-follower-1M-seed0.bin");

@@ -126,8 +126,10 @@ py::dict Evaluate(const std::string& path, const std::string& env_arg, int episo
   d["goals"] = goals;
   d["reward_mean"] = rm;
   d["reward_std"] = rs;
+  d["reward_se"] = learn::StandardError(rewards);
   d["cost_mean"] = cm;
   d["cost_std"] = cs;
+  d["cost_se"] = learn::StandardError(costs);
   d["success_rate"] = static_cast<double>(successes) / episodes;
   d["plans"] = plan_ms.size();
   d["follower"] = follower_name;

@@ -33,6 +33,14 @@ void MeanStd(const std::vector<double>& v, double* mean, double* std_dev) {
   *std_dev = v.size() < 2 ? 0 : std::sqrt(s2 / static_cast<double>(v.size()));
 }
 
+double StandardError(const std::vector<double>& v) {
+  if (v.size() < 2) return 0;
+  double mean, pop_std;
+  MeanStd(v, &mean, &pop_std);
+  const double n = static_cast<double>(v.size());
+  return pop_std * std::sqrt(n / (n - 1)) / std::sqrt(n);
+}
+
 std::vector<EvalEpisode> PolicyEpisodes(Env* env, SacAgent* agent, bool semdp,
                                         const LoopSettings& loop, int n, uint64_t seed) {
   std::vector<EvalEpisode> out;

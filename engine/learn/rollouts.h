@@ -39,6 +39,9 @@ EvalEpisode LoopEpisode(SemdpRunner* runner, const Env& env, uint64_t seed);
 
 // Mean and population standard deviation (0 for fewer than two values), as `eval` reports them.
 void MeanStd(const std::vector<double>& v, double* mean, double* std_dev);
+// Standard error of the mean: the sample standard deviation (n - 1) over sqrt(n); 0 for fewer
+// than two values. What a difference of two means is judged against.
+double StandardError(const std::vector<double>& v);
 
 // Episodes seed, seed+1, ... of `env`: through the SE-MDP when `semdp`, else on raw actions.
 std::vector<EvalEpisode> PolicyEpisodes(Env* env, SacAgent* agent, bool semdp,

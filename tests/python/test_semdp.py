@@ -228,6 +228,10 @@ def test_evaluate_gives_the_episodes_of_semdp_eval():
         np.testing.assert_array_equal(r["costs"], cli["costs"])
         assert r["reward_mean"] == pytest.approx(cli["reward_mean"], abs=1e-12)
         assert r["reward_std"] == pytest.approx(cli["reward_std"], abs=1e-12)
+        # The standard error from the sample variance of the same three rewards, here by NumPy.
+        se = np.std(cli["rewards"], ddof=1) / np.sqrt(3)
+        assert r["reward_se"] == pytest.approx(se, abs=1e-12)
+        assert cli["reward_se"] == pytest.approx(se, abs=1e-12)
         assert r["success_rate"] == cli["success_rate"]
         assert r["follower"] == cli["follower"] == "Point-follower-1M-seed0.bin"
         assert len(r["goals"]) == 3 and r["plans"] == 300
