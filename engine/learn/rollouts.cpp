@@ -37,8 +37,8 @@ double StandardError(const std::vector<double>& v) {
   if (v.size() < 2) return 0;
   double mean, pop_std;
   MeanStd(v, &mean, &pop_std);
-  const double n = static_cast<double>(v.size());
-  return pop_std * std::sqrt(n / (n - 1)) / std::sqrt(n);
+  // sqrt(SS / (n - 1)) / sqrt(n) = sqrt(SS / n) / sqrt(n - 1).
+  return pop_std / std::sqrt(static_cast<double>(v.size() - 1));
 }
 
 std::vector<EvalEpisode> PolicyEpisodes(Env* env, SacAgent* agent, bool semdp,
