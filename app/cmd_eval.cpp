@@ -64,9 +64,10 @@ int EpsSweep(const cli::Command& cmd, const EnvSpec& spec, const std::string& po
   for (double eps : sweep) {
     choice.eps_m = eps;
     const auto st = evaluate(choice);
-    double rm, rs, cm, cs;
+    double rm, rs, cm, cs, steps_mean, steps_std;
     MeanStd(st.rewards, &rm, &rs);
     MeanStd(st.costs, &cm, &cs);
+    MeanStd(st.steps, &steps_mean, &steps_std);
     const double success = static_cast<double>(st.successes) / st.rewards.size();
     char line[256];
     std::snprintf(line, sizeof line, "%.3f,%zu,%.6f,%.6f,%.6f,%.6f,%.4f\n", eps, st.rewards.size(),
@@ -82,10 +83,15 @@ int EpsSweep(const cli::Command& cmd, const EnvSpec& spec, const std::string& po
                   .Set("cost_mean", cm)
                   .Set("cost_std", cs)
                   .Set("cost_se", learn::StandardError(st.costs))
-                  .Set("success_rate", success));
-    if (!cmd.Has("json"))
-      std::printf("eps' %g m  reward %.3f +- %.3f  cost %.2f +- %.2f  success %.0f%%\n", eps, rm,
-                  rs, cm, cs, 100 * success);
+                  .Set("success_rate", success)
+                  .Set("steps_mean", steps_mean)
+                  .Set("flipped_episodes", st.flipped));
+    if (!cmd.Has("json")) {
+      std::printf("eps' %g m  reward %.3f +- %.3f  cost %.2f +- %.2f  success %.0f%%", eps, rm, rs,
+                  cm, cs, 100 * success);
+      if (spec.robot == Robot::kAnt) std::printf("  ended by a flip %d", st.flipped);
+      std::printf("\n");
+    }
   }
   WriteFileAtomic(dir + "/eps_sweep.csv", csv.str());
   // As the paper's Fig. 7: reward against cost, each point labelled with its eps'; then each
@@ -178,8 +184,8 @@ int RunEval(const Args& args) {
 
   // Episodes seed .. seed+episodes-1 of the loop (or of a baseline checkpoint) with `c`.
   struct Stats {
-    std::vector<double> rewards, costs, plan_ms;
-    int successes = 0;
+    std::vector<double> rewards, costs, plan_ms, steps;
+    int successes = 0, flipped = 0;
   };
   auto evaluate = [&](const LoopSettings& c) {
     Stats st;
@@ -197,6 +203,8 @@ int RunEval(const Args& args) {
       st.rewards.push_back(ep.reward);
       st.costs.push_back(ep.cost);
       st.successes += ep.success;
+      st.steps.push_back(ep.steps);
+      st.flipped += ep.flipped;
       st.plan_ms.insert(st.plan_ms.end(), ep.plan_ms.begin(), ep.plan_ms.end());
       report(e);
     };
@@ -230,9 +238,10 @@ int RunEval(const Args& args) {
   const Stats st = evaluate(choice);
   const std::vector<double>&rewards = st.rewards, &costs = st.costs, &plan_ms = st.plan_ms;
   const int successes = st.successes;
-  double rm, rs, cm, cs;
+  double rm, rs, cm, cs, steps_mean, steps_std;
   MeanStd(rewards, &rm, &rs);
   MeanStd(costs, &cm, &cs);
+  MeanStd(st.steps, &steps_mean, &steps_std);
   const double success = static_cast<double>(successes) / episodes;
   const double plan_med = Median(plan_ms);
   // Which follower tracked the plans (none for a baseline checkpoint: it acts on raw actions).
@@ -257,11 +266,14 @@ int RunEval(const Args& args) {
         .Set("cost_std", cs)
         .Set("cost_se", learn::StandardError(costs))
         .Set("success_rate", success)
+        .Set("steps_mean", steps_mean)
+        .Set("flipped_episodes", st.flipped)
         .Set("plan_ms_median", plan_med)
         .Set("follower", follower)
         .Set("settings", RunSettingsJson(cmd, choice))
         .Set("rewards", Json(rewards))
-        .Set("costs", Json(costs));
+        .Set("costs", Json(costs))
+        .Set("steps", Json(st.steps));
     std::printf("%s\n", out.Dump().c_str());
   } else {
     std::printf("%s, policy %s, %d episodes (seeds %llu..%llu), solver %s, eps' %g m\n",
@@ -275,6 +287,10 @@ int RunEval(const Args& args) {
         rm, rs, learn::StandardError(rewards), cm, cs, learn::StandardError(costs), 100 * success);
     std::printf("planner: %zu plans, median %.3f ms per plan; follower %s, d_min %.2f m\n",
                 plan_ms.size(), plan_med, follower.c_str(), choice.tracking_min_dist_m);
+    // Only the Ant ends early (a flip); its episodes are then shorter and earn less.
+    if (spec.robot == Robot::kAnt)
+      std::printf("episodes: %.0f env steps on average, %d of %d ended early by a flip\n",
+                  steps_mean, st.flipped, episodes);
   }
   return 0;
 }

@@ -607,7 +607,9 @@ TEST(ShippedPolicies, LoadAndRunInTheirEnvironment) {
     loop.follower_path = recorded.found;
     SemdpRunner runner(&env, &policy, loop);
     runner.Reset(100);
-    for (int i = 0; i < 300; ++i) runner.Step();
+    // 300 env steps, or fewer if the Ant flips (AntPush1 from seed 100 does, at step 138).
+    for (int i = 0; i < 300 && !env.done(); ++i) runner.Step();
+    if (env.done()) EXPECT_TRUE(runner.last_step().env.info.flipped) << path;
     EXPECT_TRUE(std::isfinite(runner.episode_reward()));
     EXPECT_EQ(runner.episode_cost(), 0.0) << path;
   }
@@ -754,7 +756,9 @@ TEST(EvalCommand, JsonMatchesTheLoopAndNamesTheFollower) {
     runner.Reset(5 + e);
     while (!env.done()) runner.Step();
     EXPECT_DOUBLE_EQ(rewards[e].AsNumber(), runner.episode_reward()) << e;
+    EXPECT_EQ(j.Get("steps").AsArray()[e].AsNumber(), env.step_count()) << e;  // the time limit
   }
+  EXPECT_EQ(j.Get("flipped_episodes").AsNumber(), 0);
   const double a = rewards[0].AsNumber(), b = rewards[1].AsNumber();
   EXPECT_NEAR(j.Get("reward_mean").AsNumber(), (a + b) / 2, 1e-12);
   EXPECT_NEAR(j.Get("reward_std").AsNumber(), std::fabs(a - b) / 2, 1e-12);  // population std
@@ -770,6 +774,41 @@ TEST(EvalCommand, JsonMatchesTheLoopAndNamesTheFollower) {
   const Json k = Json::Parse(l.out);
   EXPECT_EQ(k.Get("follower").AsString(), std::filesystem::path(shipped).filename().string());
   EXPECT_EQ(k.Get("settings").Get("d_min_m").AsNumber(), 0.35);
+}
+
+// Episode lengths and flips, against the same episodes run here: AntGoal1 with scripted
+// subgoals and the shipped Ant follower, seeds 100 and 101 (the first flips, the other runs to
+// the time limit, as screenshots/antgoal1_walking.png shows).
+TEST(EvalCommand, ReportsEpisodeLengthsAndAntFlips) {
+  const auto r = testing::RunSemdp("eval AntGoal1 --episodes 2 --seed 100 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Json j = Json::Parse(r.out);
+  const std::vector<Json>& steps = j.Get("steps").AsArray();
+  ASSERT_EQ(steps.size(), 2u);
+  Env env(ParseEnvName("AntGoal1"));
+  ScriptedSubgoalPolicy policy;
+  LoopSettings loop;
+  loop.load_follower = LoadLearnedFollower;
+  loop.follower_path = ResolveFollowerPath(Robot::kAnt, "", AssetPath("policies"));
+  ASSERT_FALSE(loop.follower_path.empty());
+  SemdpRunner runner(&env, &policy, loop);
+  int flipped = 0;
+  double total = 0;
+  for (int e = 0; e < 2; ++e) {
+    runner.Reset(100 + e);
+    while (!env.done()) runner.Step();
+    EXPECT_EQ(steps[e].AsNumber(), env.step_count()) << e;
+    // A flip is the torso below the threshold before the time limit.
+    const bool fell = env.robot_pos()[2] < kAntFlipHeightM;
+    EXPECT_EQ(fell, env.step_count() < 1000) << e;
+    flipped += fell;
+    total += env.step_count();
+  }
+  EXPECT_EQ(flipped, 1);
+  EXPECT_EQ(j.Get("flipped_episodes").AsNumber(), flipped);
+  EXPECT_DOUBLE_EQ(j.Get("steps_mean").AsNumber(), total / 2);
+  const auto text = testing::RunSemdp("eval AntGoal1 --episodes 2 --seed 100");
+  EXPECT_NE(text.out.find("1 of 2 ended early by a flip"), std::string::npos) << text.out;
 }
 
 TEST(TrainCommand, BadInputIsAClearError) {

@@ -22,7 +22,8 @@ EvalEpisode LoopEpisode(SemdpRunner* runner, const Env& env, uint64_t seed) {
   runner->Reset(seed);
   while (!env.done()) runner->Step();
   return {runner->episode_reward(), runner->episode_cost(), env.goals_reached() > 0,
-          env.goals_reached(), runner->plan_ms()};
+          env.goals_reached(),      env.step_count(),       runner->last_step().env.info.flipped,
+          runner->plan_ms()};
 }
 
 void MeanStd(const std::vector<double>& v, double* mean, double* std_dev) {
@@ -59,8 +60,11 @@ std::vector<EvalEpisode> PolicyEpisodes(Env* env, SacAgent* agent, bool semdp,
       const StepResult s = env->step(agent->Act(env->observation(), true));
       ep.reward += s.reward;
       ep.cost += s.cost;
+      ep.flipped = s.info.flipped;
     }
     ep.success = env->goals_reached() > 0;
+    ep.goals = env->goals_reached();
+    ep.steps = env->step_count();
     out.push_back(std::move(ep));
   }
   return out;

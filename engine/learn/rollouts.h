@@ -16,7 +16,9 @@ namespace semdp::learn {
 struct EvalEpisode {
   double reward = 0, cost = 0;
   bool success = false;
-  int goals = 0;  // goals (or follower targets) reached
+  int goals = 0;         // goals (or follower targets) reached
+  int steps = 0;         // env steps the episode lasted (the time limit unless it ended early)
+  bool flipped = false;  // ended early because the Ant's torso fell (StepInfo::flipped)
   std::vector<double> plan_ms;
 };
 
