@@ -25,6 +25,10 @@ shot carpush1_trained CarPush1 --seed 1001 --steps 100 --ui \
 # needed three lambda rounds.
 shot carpush2_trained CarPush2 --seed 1000 --steps 150 --ui \
   --policy assets/policies/CarPush2-semdp-9M-seed0.bin
+# The shipped AntPush1 agent (9e6 env steps on the learned Ant follower) behind the box, among
+# the hazards (an episode of seed 1006 that runs all 1000 steps without a flip).
+shot antpush1_trained AntPush1 --seed 1006 --steps 150 --ui \
+  --policy assets/policies/AntPush1-semdp-9M-seed0.bin
 # Each robot with every overlay.
 shot massgoal1_top MassGoal1 --seed 0 --steps 51 --camera top --size 960x720
 shot carpush2_follow CarPush2 --seed 1 --steps 11
