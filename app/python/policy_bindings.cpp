@@ -96,12 +96,15 @@ py::dict Evaluate(const std::string& path, const std::string& env_arg, int episo
   }
   std::vector<double> rewards, costs, plan_ms;
   std::vector<bool> success;
-  std::vector<int> goals;
+  std::vector<int> goals, steps;
+  std::vector<bool> flipped;
   for (const learn::EvalEpisode& e : eps) {
     rewards.push_back(e.reward);
     costs.push_back(e.cost);
     success.push_back(e.success);
     goals.push_back(e.goals);
+    steps.push_back(e.steps);
+    flipped.push_back(e.flipped);
     plan_ms.insert(plan_ms.end(), e.plan_ms.begin(), e.plan_ms.end());
   }
   double rm, rs, cm, cs;
@@ -124,6 +127,8 @@ py::dict Evaluate(const std::string& path, const std::string& env_arg, int episo
   d["costs"] = ToArray(costs);
   d["success"] = success;
   d["goals"] = goals;
+  d["steps"] = steps;      // env steps per episode
+  d["flipped"] = flipped;  // ended early by an Ant flip
   d["reward_mean"] = rm;
   d["reward_std"] = rs;
   d["reward_se"] = learn::StandardError(rewards);

@@ -235,6 +235,13 @@ def test_evaluate_gives_the_episodes_of_semdp_eval():
         assert r["success_rate"] == cli["success_rate"]
         assert r["follower"] == cli["follower"] == "Point-follower-1M-seed0.bin"
         assert len(r["goals"]) == 3 and r["plans"] == 300
+        assert r["steps"] == cli["steps"] == [1000] * 3 and r["flipped"] == [False] * 3
+    # An Ant episode that ends early: AntPush1 from seed 100 flips (as `semdp eval` reports).
+    ant = os.path.join(ROOT, "assets", "policies", "AntPush1-semdp-9M-seed0.bin")
+    cli_ant = cli_json("eval", "AntPush1", "--policy", ant, "--episodes", "1", "--seed", "100")
+    r_ant = semdp.evaluate(ant, episodes=1, seed=100)
+    assert r_ant["steps"] == cli_ant["steps"] and r_ant["steps"][0] < 1000
+    assert r_ant["flipped"] == [True] and cli_ant["flipped_episodes"] == 1
     # A planner setting reaches the episodes as `--eps` does.
     wide = semdp.evaluate(path, episodes=1, planner=semdp.Planner(eps=0.7))
     cli_wide = cli_json("eval", "PointPush1", "--policy", path, "--episodes", "1", "--seed",
