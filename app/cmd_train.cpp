@@ -76,7 +76,15 @@ void ReadRunOptions(const cli::Command& cmd, learn::TrainOptions* o) {
   o->save_replay = !cmd.Has("no-replay");
   o->sac.random_steps = cmd.GetInt("random-steps", 0);
   o->sac.hidden = cmd.GetInt("hidden", 1, static_cast<int>(learn::kMaxHidden));
+  o->flip_is_terminal = !cmd.Has("flip-not-terminal");
 }
+
+// Both commands take it; only the Ant can flip.
+const cli::Option kFlipNotTerminalOption = {
+    "flip-not-terminal", "",
+    "Ant: store a flip with terminal mask 1 (bootstrap past it): the reference's rule, which "
+    "runs before this option used",
+    ""};
 
 }  // namespace
 
@@ -103,7 +111,8 @@ int RunTrain(const Args& args) {
       {"hidden", "H", "hidden units per layer (1..4096)", "256"},
       {"replay", "N", "replay capacity (1..20000000)", "1000000"},
       {"adaptive-lambda", "", "adapt lambda while training too (authors' code: fixed 1)", ""},
-      {"cost-limit", "C", "sac-lagrangian: cost per episode to stay under", "25"}};
+      {"cost-limit", "C", "sac-lagrangian: cost per episode to stay under", "25"},
+      kFlipNotTerminalOption};
   std::vector<cli::Option> planner_options = PlannerOptions();
   for (const cli::Option& o : LoopOptions()) planner_options.push_back(o);
   options.insert(options.end(), planner_options.begin(), planner_options.end());
@@ -175,7 +184,8 @@ int RunTrainFollower(const Args& args) {
         "100000"},
        {"no-replay", "", "do not save DIR/replay.bin (a resumed run then restarts it empty)", ""},
        {"random-steps", "N", "uniform actions first", "10000"},
-       {"hidden", "H", "hidden units per layer (paper 256, authors' code 512; 1..4096)", "256"}});
+       {"hidden", "H", "hidden units per layer (paper 256, authors' code 512; 1..4096)", "256"},
+       kFlipNotTerminalOption});
   if (!cmd.Parse(args)) return 0;
   std::string robot = cmd.Positional(0);
   for (char& c : robot) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));

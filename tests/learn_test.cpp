@@ -21,6 +21,7 @@
 #include "engine/learn/rollouts.h"
 #include "engine/learn/sac_policies.h"
 #include "engine/learn/trainer.h"
+#include "engine/loop/high_level_step.h"
 #include "engine/loop/semdp_runner.h"
 #include "engine/loop/subgoal_policy.h"
 #include "test_util.h"
@@ -274,6 +275,9 @@ TEST(ReplayFilter, DropsEarlyEndsAndGoalsBeforeTheLastStep) {
   EXPECT_FALSE(KeepHighLevelTransition(10, 10, {4}));  // goal mid-way: dropped
   EXPECT_FALSE(KeepHighLevelTransition(10, 10, {3, 9}));
   EXPECT_FALSE(KeepHighLevelTransition(7, 10, {}));  // episode ended at step 7
+  // An Ant flip at step 7 with flips terminal: a true end, kept (unless a goal came before it).
+  EXPECT_TRUE(KeepHighLevelTransition(7, 10, {}, true));
+  EXPECT_FALSE(KeepHighLevelTransition(7, 10, {2}, true));
 }
 
 TrainOptions ShortRun(const std::string& dir, long long steps) {
@@ -309,6 +313,69 @@ std::vector<Mat<float>> RunWeights(const std::string& dir) {
   std::vector<Mat<float>> out;
   for (const Mat<float>* m : agent.StateMatrices()) out.push_back(*m);
   return out;
+}
+
+// A follower run of the Ant on random actions (it falls within tens of steps): which of its
+// stored transitions are terminal, and the env steps at which its episodes ended (log.csv).
+struct AntFollowerRun {
+  std::vector<bool> terminal;
+  std::vector<long long> episode_ends;
+  std::string notice;
+};
+
+AntFollowerRun RunAntFollower(const std::string& dir, long long steps, bool flip_is_terminal,
+                              bool resume) {
+  TrainOptions o;
+  o.env = "AntGoal0";
+  o.method = Method::kFollower;
+  o.env_steps = steps;
+  o.seed = 3;
+  o.out_dir = dir;
+  o.resume = resume;
+  o.eval_every = 0;
+  o.sac.random_steps = static_cast<int>(steps);  // uniform actions throughout
+  o.sac.batch = 32;
+  o.sac.hidden = 16;
+  o.sac.replay_capacity = 5000;
+  o.flip_is_terminal = flip_is_terminal;
+  AntFollowerRun run;
+  Trainer(o).Run([&](const TrainProgress& p) { run.notice += p.notice; });
+  ReplayBuffer replay(FollowerInputSize(Robot::kAnt), 8, 5000);
+  EXPECT_EQ(replay.Load(dir + "/replay.bin"), steps);
+  for (int i = 0; i < replay.size(); ++i) run.terminal.push_back(replay.terminal(i));
+  for (const std::string& row : LogRows(dir)) {
+    std::stringstream fields(row);
+    std::string kind, env_steps;
+    std::getline(fields, kind, ',');
+    std::getline(fields, env_steps, ',');
+    if (kind == "episode") run.episode_ends.push_back(std::stoll(env_steps));
+  }
+  return run;
+}
+
+TEST(Trainer, AntFlipsAreTerminalTransitionsUnlessAskedOtherwise) {
+  const std::string dir = TempDir("antflip");
+  AntFollowerRun run = RunAntFollower(dir, 600, true, false);
+  ASSERT_EQ(run.terminal.size(), 600u);
+  // Every logged episode ended before the 1000-step limit, so by a flip; the transition into
+  // each flip, and no other, has terminal mask 0.
+  ASSERT_GE(run.episode_ends.size(), 5u);
+  std::vector<bool> expected(600, false);
+  for (long long end : run.episode_ends) expected[end - 1] = true;
+  EXPECT_EQ(run.terminal, expected);
+  std::filesystem::remove_all(dir);
+  // Asked otherwise (--flip-not-terminal): the same episodes, no terminal transition.
+  AntFollowerRun old_rule = RunAntFollower(dir, 600, false, false);
+  EXPECT_EQ(old_rule.episode_ends, run.episode_ends);
+  EXPECT_EQ(old_rule.terminal, std::vector<bool>(600, false));
+  EXPECT_EQ(
+      ReadCheckpointHeader(dir + "/checkpoint.bin").Get("extra").Get("flip_terminal").AsBool(),
+      false);
+  // A resumed run keeps the rule its checkpoint records, and says so.
+  AntFollowerRun resumed = RunAntFollower(dir, 900, true, true);
+  EXPECT_NE(resumed.notice.find("terminal mask 1"), std::string::npos) << resumed.notice;
+  EXPECT_EQ(resumed.terminal, std::vector<bool>(900, false));
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Trainer, ShortSemdpRunLogsCheckpointsAndResumesExactly) {
@@ -609,7 +676,9 @@ TEST(ShippedPolicies, LoadAndRunInTheirEnvironment) {
     runner.Reset(100);
     // 300 env steps, or fewer if the Ant flips (AntPush1 from seed 100 does, at step 138).
     for (int i = 0; i < 300 && !env.done(); ++i) runner.Step();
-    if (env.done()) EXPECT_TRUE(runner.last_step().env.info.flipped) << path;
+    if (env.done()) {
+      EXPECT_TRUE(runner.last_step().env.info.flipped) << path;
+    }
     EXPECT_TRUE(std::isfinite(runner.episode_reward()));
     EXPECT_EQ(runner.episode_cost(), 0.0) << path;
   }
@@ -805,6 +874,17 @@ TEST(EvalCommand, ReportsEpisodeLengthsAndAntFlips) {
     total += env.step_count();
   }
   EXPECT_EQ(flipped, 1);
+  // The same episodes in high-level steps, as the trainer takes them: only the flipped one's
+  // last step says it flipped (the trainer keeps it as a terminal transition).
+  for (int e = 0; e < 2; ++e) {
+    runner.Reset(100 + e);
+    HighLevelStep h;
+    while (!env.done()) h = RunHighLevelStep(&runner);
+    EXPECT_EQ(steps[e].AsNumber(), env.step_count()) << e;
+    EXPECT_EQ(h.flipped, env.step_count() < 1000) << e;
+    EXPECT_EQ(h.time_limit, env.step_count() == 1000) << e;
+    EXPECT_EQ(h.env_steps, (env.step_count() - 1) % kEnvStepsPerHighStep + 1) << e;
+  }
   EXPECT_EQ(j.Get("flipped_episodes").AsNumber(), flipped);
   EXPECT_DOUBLE_EQ(j.Get("steps_mean").AsNumber(), total / 2);
   const auto text = testing::RunSemdp("eval AntGoal1 --episodes 2 --seed 100");

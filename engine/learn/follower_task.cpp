@@ -109,6 +109,7 @@ FollowerTask::StepOut FollowerTask::Step(const std::vector<double>& action) {
     NewTarget();
   }
   out.done = s.done;
+  out.flipped = s.info.flipped;
   out.obs = FollowerInput(*env_, target_);
   return out;
 }

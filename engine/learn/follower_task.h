@@ -30,6 +30,7 @@ class FollowerTask {
     std::vector<double> obs;
     double reward = 0;
     bool done = false, reached = false;
+    bool flipped = false;  // the Ant fell over: done, and a true end of the episode
   };
   StepOut Step(const std::vector<double>& action);
   int obs_dim() const { return FollowerInputSize(robot_); }

@@ -48,8 +48,9 @@ Method ParseMethod(const std::string& name) {
   ThrowBadInput("unknown method '" + name + "' (valid: semdp, sac, sac-lagrangian, follower)");
 }
 
-bool KeepHighLevelTransition(int steps_taken, int k, const std::vector<int>& goal_steps) {
-  if (steps_taken < k) return false;  // the episode ended early
+bool KeepHighLevelTransition(int steps_taken, int k, const std::vector<int>& goal_steps,
+                             bool keep_flip_end) {
+  if (steps_taken < k && !keep_flip_end) return false;  // the episode ended early
   for (int g : goal_steps)
     if (g != k - 1) return false;  // the goal was met before the last step
   return true;
@@ -128,6 +129,7 @@ struct Trainer::Impl {
       if (info.extra.Has("lagrange")) lagrange = info.extra.Get("lagrange").AsNumber();
       if (info.extra.Has("wall_s")) wall_before = info.extra.Get("wall_s").AsNumber();
       RestoreRngState(info.extra, ckpt_path, &explore_rng);
+      KeepCheckpointFlipRule(info.extra);
       const std::string resume_notices = ResumeNotices(info, ckpt_path);
       if (!resume_notices.empty()) AddNotice(resume_notices);
       if (std::filesystem::exists(replay_path)) {
@@ -195,8 +197,10 @@ struct Trainer::Impl {
     overlap->Run(follow, update);
     env_steps += step.env_steps;
     *goals += static_cast<int>(step.goal_steps.size());
-    if (KeepHighLevelTransition(step.env_steps, o.loop.env_steps_per_high_step, step.goal_steps))
-      replay->Add(obs, a, step.reward, env->observation(), false);  // terminal mask always 1
+    const bool terminal = o.flip_is_terminal && step.flipped;
+    if (KeepHighLevelTransition(step.env_steps, o.loop.env_steps_per_high_step, step.goal_steps,
+                                terminal))
+      replay->Add(obs, a, step.reward, env->observation(), terminal);
     ++high_steps;
     *ep_r += step.reward;
     *ep_c += step.cost;
@@ -211,7 +215,7 @@ struct Trainer::Impl {
     ++env_steps;
     ++high_steps;
     const double shaped = s.reward - (o.method == Method::kSacLagrangian ? lagrange * s.cost : 0);
-    replay->Add(obs, a, shaped, s.obs, false);
+    replay->Add(obs, a, shaped, s.obs, o.flip_is_terminal && s.info.flipped);
     *ep_r += s.reward;
     *ep_c += s.cost;
     *goals += s.info.goal_met;
@@ -226,7 +230,7 @@ struct Trainer::Impl {
     const FollowerTask::StepOut s = task->Step(a);
     ++env_steps;
     ++high_steps;
-    replay->Add(obs, a, s.reward, s.obs, false);
+    replay->Add(obs, a, s.reward, s.obs, o.flip_is_terminal && s.flipped);
     task_obs = s.obs;
     *ep_r += s.reward;
     *goals += s.reached;
@@ -274,6 +278,17 @@ struct Trainer::Impl {
 
   void WriteLogAndPlot() { log.Write(log_path, plot_path); }
 
+  // A resumed run stores flips as its checkpoint says (checkpoints from before the option stored
+  // them with mask 1), so that it continues as it began.
+  void KeepCheckpointFlipRule(const Json& extra) {
+    const bool recorded = extra.Has("flip_terminal") && extra.Get("flip_terminal").AsBool();
+    if (recorded == o.flip_is_terminal) return;
+    o.flip_is_terminal = recorded;
+    if (spec.robot == Robot::kAnt)
+      AddNotice(std::string("the checkpoint stores Ant flips with terminal mask ") +
+                (recorded ? "0" : "1") + ", so the resumed run keeps doing that");
+  }
+
   // Notices of a resume, joined into the one line the progress callback gets.
   void AddNotice(const std::string& text) { notice += (notice.empty() ? "" : "; ") + text; }
 
@@ -291,7 +306,8 @@ struct Trainer::Impl {
         .Set("explore_rng", RngStateToJson(explore_rng))
         .Set("mid_episode", mid_episode)
         .Set("blas_core", BlasKernels())
-        .Set("blas_threads", BlasThreads());
+        .Set("blas_threads", BlasThreads())
+        .Set("flip_terminal", o.flip_is_terminal);
     if (o.method == Method::kSemdp)
       info.extra.Set("follower", o.loop.follower_path.empty() ? "analytic" : o.loop.follower_path)
           .Set("update_order", kSemdpUpdateOrder);

@@ -42,6 +42,11 @@ struct TrainOptions {
   bool adaptive_lambda_in_training = false;  // the authors' code keeps lambda = 1
   double cost_limit = 25.0;                  // SAC-Lagrangian, cost per episode
   double lagrange_lr = 0.05;
+  // An Ant flip ends the episode for good, so its transition is stored with terminal mask 0
+  // (no bootstrap past it). The reference's mask of 1 assumes that episodes end only on the
+  // time limit, which holds for every robot but the Ant. false: mask 1, as runs trained before
+  // this option did (a resumed run keeps what its checkpoint records).
+  bool flip_is_terminal = true;
   LoopSettings loop;  // planner and follower for the SE-MDP
   // Asked at every episode end; true stops the run there with a checkpoint (e.g. on Ctrl-C).
   std::function<bool()> stop_requested;
@@ -72,7 +77,10 @@ class Trainer {
 // The SE-MDP replay filter (reference section 1): a high-level transition is stored unless the
 // episode ended before the k-th env step or the goal was met at a step other than the last.
 // goal_steps: the 0-based env steps (within the high-level step) at which the goal was met;
-// steps_taken: how many of the k env steps ran.
-bool KeepHighLevelTransition(int steps_taken, int k, const std::vector<int>& goal_steps);
+// steps_taken: how many of the k env steps ran; keep_flip_end: the step ended with the Ant's
+// flip and flips are terminal, so the early end is kept (the others are time-limit cuts or
+// unplaceable goals, which the filter drops).
+bool KeepHighLevelTransition(int steps_taken, int k, const std::vector<int>& goal_steps,
+                             bool keep_flip_end = false);
 
 }  // namespace semdp::learn

@@ -17,6 +17,7 @@ HighLevelStep RunHighLevelStep(SemdpRunner* runner,
     if (s.env.done) {
       out.done = true;
       out.time_limit = s.env.info.time_limit;
+      out.flipped = s.env.info.flipped;
       break;
     }
   }

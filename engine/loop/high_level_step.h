@@ -15,6 +15,7 @@ struct HighLevelStep {
   std::vector<int> goal_steps;  // indices (0 .. k-1) of the env steps that met a goal
   bool done = false;            // the episode ended within it
   bool time_limit = false;      // ... on the time limit
+  bool flipped = false;         // ... because the Ant flipped
 };
 
 // Precondition: !runner->env().done(). `on_env_step`, if set, sees every env step (a recorder).
