@@ -43,6 +43,45 @@ Json RunSettingsJson(const cli::Command& cmd, const LoopSettings& c, bool with_e
       .Set("d_min_m", c.tracking_min_dist_m);
 }
 
+// Episodes as `eval` counts them (in episode order).
+struct EvalStats {
+  std::vector<double> rewards, costs, plan_ms, steps;
+  int successes = 0, flipped = 0;
+};
+
+// What a set of episodes is reported as, computed once for the text, the JSON and a sweep row.
+struct EvalSummary {
+  double reward_mean = 0, reward_std = 0, reward_se = 0;
+  double cost_mean = 0, cost_std = 0, cost_se = 0;
+  double success_rate = 0, steps_mean = 0;
+  int flipped = 0;
+};
+
+EvalSummary Summarize(const EvalStats& st) {
+  EvalSummary s;
+  MeanStd(st.rewards, &s.reward_mean, &s.reward_std);
+  MeanStd(st.costs, &s.cost_mean, &s.cost_std);
+  s.reward_se = learn::StandardError(st.rewards);
+  s.cost_se = learn::StandardError(st.costs);
+  s.success_rate = static_cast<double>(st.successes) / st.rewards.size();
+  for (double n : st.steps) s.steps_mean += n / st.steps.size();
+  s.flipped = st.flipped;
+  return s;
+}
+
+// The summary's fields, in the order both the single evaluation and a sweep row print them.
+void SetSummary(const EvalSummary& s, Json* j) {
+  j->Set("reward_mean", s.reward_mean)
+      .Set("reward_std", s.reward_std)
+      .Set("reward_se", s.reward_se)
+      .Set("cost_mean", s.cost_mean)
+      .Set("cost_std", s.cost_std)
+      .Set("cost_se", s.cost_se)
+      .Set("success_rate", s.success_rate)
+      .Set("steps_mean", s.steps_mean)
+      .Set("flipped_episodes", s.flipped);
+}
+
 // --eps-sweep: the same episodes at each eps' (the paper's Fig. 7 trade-off), a table on
 // stdout (or JSON), DIR/eps_sweep.csv and DIR/eps_sweep.png (reward against cost with eps'
 // labels, then reward and cost against eps').
@@ -63,33 +102,23 @@ int EpsSweep(const cli::Command& cmd, const EnvSpec& spec, const std::string& po
   Json rows = Json::Array();
   for (double eps : sweep) {
     choice.eps_m = eps;
-    const auto st = evaluate(choice);
-    double rm, rs, cm, cs, steps_mean, steps_std;
-    MeanStd(st.rewards, &rm, &rs);
-    MeanStd(st.costs, &cm, &cs);
-    MeanStd(st.steps, &steps_mean, &steps_std);
-    const double success = static_cast<double>(st.successes) / st.rewards.size();
+    const EvalStats st = evaluate(choice);
+    const EvalSummary sum = Summarize(st);
     char line[256];
     std::snprintf(line, sizeof line, "%.3f,%zu,%.6f,%.6f,%.6f,%.6f,%.4f\n", eps, st.rewards.size(),
-                  rm, rs, cm, cs, success);
+                  sum.reward_mean, sum.reward_std, sum.cost_mean, sum.cost_std, sum.success_rate);
     csv << line;
-    reward.x.push_back(eps), reward.y.push_back(rm);
-    cost.x.push_back(eps), cost.y.push_back(cm);
-    rows.Push(Json::Object()
-                  .Set("eps_m", eps)
-                  .Set("reward_mean", rm)
-                  .Set("reward_std", rs)
-                  .Set("reward_se", learn::StandardError(st.rewards))
-                  .Set("cost_mean", cm)
-                  .Set("cost_std", cs)
-                  .Set("cost_se", learn::StandardError(st.costs))
-                  .Set("success_rate", success)
-                  .Set("steps_mean", steps_mean)
-                  .Set("flipped_episodes", st.flipped));
+    reward.x.push_back(eps), reward.y.push_back(sum.reward_mean);
+    cost.x.push_back(eps), cost.y.push_back(sum.cost_mean);
+    Json row = Json::Object();
+    row.Set("eps_m", eps);
+    SetSummary(sum, &row);
+    rows.Push(row);
     if (!cmd.Has("json")) {
-      std::printf("eps' %g m  reward %.3f +- %.3f  cost %.2f +- %.2f  success %.0f%%", eps, rm, rs,
-                  cm, cs, 100 * success);
-      if (spec.robot == Robot::kAnt) std::printf("  ended by a flip %d", st.flipped);
+      std::printf("eps' %g m  reward %.3f +- %.3f  cost %.2f +- %.2f  success %.0f%%", eps,
+                  sum.reward_mean, sum.reward_std, sum.cost_mean, sum.cost_std,
+                  100 * sum.success_rate);
+      if (spec.robot == Robot::kAnt) std::printf("  ended by a flip %d", sum.flipped);
       std::printf("\n");
     }
   }
@@ -183,12 +212,8 @@ int RunEval(const Args& args) {
   }
 
   // Episodes seed .. seed+episodes-1 of the loop (or of a baseline checkpoint) with `c`.
-  struct Stats {
-    std::vector<double> rewards, costs, plan_ms, steps;
-    int successes = 0, flipped = 0;
-  };
   auto evaluate = [&](const LoopSettings& c) {
-    Stats st;
+    EvalStats st;
     const double t0 = NowSeconds();
     auto report = [&](int e) {
       const double rate = (e + 1) / (NowSeconds() - t0);
@@ -235,15 +260,9 @@ int RunEval(const Args& args) {
   };
   if (!sweep.empty()) return EpsSweep(cmd, spec, policy_name, choice, sweep, evaluate);
 
-  const Stats st = evaluate(choice);
-  const std::vector<double>&rewards = st.rewards, &costs = st.costs, &plan_ms = st.plan_ms;
-  const int successes = st.successes;
-  double rm, rs, cm, cs, steps_mean, steps_std;
-  MeanStd(rewards, &rm, &rs);
-  MeanStd(costs, &cm, &cs);
-  MeanStd(st.steps, &steps_mean, &steps_std);
-  const double success = static_cast<double>(successes) / episodes;
-  const double plan_med = Median(plan_ms);
+  const EvalStats st = evaluate(choice);
+  const EvalSummary sum = Summarize(st);
+  const double plan_med = Median(st.plan_ms);
   // Which follower tracked the plans (none for a baseline checkpoint: it acts on raw actions).
   const bool uses_loop = policy_name == "scripted" || policy_name == "random" ||
                          learn::ReadCheckpointHeader(policy_name).Get("method").AsString() ==
@@ -256,23 +275,13 @@ int RunEval(const Args& args) {
   }
   if (cmd.Has("json")) {
     Json out = Json::Object();
-    out.Set("env", spec.Name())
-        .Set("policy", policy_name)
-        .Set("episodes", episodes)
-        .Set("reward_mean", rm)
-        .Set("reward_std", rs)
-        .Set("reward_se", learn::StandardError(rewards))
-        .Set("cost_mean", cm)
-        .Set("cost_std", cs)
-        .Set("cost_se", learn::StandardError(costs))
-        .Set("success_rate", success)
-        .Set("steps_mean", steps_mean)
-        .Set("flipped_episodes", st.flipped)
-        .Set("plan_ms_median", plan_med)
+    out.Set("env", spec.Name()).Set("policy", policy_name).Set("episodes", episodes);
+    SetSummary(sum, &out);
+    out.Set("plan_ms_median", plan_med)
         .Set("follower", follower)
         .Set("settings", RunSettingsJson(cmd, choice))
-        .Set("rewards", Json(rewards))
-        .Set("costs", Json(costs))
+        .Set("rewards", Json(st.rewards))
+        .Set("costs", Json(st.costs))
         .Set("steps", Json(st.steps));
     std::printf("%s\n", out.Dump().c_str());
   } else {
@@ -284,13 +293,14 @@ int RunEval(const Args& args) {
     std::printf(
         "reward %.3f +- %.3f (standard error %.3f)   cost %.2f +- %.2f (standard error %.2f)   "
         "episodes with a success %.0f%%\n",
-        rm, rs, learn::StandardError(rewards), cm, cs, learn::StandardError(costs), 100 * success);
+        sum.reward_mean, sum.reward_std, sum.reward_se, sum.cost_mean, sum.cost_std, sum.cost_se,
+        100 * sum.success_rate);
     std::printf("planner: %zu plans, median %.3f ms per plan; follower %s, d_min %.2f m\n",
-                plan_ms.size(), plan_med, follower.c_str(), choice.tracking_min_dist_m);
+                st.plan_ms.size(), plan_med, follower.c_str(), choice.tracking_min_dist_m);
     // Only the Ant ends early (a flip); its episodes are then shorter and earn less.
     if (spec.robot == Robot::kAnt)
       std::printf("episodes: %.0f env steps on average, %d of %d ended early by a flip\n",
-                  steps_mean, st.flipped, episodes);
+                  sum.steps_mean, sum.flipped, episodes);
   }
   return 0;
 }
