@@ -64,6 +64,13 @@ std::string RunThreadsSummary(const learn::TrainOptions& o) {
                                      : ", twin critics on 2 threads");
 }
 
+// For an Ant run, how its flips are stored (on --resume the checkpoint's rule wins, with a note).
+std::string FlipRuleSummary(const learn::TrainOptions& o) {
+  if (ParseEnvName(o.env).robot != Robot::kAnt) return "";
+  return o.flip_is_terminal ? "; a flip is a terminal transition"
+                            : "; a flip is stored with terminal mask 1 (--flip-not-terminal)";
+}
+
 // The options both training commands read the same way (their defaults differ).
 void ReadRunOptions(const cli::Command& cmd, learn::TrainOptions* o) {
   o->env_steps = cmd.GetInt64("steps", 1, 1000000000000LL);
@@ -147,7 +154,7 @@ int RunTrain(const Args& args) {
     std::fprintf(stderr, "train: %s, method %s, seed %llu, to %lld env steps, run in %s (%s)\n",
                  o.env.c_str(), learn::MethodName(o.method),
                  static_cast<unsigned long long>(o.seed), o.env_steps, o.out_dir.c_str(),
-                 RunThreadsSummary(o).c_str());
+                 (RunThreadsSummary(o) + FlipRuleSummary(o)).c_str());
   };
   const bool finished = trainer.Run([&](const learn::TrainProgress& p) {
     print_banner();
@@ -208,7 +215,7 @@ int RunTrainFollower(const Args& args) {
     banner = true;
     std::fprintf(stderr, "train-follower: %s, seed %llu, to %lld env steps, run in %s (%s)\n",
                  robot.c_str(), static_cast<unsigned long long>(o.seed), o.env_steps,
-                 o.out_dir.c_str(), RunThreadsSummary(o).c_str());
+                 o.out_dir.c_str(), (RunThreadsSummary(o) + FlipRuleSummary(o)).c_str());
   };
   const bool finished = trainer.Run([&](const learn::TrainProgress& p) {
     print_banner();
