@@ -10,6 +10,7 @@
 #include "app/cli/cli.h"
 #include "app/cli/plan_options.h"
 #include "app/commands.h"
+#include "engine/core/json.h"
 #include "engine/learn/checkpoint.h"
 #include "engine/learn/gemm.h"
 #include "engine/learn/trainer.h"
@@ -67,8 +68,12 @@ std::string RunThreadsSummary(const learn::TrainOptions& o) {
 // For an Ant run, how its flips are stored (on --resume the checkpoint's rule wins, with a note).
 std::string FlipRuleSummary(const learn::TrainOptions& o) {
   if (ParseEnvName(o.env).robot != Robot::kAnt) return "";
-  return o.flip_is_terminal ? "; a flip is a terminal transition"
-                            : "; a flip is stored with terminal mask 1 (--flip-not-terminal)";
+  std::string rule = o.flip_is_terminal
+                         ? "; a flip is a terminal transition"
+                         : "; a flip is stored with terminal mask 1 (--flip-not-terminal)";
+  if (o.follower_flip_penalty > 0)
+    rule += ", flip penalty " + FormatNumber(o.follower_flip_penalty);
+  return rule;
 }
 
 // The options both training commands read the same way (their defaults differ).
@@ -192,7 +197,10 @@ int RunTrainFollower(const Args& args) {
        {"no-replay", "", "do not save DIR/replay.bin (a resumed run then restarts it empty)", ""},
        {"random-steps", "N", "uniform actions first", "10000"},
        {"hidden", "H", "hidden units per layer (paper 256, authors' code 512; 1..4096)", "256"},
-       kFlipNotTerminalOption});
+       kFlipNotTerminalOption,
+       {"flip-penalty", "P",
+        "Ant: subtract P from the reward of the step that flips (0: the reference's reward)",
+        "0"}});
   if (!cmd.Parse(args)) return 0;
   std::string robot = cmd.Positional(0);
   for (char& c : robot) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -204,6 +212,7 @@ int RunTrainFollower(const Args& args) {
   o.env = robot + "Goal0";
   o.method = learn::Method::kFollower;
   ReadRunOptions(cmd, &o);
+  o.follower_flip_penalty = cmd.GetDouble("flip-penalty");
   o.out_dir =
       cmd.Has("out") ? cmd.Get("out") : "runs/follower-" + robot + "-" + std::to_string(o.seed);
   CheckRunDirectory(o);

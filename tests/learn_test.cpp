@@ -319,12 +319,13 @@ std::vector<Mat<float>> RunWeights(const std::string& dir) {
 // stored transitions are terminal, and the env steps at which its episodes ended (log.csv).
 struct AntFollowerRun {
   std::vector<bool> terminal;
+  std::vector<float> reward;
   std::vector<long long> episode_ends;
   std::string notice;
 };
 
 AntFollowerRun RunAntFollower(const std::string& dir, long long steps, bool flip_is_terminal,
-                              bool resume) {
+                              bool resume, double flip_penalty = 0) {
   TrainOptions o;
   o.env = "AntGoal0";
   o.method = Method::kFollower;
@@ -338,11 +339,15 @@ AntFollowerRun RunAntFollower(const std::string& dir, long long steps, bool flip
   o.sac.hidden = 16;
   o.sac.replay_capacity = 5000;
   o.flip_is_terminal = flip_is_terminal;
+  o.follower_flip_penalty = flip_penalty;
   AntFollowerRun run;
   Trainer(o).Run([&](const TrainProgress& p) { run.notice += p.notice; });
   ReplayBuffer replay(FollowerInputSize(Robot::kAnt), 8, 5000);
   EXPECT_EQ(replay.Load(dir + "/replay.bin"), steps);
-  for (int i = 0; i < replay.size(); ++i) run.terminal.push_back(replay.terminal(i));
+  for (int i = 0; i < replay.size(); ++i) {
+    run.terminal.push_back(replay.terminal(i));
+    run.reward.push_back(replay.reward(i));
+  }
   for (const std::string& row : LogRows(dir)) {
     std::stringstream fields(row);
     std::string kind, env_steps;
@@ -376,6 +381,28 @@ TEST(Trainer, AntFlipsAreTerminalTransitionsUnlessAskedOtherwise) {
   EXPECT_NE(resumed.notice.find("terminal mask 1"), std::string::npos) << resumed.notice;
   EXPECT_EQ(resumed.terminal, std::vector<bool>(900, false));
   std::filesystem::remove_all(dir);
+  // --flip-penalty 5: the same episodes (uniform actions), 5 less on each flip's step only.
+  AntFollowerRun penalised = RunAntFollower(dir, 600, true, false, 5.0);
+  ASSERT_EQ(penalised.reward.size(), 600u);
+  EXPECT_EQ(penalised.terminal, run.terminal);
+  for (int i = 0; i < 600; ++i)
+    EXPECT_NEAR(penalised.reward[i], run.reward[i] - (run.terminal[i] ? 5.0 : 0.0), 1e-5) << i;
+  // Resumed without the option, it keeps the recorded penalty.
+  AntFollowerRun penalised_on = RunAntFollower(dir, 900, true, true, 0.0);
+  EXPECT_NE(penalised_on.notice.find("flip penalty 5"), std::string::npos) << penalised_on.notice;
+  int flips_after = 0;
+  for (int i = 600; i < 900; ++i) {
+    if (!penalised_on.terminal[i]) continue;
+    ++flips_after;
+    EXPECT_LT(penalised_on.reward[i], -4.0) << i;
+  }
+  EXPECT_GE(flips_after, 1);
+  std::filesystem::remove_all(dir);
+  TrainOptions bad;
+  bad.env = "AntGoal0";
+  bad.method = Method::kFollower;
+  bad.follower_flip_penalty = std::nan("");
+  EXPECT_THROW(Trainer{bad}, Error);
 }
 
 TEST(Trainer, ShortSemdpRunLogsCheckpointsAndResumesExactly) {

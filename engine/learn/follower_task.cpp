@@ -69,7 +69,8 @@ std::vector<double> FollowerInput(const Env& env, const Vec2& target_world) {
   return in;
 }
 
-FollowerTask::FollowerTask(Robot robot) : robot_(robot) {
+FollowerTask::FollowerTask(Robot robot, double flip_penalty)
+    : robot_(robot), flip_penalty_(flip_penalty) {
   EnvSpec spec;
   spec.robot = robot;
   spec.task = Task::kGoal;
@@ -110,6 +111,7 @@ FollowerTask::StepOut FollowerTask::Step(const std::vector<double>& action) {
   }
   out.done = s.done;
   out.flipped = s.info.flipped;
+  if (out.flipped) out.reward -= flip_penalty_;
   out.obs = FollowerInput(*env_, target_);
   return out;
 }

@@ -24,7 +24,9 @@ int FollowerInputSize(Robot robot);
 
 class FollowerTask {
  public:
-  explicit FollowerTask(Robot robot);
+  // flip_penalty: subtracted from the reward of the step on which the Ant flips (0: the
+  // reference's reward; not part of it, an option for a follower that falls less).
+  explicit FollowerTask(Robot robot, double flip_penalty = 0);
   std::vector<double> Reset(uint64_t seed);
   struct StepOut {
     std::vector<double> obs;
@@ -42,6 +44,7 @@ class FollowerTask {
   void NewTarget();
   double Distance() const;
   Robot robot_;
+  double flip_penalty_ = 0;
   std::unique_ptr<Env> env_;
   Rng rng_;
   Vec2 target_ = Vec2::Zero();

@@ -55,6 +55,7 @@ class ReplayBuffer {
   int size() const { return size_; }
   // Transition i in storage order (0 .. size-1; the oldest first until the buffer wraps).
   bool terminal(int i) const { return done_(i) != 0.0f; }
+  float reward(int i) const { return rew_(i); }
   int capacity() const { return capacity_; }
 
   // Writes the buffer atomically with `tag` (the trainer's env step). Throws on I/O failure.

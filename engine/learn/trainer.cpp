@@ -13,6 +13,7 @@
 #include "engine/core/clock.h"
 #include "engine/core/error.h"
 #include "engine/core/files.h"
+#include "engine/core/json.h"
 #include "engine/core/line_plot.h"
 #include "engine/core/pair_runner.h"
 #include "engine/learn/follower_task.h"
@@ -83,7 +84,9 @@ struct Trainer::Impl {
     if (o.method == Method::kFollower) {
       if (spec.robot == Robot::kMass)
         ThrowBadInput("the Mass robot's follower is analytic: nothing to train");
-      task = std::make_unique<FollowerTask>(spec.robot);
+      if (!(o.follower_flip_penalty >= 0) || !std::isfinite(o.follower_flip_penalty))
+        ThrowBadInput("--flip-penalty must be a finite number >= 0");
+      task = std::make_unique<FollowerTask>(spec.robot, o.follower_flip_penalty);
       spec = task->env().spec();
     } else {
       env = std::make_unique<Env>(spec);
@@ -130,6 +133,7 @@ struct Trainer::Impl {
       if (info.extra.Has("wall_s")) wall_before = info.extra.Get("wall_s").AsNumber();
       RestoreRngState(info.extra, ckpt_path, &explore_rng);
       KeepCheckpointFlipRule(info.extra);
+      KeepCheckpointFlipPenalty(info.extra);
       const std::string resume_notices = ResumeNotices(info, ckpt_path);
       if (!resume_notices.empty()) AddNotice(resume_notices);
       if (std::filesystem::exists(replay_path)) {
@@ -289,6 +293,20 @@ struct Trainer::Impl {
                 (recorded ? "0" : "1") + ", so the resumed run keeps doing that");
   }
 
+  // The same for a follower run's flip penalty (older checkpoints had none). The task is made
+  // before the checkpoint is read, so it is made again with the recorded penalty.
+  void KeepCheckpointFlipPenalty(const Json& extra) {
+    if (!task) return;
+    const double recorded = extra.Has("flip_penalty") ? extra.Get("flip_penalty").AsNumber() : 0;
+    if (!(recorded >= 0) || !std::isfinite(recorded))
+      ThrowBadInput(ckpt_path + ": its flip_penalty is not a finite number >= 0");
+    if (recorded == o.follower_flip_penalty) return;
+    AddNotice("the checkpoint's follower run has flip penalty " + FormatNumber(recorded) +
+              ", so the resumed run keeps it");
+    o.follower_flip_penalty = recorded;
+    task = std::make_unique<FollowerTask>(spec.robot, recorded);
+  }
+
   // Notices of a resume, joined into the one line the progress callback gets.
   void AddNotice(const std::string& text) { notice += (notice.empty() ? "" : "; ") + text; }
 
@@ -308,6 +326,7 @@ struct Trainer::Impl {
         .Set("blas_core", BlasKernels())
         .Set("blas_threads", BlasThreads())
         .Set("flip_terminal", o.flip_is_terminal);
+    if (task) info.extra.Set("flip_penalty", o.follower_flip_penalty);
     if (o.method == Method::kSemdp)
       info.extra.Set("follower", o.loop.follower_path.empty() ? "analytic" : o.loop.follower_path)
           .Set("update_order", kSemdpUpdateOrder);
