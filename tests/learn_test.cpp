@@ -401,8 +401,10 @@ TEST(Trainer, AntFlipsAreTerminalTransitionsUnlessAskedOtherwise) {
   TrainOptions bad;
   bad.env = "AntGoal0";
   bad.method = Method::kFollower;
-  bad.follower_flip_penalty = std::nan("");
-  EXPECT_THROW(Trainer{bad}, Error);
+  for (double penalty : {std::nan(""), -1.0, HUGE_VAL}) {
+    bad.follower_flip_penalty = penalty;
+    EXPECT_THROW(Trainer{bad}, Error) << penalty;
+  }
 }
 
 TEST(Trainer, ShortSemdpRunLogsCheckpointsAndResumesExactly) {
@@ -933,6 +935,12 @@ TEST(TrainCommand, BadInputIsAClearError) {
   EXPECT_NE(r.err.find("analytic"), std::string::npos) << r.err;
   r = testing::RunSemdp("train-follower Tank --steps 10");
   EXPECT_EQ(r.exit_code, 2);
+  for (const char* penalty : {"-1", "nan", "abc"}) {
+    r = testing::RunSemdp(std::string("train-follower Ant --steps 10 --flip-penalty ") + penalty +
+                          " --out /tmp/semdp_never");
+    EXPECT_EQ(r.exit_code, 2) << penalty;
+    EXPECT_NE(r.err.find("--flip-penalty"), std::string::npos) << r.err;
+  }
   r = testing::RunSemdp("eval PointGoal1 --policy /nonexistent.bin");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("no such checkpoint"), std::string::npos) << r.err;

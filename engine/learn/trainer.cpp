@@ -49,6 +49,15 @@ Method ParseMethod(const std::string& name) {
   ThrowBadInput("unknown method '" + name + "' (valid: semdp, sac, sac-lagrangian, follower)");
 }
 
+namespace {
+
+// A flip penalty is a reward offset: finite and not negative (a negative one would reward falls).
+bool ValidFlipPenalty(double penalty) {
+  return std::isfinite(penalty) && penalty >= 0;
+}
+
+}  // namespace
+
 bool KeepHighLevelTransition(int steps_taken, int k, const std::vector<int>& goal_steps,
                              bool keep_flip_end) {
   if (steps_taken < k && !keep_flip_end) return false;  // the episode ended early
@@ -84,7 +93,7 @@ struct Trainer::Impl {
     if (o.method == Method::kFollower) {
       if (spec.robot == Robot::kMass)
         ThrowBadInput("the Mass robot's follower is analytic: nothing to train");
-      if (!(o.follower_flip_penalty >= 0) || !std::isfinite(o.follower_flip_penalty))
+      if (!ValidFlipPenalty(o.follower_flip_penalty))
         ThrowBadInput("--flip-penalty must be a finite number >= 0");
       task = std::make_unique<FollowerTask>(spec.robot, o.follower_flip_penalty);
       spec = task->env().spec();
@@ -298,7 +307,7 @@ struct Trainer::Impl {
   void KeepCheckpointFlipPenalty(const Json& extra) {
     if (!task) return;
     const double recorded = extra.Has("flip_penalty") ? extra.Get("flip_penalty").AsNumber() : 0;
-    if (!(recorded >= 0) || !std::isfinite(recorded))
+    if (!ValidFlipPenalty(recorded))
       ThrowBadInput(ckpt_path + ": its flip_penalty is not a finite number >= 0");
     if (recorded == o.follower_flip_penalty) return;
     AddNotice("the checkpoint's follower run has flip penalty " + FormatNumber(recorded) +
