@@ -86,10 +86,18 @@ void ReadRunOptions(const cli::Command& cmd, learn::TrainOptions* o) {
   o->eval_episodes = cmd.GetInt("eval-episodes", 1, 1000);
   o->checkpoint_every = cmd.GetInt64("checkpoint-every", 1, 1000000000000LL);
   o->save_replay = !cmd.Has("no-replay");
+  o->keep_actors = !cmd.Has("no-actors");
   o->sac.random_steps = cmd.GetInt("random-steps", 0);
   o->sac.hidden = cmd.GetInt("hidden", 1, static_cast<int>(learn::kMaxHidden));
   o->flip_is_terminal = !cmd.Has("flip-not-terminal");
 }
+
+// Both commands take it.
+const cli::Option kNoActorsOption = {
+    "no-actors", "",
+    "do not keep each checkpoint's actor in DIR/actors/ (actor_STEPS.bin, about 0.3 MB each, "
+    "for --policy or --follower)",
+    ""};
 
 // Both commands take it; only the Ant can flip.
 const cli::Option kFlipNotTerminalOption = {
@@ -118,6 +126,7 @@ int RunTrain(const Args& args) {
       {"checkpoint-every", "N", "env steps between checkpoints (at the next episode end)",
        "250000"},
       {"no-replay", "", "do not save DIR/replay.bin (a resumed run then restarts it empty)", ""},
+      kNoActorsOption,
       {"random-steps", "N", "uniform actions first (high-level steps for semdp)", "10000"},
       {"batch", "B", "SAC minibatch (1..65536)", "256"},
       {"hidden", "H", "hidden units per layer (1..4096)", "256"},
@@ -172,8 +181,9 @@ int RunTrain(const Args& args) {
   });
   print_banner();
   ReportEnd(finished, o, "train");
-  std::printf("wrote log.csv, checkpoint.bin%s and curves.png in %s\n",
-              o.save_replay ? ", replay.bin" : "", o.out_dir.c_str());
+  std::printf("wrote log.csv, checkpoint.bin%s%s and curves.png in %s\n",
+              o.save_replay ? ", replay.bin" : "", o.keep_actors ? ", actors/" : "",
+              o.out_dir.c_str());
   return finished ? 0 : 130;
 }
 
@@ -195,6 +205,7 @@ int RunTrainFollower(const Args& args) {
        {"checkpoint-every", "N", "env steps between checkpoints (at the next episode end)",
         "100000"},
        {"no-replay", "", "do not save DIR/replay.bin (a resumed run then restarts it empty)", ""},
+       kNoActorsOption,
        {"random-steps", "N", "uniform actions first", "10000"},
        {"hidden", "H", "hidden units per layer (paper 256, authors' code 512; 1..4096)", "256"},
        kFlipNotTerminalOption,
@@ -238,8 +249,9 @@ int RunTrainFollower(const Args& args) {
   });
   print_banner();
   ReportEnd(finished, o, "train-follower");
-  std::printf("wrote %s/checkpoint.bin (use it with --follower), log.csv and curves.png\n",
-              o.out_dir.c_str());
+  std::printf("wrote %s/checkpoint.bin (use it with --follower), log.csv, curves.png%s\n",
+              o.out_dir.c_str(),
+              o.keep_actors ? " and actors/ (each checkpoint's actor, also for --follower)" : "");
   return finished ? 0 : 130;
 }
 

@@ -2,6 +2,7 @@
 // log rows, checkpoint header, resume, determinism for a seed.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -405,6 +406,55 @@ TEST(Trainer, AntFlipsAreTerminalTransitionsUnlessAskedOtherwise) {
     bad.follower_flip_penalty = penalty;
     EXPECT_THROW(Trainer{bad}, Error) << penalty;
   }
+}
+
+// The mean action of the policy in `path` (a checkpoint or an exported actor) for `obs`.
+std::vector<double> MeanActionOf(const std::string& path, const std::vector<double>& obs) {
+  SacAgent agent(SacConfigFromJson(ReadCheckpointHeader(path).Get("config")), 0);
+  LoadCheckpoint(path, &agent);
+  return agent.Act(obs, true);
+}
+
+TEST(Trainer, KeepsEachCheckpointsActorUnlessAskedNot) {
+  const std::string dir = TempDir("actors");
+  Trainer(ShortRun(dir, 3000)).Run([](const TrainProgress&) {});
+  // Checkpoints at 1000 and 2000 env steps (every 1000) and at the end.
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(dir + "/actors"))
+    names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  ASSERT_EQ(names, (std::vector<std::string>{"actor_0000001000.bin", "actor_0000002000.bin",
+                                             "actor_0000003000.bin"}));
+  for (int k = 1; k <= 3; ++k) {
+    const Json h = ReadCheckpointHeader(dir + "/actors/" + names[k - 1]);
+    EXPECT_EQ(h.Get("contents").AsString(), "actor");
+    EXPECT_EQ(h.Get("env_steps").AsNumber(), 1000 * k);
+    EXPECT_EQ(h.Get("extra").Get("follower").AsString(), "analytic");
+  }
+  // The last one acts as the final checkpoint does; an earlier one (before 2000 more updates)
+  // does not.
+  const int obs_dim = static_cast<int>(
+      ReadCheckpointHeader(dir + "/checkpoint.bin").Get("config").Get("obs_dim").AsNumber());
+  std::vector<double> obs(obs_dim);
+  for (int i = 0; i < obs_dim; ++i) obs[i] = std::sin(0.7 * i);
+  const std::vector<double> final_action = MeanActionOf(dir + "/checkpoint.bin", obs);
+  EXPECT_EQ(MeanActionOf(dir + "/actors/" + names[2], obs), final_action);
+  EXPECT_NE(MeanActionOf(dir + "/actors/" + names[0], obs), final_action);
+  // A resumed run adds its own and leaves the others as they were.
+  const std::string first = ReadFile(dir + "/actors/" + names[0]);
+  TrainOptions more = ShortRun(dir, 4000);
+  more.resume = true;
+  Trainer(more).Run([](const TrainProgress&) {});
+  EXPECT_EQ(ReadFile(dir + "/actors/" + names[0]), first);
+  EXPECT_TRUE(std::filesystem::exists(dir + "/actors/actor_0000004000.bin"));
+  std::filesystem::remove_all(dir);
+  // --no-actors: none kept.
+  TrainOptions none = ShortRun(dir, 2000);
+  none.keep_actors = false;
+  Trainer(none).Run([](const TrainProgress&) {});
+  EXPECT_TRUE(std::filesystem::exists(dir + "/checkpoint.bin"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/actors"));
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Trainer, ShortSemdpRunLogsCheckpointsAndResumesExactly) {

@@ -115,6 +115,10 @@ struct Trainer::Impl {
     std::error_code ec;
     std::filesystem::create_directories(o.out_dir, ec);
     if (ec) ThrowBadInput("cannot create " + o.out_dir + ": " + ec.message());
+    if (o.keep_actors) {
+      std::filesystem::create_directories(o.out_dir + "/actors", ec);
+      if (ec) ThrowBadInput("cannot create " + o.out_dir + "/actors: " + ec.message());
+    }
     const bool have = std::filesystem::exists(ckpt_path);
     if (have && !o.resume)
       ThrowBadInput(o.out_dir + " already holds a run: pass --resume or choose another --out");
@@ -340,6 +344,15 @@ struct Trainer::Impl {
       info.extra.Set("follower", o.loop.follower_path.empty() ? "analytic" : o.loop.follower_path)
           .Set("update_order", kSemdpUpdateOrder);
     SaveCheckpoint(ckpt_path, agent.get(), info);
+    if (o.keep_actors)
+      SaveCheckpoint(ActorPath(env_steps), agent.get(), info, CheckpointContents::kActor);
+  }
+
+  // Zero-padded, so the files sort by their env steps.
+  std::string ActorPath(long long steps) const {
+    char name[40];
+    std::snprintf(name, sizeof name, "actor_%010lld.bin", steps);
+    return o.out_dir + "/actors/" + name;
   }
 
   bool Run(const std::function<void(const TrainProgress&)>& progress) {

@@ -1,7 +1,7 @@
 // Training: the SE-MDP with SAC as the high-level policy (the paper), and the baselines it is
 // compared with: plain SAC on the raw actions, and SAC-Lagrangian (reward - lambda cost, with
 // lambda learned against a cost limit per episode). Writes DIR/log.csv (one row per episode and
-// per evaluation), DIR/checkpoint.bin, DIR/replay.bin and DIR/curves.png.
+// per evaluation), DIR/checkpoint.bin, DIR/replay.bin, DIR/curves.png and DIR/actors/.
 //
 // Checkpoints are written at episode ends (and at the end of the run), with the replay buffer
 // and the exploration noise, so that --resume continues exactly as the uninterrupted run would.
@@ -35,10 +35,13 @@ struct TrainOptions {
   // 2: a second core (SE-MDP: the update beside the env steps; the others: the twin critics);
   // the same results either way.
   int threads = 1;
-  long long eval_every = 100000;             // env steps between evaluations (0: never)
-  int eval_episodes = 5;                     // with the mean action and adaptive lambda
-  long long checkpoint_every = 250000;       // env steps; written at the next episode end
-  bool save_replay = true;                   // DIR/replay.bin beside each checkpoint (exact resume)
+  long long eval_every = 100000;        // env steps between evaluations (0: never)
+  int eval_episodes = 5;                // with the mean action and adaptive lambda
+  long long checkpoint_every = 250000;  // env steps; written at the next episode end
+  bool save_replay = true;              // DIR/replay.bin beside each checkpoint (exact resume)
+  // Each checkpoint's actor also as DIR/actors/actor_<env steps>.bin (an exported policy, about
+  // 0.3 MB): checkpoint.bin keeps only the latest, and SAC can get worse late in a run.
+  bool keep_actors = true;
   bool adaptive_lambda_in_training = false;  // the authors' code keeps lambda = 1
   double cost_limit = 25.0;                  // SAC-Lagrangian, cost per episode
   double lagrange_lr = 0.05;
