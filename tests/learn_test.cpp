@@ -862,6 +862,32 @@ TEST(TrainCommand, SigtermStopsAtAnEpisodeEndWithACheckpoint) {
   std::filesystem::remove_all(dir);
 }
 
+// A resumed Ant follower run keeps its checkpoint's flip rule and penalty, and its banner says
+// those, not the command line's defaults.
+TEST(TrainCommand, ResumeBannerShowsTheCheckpointsFlipRule) {
+  const std::string dir = TempDir("flipbanner");
+  const std::string run = std::string(SEMDP_BINARY) +
+                          " train-follower Ant --hidden 16 --random-steps 500 --eval-every 0 "
+                          "--no-replay --no-actors --out " +
+                          dir;
+  auto r = testing::RunShell(run + " --steps 200 --flip-penalty 5 --flip-not-terminal");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("terminal mask 1 (--flip-not-terminal), flip penalty 5)"), std::string::npos)
+      << r.err;
+  r = testing::RunShell(run + " --steps 300 --resume");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string banner = r.err.substr(0, r.err.find('\n'));
+  EXPECT_NE(banner.find("terminal mask 1 (--flip-not-terminal), flip penalty 5)"),
+            std::string::npos)
+      << banner;
+  EXPECT_NE(r.err.find("note: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("flip penalty 5, so the resumed run keeps it"), std::string::npos) << r.err;
+  const Json extra = ReadCheckpointHeader(dir + "/checkpoint.bin").Get("extra");
+  EXPECT_EQ(extra.Get("flip_penalty").AsNumber(), 5);
+  EXPECT_FALSE(extra.Get("flip_terminal").AsBool());
+  std::filesystem::remove_all(dir);
+}
+
 // By hand: {1, 2, 6} has mean 3, squared deviations 4 + 1 + 9 = 14, sample variance 7, so the
 // standard error is sqrt(7 / 3); the population std is sqrt(14 / 3).
 TEST(EvalStatistics, StandardErrorUsesTheSampleVariance) {

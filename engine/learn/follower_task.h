@@ -38,6 +38,8 @@ class FollowerTask {
   int obs_dim() const { return FollowerInputSize(robot_); }
   int act_dim() const { return env_->action_dim(); }
   Env& env() { return *env_; }
+  // A resumed run takes the penalty its checkpoint records (the task exists before it is read).
+  void set_flip_penalty(double flip_penalty) { flip_penalty_ = flip_penalty; }
   Vec2 target() const { return target_; }
 
  private:

@@ -306,8 +306,7 @@ struct Trainer::Impl {
                 (recorded ? "0" : "1") + ", so the resumed run keeps doing that");
   }
 
-  // The same for a follower run's flip penalty (older checkpoints had none). The task is made
-  // before the checkpoint is read, so it is made again with the recorded penalty.
+  // The same for a follower run's flip penalty (older checkpoints had none).
   void KeepCheckpointFlipPenalty(const Json& extra) {
     if (!task) return;
     const double recorded = extra.Has("flip_penalty") ? extra.Get("flip_penalty").AsNumber() : 0;
@@ -317,7 +316,7 @@ struct Trainer::Impl {
     AddNotice("the checkpoint's follower run has flip penalty " + FormatNumber(recorded) +
               ", so the resumed run keeps it");
     o.follower_flip_penalty = recorded;
-    task = std::make_unique<FollowerTask>(spec.robot, recorded);
+    task->set_flip_penalty(recorded);
   }
 
   // Notices of a resume, joined into the one line the progress callback gets.
@@ -429,6 +428,9 @@ Trainer::Trainer(const TrainOptions& options) : impl_(std::make_unique<Impl>(opt
 Trainer::~Trainer() = default;
 bool Trainer::Run(const std::function<void(const TrainProgress&)>& progress) {
   return impl_->Run(progress);
+}
+const TrainOptions& Trainer::options() const {
+  return impl_->o;
 }
 
 }  // namespace semdp::learn

@@ -74,6 +74,9 @@ class Trainer {
   // every two seconds. Returns false when options.stop_requested stopped it earlier (the
   // checkpoint is then at that episode end). Throws semdp::Error on bad input or I/O failure.
   bool Run(const std::function<void(const TrainProgress&)>& progress);
+  // The options the run uses: those given, except that from the first progress report of a
+  // resumed run they hold what its checkpoint records (the Ant's flip rule and penalty).
+  const TrainOptions& options() const;
 
  private:
   struct Impl;
