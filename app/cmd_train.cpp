@@ -65,8 +65,8 @@ std::string RunThreadsSummary(const learn::TrainOptions& o) {
                                      : ", twin critics on 2 threads");
 }
 
-// For an Ant run, how its flips are stored. Given the trainer's options, so that on --resume it
-// is the checkpoint's rule and penalty (which win over the command line, with a note).
+// For an Ant run, how its flips are stored (on --resume the checkpoint's rule and penalty win
+// over the command line, with a note).
 std::string FlipRuleSummary(const learn::TrainOptions& o) {
   if (ParseEnvName(o.env).robot != Robot::kAnt) return "";
   std::string rule = o.flip_is_terminal
@@ -75,6 +75,12 @@ std::string FlipRuleSummary(const learn::TrainOptions& o) {
   if (o.follower_flip_penalty > 0)
     rule += ", flip penalty " + FormatNumber(o.follower_flip_penalty);
   return rule;
+}
+
+// The banner's parenthesis. Given the trainer's options: on --resume they hold the checkpoint's
+// flip rule and penalty.
+std::string RunSummary(const learn::TrainOptions& o) {
+  return RunThreadsSummary(o) + FlipRuleSummary(o);
 }
 
 // The options both training commands read the same way (their defaults differ).
@@ -169,7 +175,7 @@ int RunTrain(const Args& args) {
     std::fprintf(stderr, "train: %s, method %s, seed %llu, to %lld env steps, run in %s (%s)\n",
                  o.env.c_str(), learn::MethodName(o.method),
                  static_cast<unsigned long long>(o.seed), o.env_steps, o.out_dir.c_str(),
-                 (RunThreadsSummary(o) + FlipRuleSummary(trainer.options())).c_str());
+                 RunSummary(trainer.options()).c_str());
   };
   const bool finished = trainer.Run([&](const learn::TrainProgress& p) {
     print_banner();
@@ -236,8 +242,7 @@ int RunTrainFollower(const Args& args) {
     banner = true;
     std::fprintf(stderr, "train-follower: %s, seed %llu, to %lld env steps, run in %s (%s)\n",
                  robot.c_str(), static_cast<unsigned long long>(o.seed), o.env_steps,
-                 o.out_dir.c_str(),
-                 (RunThreadsSummary(o) + FlipRuleSummary(trainer.options())).c_str());
+                 o.out_dir.c_str(), RunSummary(trainer.options()).c_str());
   };
   const bool finished = trainer.Run([&](const learn::TrainProgress& p) {
     print_banner();

@@ -870,16 +870,14 @@ TEST(TrainCommand, ResumeBannerShowsTheCheckpointsFlipRule) {
                           " train-follower Ant --hidden 16 --random-steps 500 --eval-every 0 "
                           "--no-replay --no-actors --out " +
                           dir;
+  const std::string rule = "terminal mask 1 (--flip-not-terminal), flip penalty 5)";
   auto r = testing::RunShell(run + " --steps 200 --flip-penalty 5 --flip-not-terminal");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.err.find("terminal mask 1 (--flip-not-terminal), flip penalty 5)"), std::string::npos)
-      << r.err;
+  EXPECT_NE(r.err.find(rule), std::string::npos) << r.err;
   r = testing::RunShell(run + " --steps 300 --resume");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string banner = r.err.substr(0, r.err.find('\n'));
-  EXPECT_NE(banner.find("terminal mask 1 (--flip-not-terminal), flip penalty 5)"),
-            std::string::npos)
-      << banner;
+  EXPECT_NE(banner.find(rule), std::string::npos) << banner;
   EXPECT_NE(r.err.find("note: "), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("flip penalty 5, so the resumed run keeps it"), std::string::npos) << r.err;
   const Json extra = ReadCheckpointHeader(dir + "/checkpoint.bin").Get("extra");
