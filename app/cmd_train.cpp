@@ -72,15 +72,17 @@ std::string FlipRuleSummary(const learn::TrainOptions& o) {
   std::string rule = o.flip_is_terminal
                          ? "; a flip is a terminal transition"
                          : "; a flip is stored with terminal mask 1 (--flip-not-terminal)";
-  if (o.follower_flip_penalty > 0)
-    rule += ", flip penalty " + FormatNumber(o.follower_flip_penalty);
+  if (o.follower.flip_penalty > 0)
+    rule += ", flip penalty " + FormatNumber(o.follower.flip_penalty);
   return rule;
 }
 
 // The banner's parenthesis. Given the trainer's options: on --resume they hold the checkpoint's
-// flip rule and penalty.
+// flip rule, penalty and targets.
 std::string RunSummary(const learn::TrainOptions& o) {
-  return RunThreadsSummary(o) + FlipRuleSummary(o);
+  const bool moving = o.method == learn::Method::kFollower && o.follower.moving_targets;
+  return RunThreadsSummary(o) + FlipRuleSummary(o) +
+         (moving ? "; moving targets (the loop's tracking point)" : "");
 }
 
 // The options both training commands read the same way (their defaults differ).
@@ -217,8 +219,11 @@ int RunTrainFollower(const Args& args) {
        {"hidden", "H", "hidden units per layer (paper 256, authors' code 512; 1..4096)", "256"},
        kFlipNotTerminalOption,
        {"flip-penalty", "P",
-        "Ant: subtract P from the reward of the step that flips (0: the reference's reward)",
-        "0"}});
+        "Ant: subtract P from the reward of the step that flips (0: the reference's reward)", "0"},
+       {"moving-targets", "",
+        "train on the loop's tracking point instead (not the reference's task): it walks "
+        "along an obstacle-free plan to a subgoal 2.0 * a' away, re-planned every 10 steps",
+        ""}});
   if (!cmd.Parse(args)) return 0;
   std::string robot = cmd.Positional(0);
   for (char& c : robot) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -230,7 +235,8 @@ int RunTrainFollower(const Args& args) {
   o.env = robot + "Goal0";
   o.method = learn::Method::kFollower;
   ReadRunOptions(cmd, &o);
-  o.follower_flip_penalty = cmd.GetDouble("flip-penalty");
+  o.follower.flip_penalty = cmd.GetDouble("flip-penalty");
+  o.follower.moving_targets = cmd.Has("moving-targets");
   o.out_dir =
       cmd.Has("out") ? cmd.Get("out") : "runs/follower-" + robot + "-" + std::to_string(o.seed);
   CheckRunDirectory(o);

@@ -340,7 +340,7 @@ AntFollowerRun RunAntFollower(const std::string& dir, long long steps, bool flip
   o.sac.hidden = 16;
   o.sac.replay_capacity = 5000;
   o.flip_is_terminal = flip_is_terminal;
-  o.follower_flip_penalty = flip_penalty;
+  o.follower.flip_penalty = flip_penalty;
   AntFollowerRun run;
   Trainer(o).Run([&](const TrainProgress& p) { run.notice += p.notice; });
   ReplayBuffer replay(FollowerInputSize(Robot::kAnt), 8, 5000);
@@ -403,7 +403,7 @@ TEST(Trainer, AntFlipsAreTerminalTransitionsUnlessAskedOtherwise) {
   bad.env = "AntGoal0";
   bad.method = Method::kFollower;
   for (double penalty : {std::nan(""), -1.0, HUGE_VAL}) {
-    bad.follower_flip_penalty = penalty;
+    bad.follower.flip_penalty = penalty;
     EXPECT_THROW(Trainer{bad}, Error) << penalty;
   }
 }
@@ -813,6 +813,111 @@ TEST(FollowerTask, InputSizesTargetsAndRewardFollowTheReference) {
   }
 }
 
+// Distance of `p` from the line through a and b.
+double OffLine(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 u = (b - a).normalized(), d = p - a;
+  return std::abs(u.x() * d.y() - u.y() * d.x());
+}
+
+// --moving-targets: the target is the loop's tracking point on an obstacle-free plan from the
+// robot to a subgoal (ego 2.0 * a', a' in [-1, 1]^2), re-planned every 10 env steps from the
+// robot's pose then; the reward is the decrease of the distance to the step's target.
+TEST(FollowerTask, MovingTargetsAreTheTrackingPointOnAPlanReplannedEveryTenSteps) {
+  FollowerTaskOptions options;
+  options.moving_targets = true;
+  for (Robot robot : {Robot::kPoint, Robot::kAnt}) {
+    FollowerTask task(robot, options);
+    const std::vector<double> obs = task.Reset(4);
+    const Point2 r = task.env().robot_xy();
+    const Vec2 robot_xy(r.x, r.y);
+    const Point2 sub_ego =
+        WorldToEgo(r, task.env().robot_yaw(), {task.subgoal().x(), task.subgoal().y()});
+    EXPECT_LE(std::abs(sub_ego.x), 2.0);
+    EXPECT_LE(std::abs(sub_ego.y), 2.0);
+    const std::vector<Vec2>& wp = task.waypoints();
+    ASSERT_EQ(wp.size(), 30u);
+    // With no obstacles every residual is symmetric about the start-subgoal line, so the plan
+    // lies on it: it starts at the robot and ends nearer the subgoal than the robot is.
+    EXPECT_LT((wp.front() - robot_xy).norm(), 1e-3);
+    for (const Vec2& p : wp) EXPECT_LT(OffLine(p, robot_xy, task.subgoal()), 1e-6);
+    EXPECT_LT((wp.back() - task.subgoal()).norm(), (robot_xy - task.subgoal()).norm());
+    // The target is the first waypoint farther than d_min = 0.2 m.
+    TrackingPoint tracker;
+    EXPECT_EQ(task.target(), tracker.Update(robot_xy, wp).world);
+    EXPECT_GT((task.target() - robot_xy).norm(), kTrackingMinDistM);
+    const Point2 e = WorldToEgo(r, task.env().robot_yaw(), {task.target().x(), task.target().y()});
+    EXPECT_NEAR(obs[0], e.x, 1e-12);
+    EXPECT_NEAR(obs[1], e.y, 1e-12);
+    // Every step: reward = decrease of the distance to the target the action saw; the plan is
+    // kept for 10 steps, then made again from where the robot is.
+    Rng rng(7);
+    int replans = 0;
+    for (int t = 1; t <= 40; ++t) {
+      const Vec2 target = task.target();
+      const std::vector<Vec2> plan = task.waypoints();
+      const Point2 b = task.env().robot_xy();
+      std::vector<double> a(task.act_dim());
+      for (double& v : a) v = (robot == Robot::kAnt ? 0.3 : 1.0) * rng.Uniform(-1, 1);
+      const FollowerTask::StepOut s = task.Step(a);  // gentle on the Ant: it must not flip
+      const Point2 c = task.env().robot_xy();
+      ASSERT_FALSE(s.done || s.reached) << t;  // random actions stay 0.1 m from the subgoal
+      EXPECT_NEAR(s.reward, (target - Vec2(b.x, b.y)).norm() - (target - Vec2(c.x, c.y)).norm(),
+                  1e-12);
+      EXPECT_EQ(task.steps_since_plan(), t % 10) << t;
+      if (t % 10 == 0) {
+        ++replans;
+        EXPECT_LT((task.waypoints().front() - Vec2(c.x, c.y)).norm(), 1e-3) << t;
+      } else {
+        EXPECT_EQ(task.waypoints(), plan) << t;
+      }
+    }
+    EXPECT_EQ(replans, 4);
+  }
+}
+
+// A new subgoal at a quarter of the re-plans (else the same world point), and +1 when the robot
+// gets within 0.1 m of it: a Point steered at its target by hand reaches subgoals.
+TEST(FollowerTask, MovingTargetsKeepTheSubgoalForSeveralPlansAndPayOnReachingIt) {
+  FollowerTaskOptions options;
+  options.moving_targets = true;
+  FollowerTask task(Robot::kPoint, options);
+  std::vector<double> obs = task.Reset(11);
+  int replans = 0, changed = 0, reached = 0;
+  for (int t = 0; t < 5000; ++t) {
+    if (t % 1000 == 0 && t > 0) obs = task.Reset(11 + t);
+    const Vec2 subgoal = task.subgoal(), target = task.target();
+    const Point2 b = task.env().robot_xy();
+    // Point: forward thrust and turn toward the ego target.
+    const double heading = std::atan2(obs[1], obs[0]);
+    const std::vector<double> a = {std::clamp(2.0 * std::cos(heading), -1.0, 1.0),
+                                   std::clamp(3.0 * heading, -1.0, 1.0)};
+    const FollowerTask::StepOut s = task.Step(a);
+    obs = s.obs;
+    const Point2 c = task.env().robot_xy();
+    const double progress = (target - Vec2(b.x, b.y)).norm() - (target - Vec2(c.x, c.y)).norm();
+    if (s.reached) {
+      ++reached;
+      EXPECT_LT((subgoal - Vec2(c.x, c.y)).norm(), kFollowerReachM);
+      EXPECT_NEAR(s.reward, progress + 1.0, 1e-12);
+      EXPECT_NE(task.subgoal(), subgoal);
+      EXPECT_EQ(task.steps_since_plan(), 0);
+    } else {
+      EXPECT_NEAR(s.reward, progress, 1e-12);
+      if (task.steps_since_plan() == 0) {
+        ++replans;
+        changed += task.subgoal() != subgoal;
+      } else {
+        EXPECT_EQ(task.subgoal(), subgoal);
+      }
+    }
+  }
+  ASSERT_GE(replans, 300);
+  // Binomial(n >= 300, 0.25): 4 standard deviations either side.
+  const double share = static_cast<double>(changed) / replans;
+  EXPECT_NEAR(share, kFollowerNewSubgoalProb, 4 * std::sqrt(0.25 * 0.75 / replans)) << replans;
+  EXPECT_GE(reached, 3);
+}
+
 // The Ant's default follower is the one shipped under its robot's name; the other robots keep
 // their analytic follower unless one is given; an Ant with neither is a clear error.
 TEST(ShippedFollower, FoundByRobotNameAndTheAntDefaultsToIt) {
@@ -883,6 +988,37 @@ TEST(TrainCommand, ResumeBannerShowsTheCheckpointsFlipRule) {
   const Json extra = ReadCheckpointHeader(dir + "/checkpoint.bin").Get("extra");
   EXPECT_EQ(extra.Get("flip_penalty").AsNumber(), 5);
   EXPECT_FALSE(extra.Get("flip_terminal").AsBool());
+  std::filesystem::remove_all(dir);
+}
+
+// --moving-targets is recorded in the checkpoint, named in the banner, and kept on a resume
+// without it; a run without it records fixed targets.
+TEST(TrainCommand, MovingTargetsAreRecordedAndKeptOnResume) {
+  const std::string dir = TempDir("movingbanner");
+  const std::string run = std::string(SEMDP_BINARY) +
+                          " train-follower Point --hidden 16 --random-steps 500 --eval-every 0 "
+                          "--no-replay --no-actors --out " +
+                          dir;
+  auto r = testing::RunShell(run + " --steps 200 --moving-targets");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("; moving targets (the loop's tracking point))"), std::string::npos)
+      << r.err;
+  EXPECT_TRUE(
+      ReadCheckpointHeader(dir + "/checkpoint.bin").Get("extra").Get("moving_targets").AsBool());
+  r = testing::RunShell(run + " --steps 300 --resume");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.substr(0, r.err.find('\n')).find("moving targets"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("trains on moving targets, so the resumed run keeps them"),
+            std::string::npos)
+      << r.err;
+  EXPECT_TRUE(
+      ReadCheckpointHeader(dir + "/checkpoint.bin").Get("extra").Get("moving_targets").AsBool());
+  std::filesystem::remove_all(dir);
+  r = testing::RunShell(run + " --steps 200");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("moving targets"), std::string::npos) << r.err;
+  EXPECT_FALSE(
+      ReadCheckpointHeader(dir + "/checkpoint.bin").Get("extra").Get("moving_targets").AsBool());
   std::filesystem::remove_all(dir);
 }
 

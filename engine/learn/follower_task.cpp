@@ -3,6 +3,8 @@
 #include <cmath>
 
 #include "engine/core/error.h"
+#include "engine/env/lidar.h"
+#include "engine/planner/plan_from_env.h"
 
 namespace semdp::learn {
 namespace {
@@ -69,13 +71,24 @@ std::vector<double> FollowerInput(const Env& env, const Vec2& target_world) {
   return in;
 }
 
-FollowerTask::FollowerTask(Robot robot, double flip_penalty)
-    : robot_(robot), flip_penalty_(flip_penalty) {
+bool ValidFollowerTaskOptions(const FollowerTaskOptions& options) {
+  return std::isfinite(options.flip_penalty) && options.flip_penalty >= 0;
+}
+
+FollowerTask::FollowerTask(Robot robot, const FollowerTaskOptions& options)
+    : robot_(robot), options_(options) {
+  if (!ValidFollowerTaskOptions(options))
+    ThrowBadInput("the follower's flip penalty must be a finite number >= 0");
   EnvSpec spec;
   spec.robot = robot;
   spec.task = Task::kGoal;
   spec.level = 0;
   env_ = std::make_unique<Env>(spec);
+  // The loop's training plan: one round at lambda = 1, nothing kept but the result.
+  planner_ = MakePlanner(SolverKind::kLm);
+  plan_settings_ = PlannerSettings::Tuned();
+  plan_settings_.adaptive_lambda = false;
+  plan_settings_.record_iterates = false;
 }
 
 double FollowerTask::Distance() const {
@@ -91,27 +104,74 @@ void FollowerTask::NewTarget() {
   last_dist_ = Distance();
 }
 
+void FollowerTask::NewSubgoal() {
+  const double ax = rng_.Uniform(-1, 1), ay = rng_.Uniform(-1, 1);
+  const Point2 w =
+      EgoToWorld(env_->robot_xy(), env_->robot_yaw(), {kSubgoalRangeM * ax, kSubgoalRangeM * ay});
+  subgoal_ = Vec2(w.x, w.y);
+}
+
+void FollowerTask::Replan() {
+  const Point2 r = env_->robot_xy();
+  const double yaw = env_->robot_yaw();
+  PlanProblem p;
+  p.start_world = {r.x, r.y, yaw};
+  const Point2 e = WorldToEgo(r, yaw, {subgoal_.x(), subgoal_.y()});
+  p.subgoal = Vec2(e.x, e.y);
+  waypoints_ = planner_->Plan(p, plan_settings_).waypoints_world;
+  tracker_.Reset();
+  steps_since_plan_ = 0;
+}
+
+void FollowerTask::AimAtTrackingPoint() {
+  const Point2 r = env_->robot_xy();
+  target_ = tracker_.Update(Vec2(r.x, r.y), waypoints_).world;
+  last_dist_ = Distance();
+}
+
 std::vector<double> FollowerTask::Reset(uint64_t seed) {
   env_->reset(seed);
   rng_ = Rng(seed ^ 0xf011ULL);
-  NewTarget();
+  waypoints_.clear();
+  subgoal_ = Vec2::Zero();
+  steps_since_plan_ = 0;
+  if (options_.moving_targets) {
+    NewSubgoal();
+    Replan();
+    AimAtTrackingPoint();
+  } else {
+    NewTarget();
+  }
   return FollowerInput(*env_, target_);
 }
 
 FollowerTask::StepOut FollowerTask::Step(const std::vector<double>& action) {
   const StepResult s = env_->step(action);
   StepOut out;
-  const double d = Distance();
+  const double d = Distance();  // to the target the action was chosen for
   out.reward = last_dist_ - d;
   last_dist_ = d;
-  if (d < kFollowerReachM) {
+  if (options_.moving_targets) {
+    ++steps_since_plan_;
+    const Point2 r = env_->robot_xy();
+    if (std::hypot(r.x - subgoal_.x(), r.y - subgoal_.y()) < kFollowerReachM) {
+      out.reward += 1.0;
+      out.reached = true;
+      NewSubgoal();
+      Replan();
+    } else if (steps_since_plan_ >= kFollowerReplanSteps) {
+      if (rng_.Uniform(0, 1) < kFollowerNewSubgoalProb) NewSubgoal();
+      Replan();
+    }
+    AimAtTrackingPoint();
+  } else if (d < kFollowerReachM) {
     out.reward += 1.0;
     out.reached = true;
     NewTarget();
   }
   out.done = s.done;
   out.flipped = s.info.flipped;
-  if (out.flipped) out.reward -= flip_penalty_;
+  if (out.flipped) out.reward -= options_.flip_penalty;
   out.obs = FollowerInput(*env_, target_);
   return out;
 }

@@ -3,17 +3,27 @@
 // 2 d_min + margin), reward = decrease of the robot-target distance (eq. 6) + 1 when the target
 // is reached, then a new target. "Reached" is within kFollowerReachM: the spec leaves the radius
 // open; 0.1 m is half of d_min, so a reached target is well inside the tracking distance.
+//
+// An option not in the reference (moving targets) trains on what the loop gives the follower
+// instead: the tracking point walking along an obstacle-free plan to a subgoal, re-planned every
+// k env steps as the SE-MDP does.
 #pragma once
 #include <memory>
 #include <vector>
 
 #include "engine/env/env.h"
-#include "engine/planner/plan_problem.h"
+#include "engine/loop/tracking_point.h"
+#include "engine/planner/planner.h"
 
 namespace semdp::learn {
 
 constexpr double kFollowerGoalMinM = 0.2, kFollowerGoalMaxM = 0.57;
 constexpr double kFollowerReachM = 0.1;
+// Moving targets: a plan every kFollowerReplanSteps env steps (the loop's k); at each re-plan a
+// new subgoal with probability kFollowerNewSubgoalProb, else the same world point again, since a
+// trained high-level policy keeps heading one way for several steps (mean hold: 4 plans).
+constexpr int kFollowerReplanSteps = 10;
+constexpr double kFollowerNewSubgoalProb = 0.25;
 
 // The follower's input for a world-frame target: ego target xy, accelerometer, velocimeter,
 // gyro, magnetometer, [Car: rear ball angular velocity 3, its orientation as a 3x3 matrix 9],
@@ -22,35 +32,62 @@ constexpr double kFollowerReachM = 0.1;
 std::vector<double> FollowerInput(const Env& env, const Vec2& target_world);
 int FollowerInputSize(Robot robot);
 
+struct FollowerTaskOptions {
+  // Subtracted from the reward of the step on which the Ant flips (0: the reference's reward;
+  // not part of it, an option for a follower that falls less).
+  double flip_penalty = 0;
+  // false: the reference's fixed targets. true: the target is the loop's tracking point (d_min
+  // 0.2 m) on a plan to a subgoal drawn as the loop's random high-level actions are (ego
+  // 2.0 * a', a' uniform in [-1, 1]^2); reward = decrease of the distance to the step's target,
+  // + 1 when the subgoal is within kFollowerReachM (then a new subgoal and plan).
+  bool moving_targets = false;
+};
+bool ValidFollowerTaskOptions(const FollowerTaskOptions& options);  // penalty finite, >= 0
+
 class FollowerTask {
  public:
-  // flip_penalty: subtracted from the reward of the step on which the Ant flips (0: the
-  // reference's reward; not part of it, an option for a follower that falls less).
-  explicit FollowerTask(Robot robot, double flip_penalty = 0);
+  explicit FollowerTask(Robot robot, const FollowerTaskOptions& options = {});
   std::vector<double> Reset(uint64_t seed);
   struct StepOut {
     std::vector<double> obs;
     double reward = 0;
-    bool done = false, reached = false;
-    bool flipped = false;  // the Ant fell over: done, and a true end of the episode
+    bool done = false, reached = false;  // reached: the target (moving: the subgoal)
+    bool flipped = false;                // the Ant fell over: done, and a true end of the episode
   };
   StepOut Step(const std::vector<double>& action);
   int obs_dim() const { return FollowerInputSize(robot_); }
   int act_dim() const { return env_->action_dim(); }
   Env& env() { return *env_; }
-  // A resumed run takes the penalty its checkpoint records (the task exists before it is read).
-  void set_flip_penalty(double flip_penalty) { flip_penalty_ = flip_penalty; }
+  const Env& env() const { return *env_; }
+  const FollowerTaskOptions& options() const { return options_; }
+  // A resumed run takes the options its checkpoint records (the task exists before it is read);
+  // they hold from the next Reset.
+  void set_options(const FollowerTaskOptions& options) { options_ = options; }
   Vec2 target() const { return target_; }
+  // Moving targets only (empty / zero otherwise): the current plan and its subgoal, world frame.
+  const std::vector<Vec2>& waypoints() const { return waypoints_; }
+  Vec2 subgoal() const { return subgoal_; }
+  int steps_since_plan() const { return steps_since_plan_; }
 
  private:
   void NewTarget();
+  void NewSubgoal();
+  void Replan();
+  void AimAtTrackingPoint();
   double Distance() const;
   Robot robot_;
-  double flip_penalty_ = 0;
+  FollowerTaskOptions options_;
   std::unique_ptr<Env> env_;
   Rng rng_;
   Vec2 target_ = Vec2::Zero();
   double last_dist_ = 0;
+  // Moving targets.
+  std::unique_ptr<Planner> planner_;
+  PlannerSettings plan_settings_;
+  TrackingPoint tracker_;
+  std::vector<Vec2> waypoints_;
+  Vec2 subgoal_ = Vec2::Zero();
+  int steps_since_plan_ = 0;
 };
 
 }  // namespace semdp::learn

@@ -70,8 +70,9 @@ std::vector<EvalEpisode> PolicyEpisodes(Env* env, SacAgent* agent, bool semdp,
   return out;
 }
 
-std::vector<EvalEpisode> FollowerEpisodes(Robot robot, SacAgent* agent, int n, uint64_t seed) {
-  FollowerTask task(robot);
+std::vector<EvalEpisode> FollowerEpisodes(Robot robot, SacAgent* agent, int n, uint64_t seed,
+                                          const FollowerTaskOptions& options) {
+  FollowerTask task(robot, options);
   std::vector<EvalEpisode> out;
   for (int e = 0; e < n; ++e) {
     std::vector<double> obs = task.Reset(seed + e);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "engine/env/env.h"
+#include "engine/learn/follower_task.h"
 #include "engine/learn/sac.h"
 #include "engine/loop/semdp_runner.h"
 
@@ -48,8 +49,10 @@ double StandardError(const std::vector<double>& v);
 // Episodes seed, seed+1, ... of `env`: through the SE-MDP when `semdp`, else on raw actions.
 std::vector<EvalEpisode> PolicyEpisodes(Env* env, SacAgent* agent, bool semdp,
                                         const LoopSettings& loop, int n, uint64_t seed);
-// Episodes of the follower task of `robot`: reward and targets reached.
-std::vector<EvalEpisode> FollowerEpisodes(Robot robot, SacAgent* agent, int n, uint64_t seed);
+// Episodes of the follower task of `robot` (with `task`'s targets and penalty): reward and
+// targets reached.
+std::vector<EvalEpisode> FollowerEpisodes(Robot robot, SacAgent* agent, int n, uint64_t seed,
+                                          const FollowerTaskOptions& task = {});
 
 // Evaluates a checkpoint: episodes with the mean action, adaptive lambda for the SE-MDP when
 // `loop` says so. Throws semdp::Error (bad input) for a checkpoint of another environment.

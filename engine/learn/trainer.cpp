@@ -49,14 +49,7 @@ Method ParseMethod(const std::string& name) {
   ThrowBadInput("unknown method '" + name + "' (valid: semdp, sac, sac-lagrangian, follower)");
 }
 
-namespace {
-
-// A flip penalty is a reward offset: finite and not negative (a negative one would reward falls).
-bool ValidFlipPenalty(double penalty) {
-  return std::isfinite(penalty) && penalty >= 0;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 bool KeepHighLevelTransition(int steps_taken, int k, const std::vector<int>& goal_steps,
                              bool keep_flip_end) {
@@ -93,9 +86,10 @@ struct Trainer::Impl {
     if (o.method == Method::kFollower) {
       if (spec.robot == Robot::kMass)
         ThrowBadInput("the Mass robot's follower is analytic: nothing to train");
-      if (!ValidFlipPenalty(o.follower_flip_penalty))
+      // A flip penalty is a reward offset: finite, and not negative (that would reward falls).
+      if (!ValidFollowerTaskOptions(o.follower))
         ThrowBadInput("--flip-penalty must be a finite number >= 0");
-      task = std::make_unique<FollowerTask>(spec.robot, o.follower_flip_penalty);
+      task = std::make_unique<FollowerTask>(spec.robot, o.follower);
       spec = task->env().spec();
     } else {
       env = std::make_unique<Env>(spec);
@@ -146,7 +140,7 @@ struct Trainer::Impl {
       if (info.extra.Has("wall_s")) wall_before = info.extra.Get("wall_s").AsNumber();
       RestoreRngState(info.extra, ckpt_path, &explore_rng);
       KeepCheckpointFlipRule(info.extra);
-      KeepCheckpointFlipPenalty(info.extra);
+      KeepCheckpointFollowerTask(info.extra);
       const std::string resume_notices = ResumeNotices(info, ckpt_path);
       if (!resume_notices.empty()) AddNotice(resume_notices);
       if (std::filesystem::exists(replay_path)) {
@@ -284,7 +278,11 @@ struct Trainer::Impl {
   }
 
   std::vector<EvalEpisode> RunEval(int n, uint64_t seed) {
-    if (task) return FollowerEpisodes(spec.robot, agent.get(), n, seed);
+    if (task) {  // on the run's own targets, without the training-only penalty
+      FollowerTaskOptions eval = task->options();
+      eval.flip_penalty = 0;
+      return FollowerEpisodes(spec.robot, agent.get(), n, seed, eval);
+    }
     Env eval_env(spec);
     LoopSettings loop = o.loop;
     loop.load_follower = LoadLearnedFollower;
@@ -306,17 +304,24 @@ struct Trainer::Impl {
                 (recorded ? "0" : "1") + ", so the resumed run keeps doing that");
   }
 
-  // The same for a follower run's flip penalty (older checkpoints had none).
-  void KeepCheckpointFlipPenalty(const Json& extra) {
+  // The same for a follower run's task: its flip penalty and targets (older checkpoints had
+  // neither: penalty 0, fixed targets).
+  void KeepCheckpointFollowerTask(const Json& extra) {
     if (!task) return;
-    const double recorded = extra.Has("flip_penalty") ? extra.Get("flip_penalty").AsNumber() : 0;
-    if (!ValidFlipPenalty(recorded))
+    FollowerTaskOptions recorded;
+    if (extra.Has("flip_penalty")) recorded.flip_penalty = extra.Get("flip_penalty").AsNumber();
+    if (extra.Has("moving_targets")) recorded.moving_targets = extra.Get("moving_targets").AsBool();
+    if (!ValidFollowerTaskOptions(recorded))
       ThrowBadInput(ckpt_path + ": its flip_penalty is not a finite number >= 0");
-    if (recorded == o.follower_flip_penalty) return;
-    AddNotice("the checkpoint's follower run has flip penalty " + FormatNumber(recorded) +
-              ", so the resumed run keeps it");
-    o.follower_flip_penalty = recorded;
-    task->set_flip_penalty(recorded);
+    if (recorded.flip_penalty != o.follower.flip_penalty)
+      AddNotice("the checkpoint's follower run has flip penalty " +
+                FormatNumber(recorded.flip_penalty) + ", so the resumed run keeps it");
+    if (recorded.moving_targets != o.follower.moving_targets)
+      AddNotice(std::string("the checkpoint's follower run trains on ") +
+                (recorded.moving_targets ? "moving" : "fixed") +
+                " targets, so the resumed run keeps them");
+    o.follower = recorded;
+    task->set_options(recorded);
   }
 
   // Notices of a resume, joined into the one line the progress callback gets.
@@ -338,7 +343,9 @@ struct Trainer::Impl {
         .Set("blas_core", BlasKernels())
         .Set("blas_threads", BlasThreads())
         .Set("flip_terminal", o.flip_is_terminal);
-    if (task) info.extra.Set("flip_penalty", o.follower_flip_penalty);
+    if (task)
+      info.extra.Set("flip_penalty", task->options().flip_penalty)
+          .Set("moving_targets", task->options().moving_targets);
     if (o.method == Method::kSemdp)
       info.extra.Set("follower", o.loop.follower_path.empty() ? "analytic" : o.loop.follower_path)
           .Set("update_order", kSemdpUpdateOrder);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "engine/learn/checkpoint.h"
+#include "engine/learn/follower_task.h"
 #include "engine/learn/rollouts.h"
 #include "engine/learn/sac.h"
 #include "engine/loop/semdp_runner.h"
@@ -50,9 +51,9 @@ struct TrainOptions {
   // time limit, which holds for every robot but the Ant. false: mask 1, as runs trained before
   // this option did (a resumed run keeps what its checkpoint records).
   bool flip_is_terminal = true;
-  // Follower runs: subtracted from the reward of a flip (0: the reference's reward). A resumed
-  // run keeps its checkpoint's.
-  double follower_flip_penalty = 0;
+  // Follower runs: the task's flip penalty and targets (defaults: the reference's task). A
+  // resumed run keeps its checkpoint's.
+  FollowerTaskOptions follower;
   LoopSettings loop;  // planner and follower for the SE-MDP
   // Asked at every episode end; true stops the run there with a checkpoint (e.g. on Ctrl-C).
   std::function<bool()> stop_requested;
