@@ -19,6 +19,8 @@ const std::vector<CommandEntry>& AllCommands() {
       {"train-follower", "train a robot's goal-reaching follower (needed for the Ant)",
        RunTrainFollower},
       {"export-policy", "a checkpoint's actor alone, for shipping", RunExportPolicy},
+      {"summarize-log", "a training log's episodes per window of env steps, as CSV",
+       RunSummarizeLog},
       {"eval", "run the SE-MDP loop for episodes: reward, cost, success", RunEval},
       {"screenshot", "render one frame headless (OSMesa) to a PNG", RunScreenshot},
       {"record", "record an H.264 video headless, with a per-frame JSON sidecar", RunRecord},
