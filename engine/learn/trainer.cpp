@@ -49,8 +49,6 @@ Method ParseMethod(const std::string& name) {
   ThrowBadInput("unknown method '" + name + "' (valid: semdp, sac, sac-lagrangian, follower)");
 }
 
-namespace {}  // namespace
-
 bool KeepHighLevelTransition(int steps_taken, int k, const std::vector<int>& goal_steps,
                              bool keep_flip_end) {
   if (steps_taken < k && !keep_flip_end) return false;  // the episode ended early
