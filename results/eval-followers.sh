@@ -29,6 +29,7 @@ for follower in "${followers[@]}"; do
     json=$out/loop_${tag}_$name.json
     [ -s "$json" ] && continue
     echo "== $name: $env --policy $high" >&2
+    trap 'rm -f "$json.tmp"' EXIT  # a failed or stopped eval leaves no partial file
     "$semdp" eval "$env" --policy "$high" --follower "$follower" --episodes 100 --seed 1000 \
       --threads "$threads" --json > "$json.tmp"
     mv "$json.tmp" "$json"

@@ -967,14 +967,18 @@ TEST(TrainCommand, SigtermStopsAtAnEpisodeEndWithACheckpoint) {
   std::filesystem::remove_all(dir);
 }
 
+// A small, quick follower-training command (uniform actions, tiny networks, nothing kept but
+// the log and the checkpoint); the caller adds --steps and the options under test.
+std::string TinyFollowerRun(const std::string& robot, const std::string& dir) {
+  return std::string(SEMDP_BINARY) + " train-follower " + robot +
+         " --hidden 16 --random-steps 500 --eval-every 0 --no-replay --no-actors --out " + dir;
+}
+
 // A resumed Ant follower run keeps its checkpoint's flip rule and penalty, and its banner says
 // those, not the command line's defaults.
 TEST(TrainCommand, ResumeBannerShowsTheCheckpointsFlipRule) {
   const std::string dir = TempDir("flipbanner");
-  const std::string run = std::string(SEMDP_BINARY) +
-                          " train-follower Ant --hidden 16 --random-steps 500 --eval-every 0 "
-                          "--no-replay --no-actors --out " +
-                          dir;
+  const std::string run = TinyFollowerRun("Ant", dir);
   const std::string rule = "terminal mask 1 (--flip-not-terminal), flip penalty 5)";
   auto r = testing::RunShell(run + " --steps 200 --flip-penalty 5 --flip-not-terminal");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -995,10 +999,7 @@ TEST(TrainCommand, ResumeBannerShowsTheCheckpointsFlipRule) {
 // without it; a run without it records fixed targets.
 TEST(TrainCommand, MovingTargetsAreRecordedAndKeptOnResume) {
   const std::string dir = TempDir("movingbanner");
-  const std::string run = std::string(SEMDP_BINARY) +
-                          " train-follower Point --hidden 16 --random-steps 500 --eval-every 0 "
-                          "--no-replay --no-actors --out " +
-                          dir;
+  const std::string run = TinyFollowerRun("Point", dir);
   auto r = testing::RunShell(run + " --steps 200 --moving-targets");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("; moving targets (the loop's tracking point))"), std::string::npos)
