@@ -10,8 +10,11 @@ std::vector<EpisodeWindow> EpisodeWindows(const TrainingLog& log, long long ever
                                           int episode_steps) {
   if (every < 1) ThrowBadInput("the window must be at least 1 env step");
   if (episode_steps < 1) ThrowBadInput("the episode length must be at least 1 env step");
-  std::vector<EpisodeWindow> out;
-  std::vector<double> goals;  // per window, summed
+  struct Sums {
+    int episodes = 0, full_length = 0;
+    double steps = 0, reward = 0, cost = 0, goals = 0;
+  };
+  std::vector<Sums> sums;
   long long previous_end = 0;
   for (const TrainingLogRow& r : log.rows()) {
     if (r.kind != "episode") continue;
@@ -21,28 +24,29 @@ std::vector<EpisodeWindow> EpisodeWindows(const TrainingLog& log, long long ever
                     " then " + std::to_string(r.env_steps) + ")");
     previous_end = r.env_steps;
     const size_t w = static_cast<size_t>((r.env_steps - 1) / every);
-    while (out.size() <= w) {
-      EpisodeWindow e;
-      e.from_env_steps = static_cast<long long>(out.size()) * every;
-      e.to_env_steps = e.from_env_steps + every;
-      out.push_back(e);
-      goals.push_back(0);
-    }
-    EpisodeWindow& e = out[w];
+    if (sums.size() <= w) sums.resize(w + 1);
+    Sums& e = sums[w];
     ++e.episodes;
-    (length >= episode_steps ? e.full_length : e.ended_early) += 1;
-    e.steps_mean += static_cast<double>(length);  // sums until the end
-    e.reward_mean += r.reward;
-    e.cost_mean += r.cost;
-    goals[w] += r.goals;
+    e.full_length += length >= episode_steps;
+    e.steps += static_cast<double>(length);
+    e.reward += r.reward;
+    e.cost += r.cost;
+    e.goals += r.goals;
   }
-  for (size_t w = 0; w < out.size(); ++w) {
-    EpisodeWindow& e = out[w];
+  std::vector<EpisodeWindow> out(sums.size());
+  for (size_t w = 0; w < sums.size(); ++w) {
+    const Sums& e = sums[w];
+    EpisodeWindow& o = out[w];
+    o.from_env_steps = static_cast<long long>(w) * every;
+    o.to_env_steps = o.from_env_steps + every;
+    o.episodes = e.episodes;
+    o.full_length = e.full_length;
+    o.ended_early = e.episodes - e.full_length;
     if (e.episodes == 0) continue;
-    e.goals_per_1000_steps = goals[w] / e.steps_mean * 1000.0;
-    e.steps_mean /= e.episodes;
-    e.reward_mean /= e.episodes;
-    e.cost_mean /= e.episodes;
+    o.steps_mean = e.steps / e.episodes;
+    o.reward_mean = e.reward / e.episodes;
+    o.cost_mean = e.cost / e.episodes;
+    o.goals_per_1000_steps = e.goals / e.steps * 1000.0;
   }
   return out;
 }

@@ -77,8 +77,9 @@ bool ValidFollowerTaskOptions(const FollowerTaskOptions& options) {
 
 FollowerTask::FollowerTask(Robot robot, const FollowerTaskOptions& options)
     : robot_(robot), options_(options) {
+  // A flip penalty is a reward offset: finite, and not negative (that would reward falls).
   if (!ValidFollowerTaskOptions(options))
-    ThrowBadInput("the follower's flip penalty must be a finite number >= 0");
+    ThrowBadInput("--flip-penalty must be a finite number >= 0");
   EnvSpec spec;
   spec.robot = robot;
   spec.task = Task::kGoal;

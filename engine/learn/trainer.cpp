@@ -84,10 +84,7 @@ struct Trainer::Impl {
     if (o.method == Method::kFollower) {
       if (spec.robot == Robot::kMass)
         ThrowBadInput("the Mass robot's follower is analytic: nothing to train");
-      // A flip penalty is a reward offset: finite, and not negative (that would reward falls).
-      if (!ValidFollowerTaskOptions(o.follower))
-        ThrowBadInput("--flip-penalty must be a finite number >= 0");
-      task = std::make_unique<FollowerTask>(spec.robot, o.follower);
+      task = std::make_unique<FollowerTask>(spec.robot, o.follower);  // checks the penalty
       spec = task->env().spec();
     } else {
       env = std::make_unique<Env>(spec);
