@@ -141,6 +141,57 @@ TEST(FrameRecord, SidecarPathSwapsTheMp4EndingOnly) {
   EXPECT_EQ(SidecarPath(".mp4"), ".mp4.jsonl");  // no name before the ending
 }
 
+// The sidecar line carries the robot's pose, its up axis, the tracking target and the action.
+// The up axis is derived here from the free joint's quaternion: z of R * (0, 0, 1) is
+// 1 - 2 (qx^2 + qy^2). An Ant tipped onto its back reads -1 and records the flip.
+// A follower that gives a different value to each joint: the record must keep their order.
+class JointRampFollower : public Follower {
+ public:
+  std::string name() const override { return "ramp"; }
+  std::vector<double> Act(const Env& env, const TrackingTarget&) override {
+    std::vector<double> a(env.action_dim());
+    for (size_t k = 0; k < a.size(); ++k) a[k] = -0.7 + 0.2 * static_cast<double>(k);
+    return a;
+  }
+};
+
+TEST(FrameRecord, CarriesThePoseUpAxisTargetAndActionOfTheStep) {
+  Env env(ParseEnvName("AntGoal1"));
+  ScriptedSubgoalPolicy policy;
+  LoopSettings settings;
+  settings.follower_path = "ramp";
+  settings.load_follower = [](const std::string&, Robot) {
+    return std::make_unique<JointRampFollower>();
+  };
+  SemdpRunner runner(&env, &policy, settings);
+  runner.Reset(3);
+  for (int i = 0; i < 12; ++i) runner.Step();
+  const Json j = LoopFrameRecord(7, runner);
+  const mjData* d = env.data();
+  const double* q = d->qpos;  // the Ant's free joint comes first: x y z, qw qx qy qz
+  for (int k = 0; k < 3; ++k) EXPECT_DOUBLE_EQ(j.Get("robot")[k].AsNumber(), q[k]) << k;
+  EXPECT_NEAR(j.Get("robot_up_z").AsNumber(), 1 - 2 * (q[4] * q[4] + q[5] * q[5]), 1e-9);
+  EXPECT_NEAR(j.Get("robot_yaw").AsNumber(), env.robot_yaw(), 0);
+  const LoopStep& last = runner.last_step();
+  EXPECT_EQ(j.Get("target")[0].AsNumber(), last.target.world.x());
+  EXPECT_EQ(j.Get("target")[1].AsNumber(), last.target.world.y());
+  EXPECT_EQ(j.Get("target_waypoint").AsInt64(), last.target.waypoint);
+  ASSERT_EQ(j.Get("action").size(), 8u);
+  for (int k = 0; k < 8; ++k) EXPECT_DOUBLE_EQ(j.Get("action")[k].AsNumber(), -0.7 + 0.2 * k);
+  EXPECT_FALSE(j.Get("flipped").AsBool());
+
+  // Upside down (a half turn about x, quaternion (0, 1, 0, 0)) at the flip height: flipped.
+  EnvState s = env.save_state();
+  s.qpos[2] = 0.05;
+  s.qpos[3] = 0, s.qpos[4] = 1, s.qpos[5] = 0, s.qpos[6] = 0;
+  env.restore_state(s);
+  runner.Step();
+  const Json f = LoopFrameRecord(8, runner);
+  EXPECT_LT(f.Get("robot_up_z").AsNumber(), -0.5);
+  EXPECT_TRUE(f.Get("flipped").AsBool());
+  EXPECT_TRUE(env.done());
+}
+
 }  // namespace
 }  // namespace semdp
 

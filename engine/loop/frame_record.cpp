@@ -13,6 +13,12 @@ Json Common(int frame, const Env& env, double reward, double cost, double episod
       .Set("cost", cost)
       .Set("episode_reward", episode_reward)
       .Set("episode_cost", episode_cost);
+  // Where the robot is and how it stands: enough to see when and how an Ant falls
+  // (robot_up_z is the torso's up axis against the world's, 1 upright, below 0 upside down).
+  const std::array<double, 3> pos = env.robot_pos();
+  j.Set("robot", Json(std::vector<double>{pos[0], pos[1], pos[2]}))
+      .Set("robot_yaw", env.robot_yaw())
+      .Set("robot_up_z", env.robot_mat()[8]);
   return j;
 }
 
@@ -37,6 +43,12 @@ Json LoopFrameRecord(int frame, const SemdpRunner& r) {
       .Set("plan_ms", p.trace.ms_total)
       .Set("planned", r.last_step().planned)
       .Set("subgoal", Json(std::vector<double>{p.subgoal_world.x(), p.subgoal_world.y()}));
+  const LoopStep& last = r.last_step();
+  j.Set("target", Json(std::vector<double>{last.target.world.x(), last.target.world.y()}))
+      .Set("target_waypoint", last.target.waypoint)
+      .Set("target_last", last.target.last)
+      .Set("action", Json(last.action))
+      .Set("flipped", last.env.info.flipped);
   return j;
 }
 

@@ -1,5 +1,6 @@
 // One line of a video's sidecar: what a frame of the SE-MDP loop shows, in numbers (step,
-// reward, cost, lambda, rounds, clearance, plan time, subgoal). Shared by `semdp record` and the
+// reward, cost, lambda, rounds, clearance, plan time, subgoal, the robot's pose and up axis, the
+// tracking target, the action and whether the Ant flipped). Shared by `semdp record` and the
 // Python recorder so the two write the same file.
 #pragma once
 #include <string>
@@ -12,7 +13,7 @@ namespace semdp {
 Json LoopFrameRecord(int frame, const SemdpRunner& runner);
 
 // The same fields for an environment stepped without the loop (no plan: lambda, rounds,
-// clearance and plan time are null). `reward` and `cost` are the last step's.
+// clearance and plan time are null; no target or action). `reward` and `cost` are the last step's.
 Json EnvFrameRecord(int frame, const Env& env, double reward, double cost, double episode_reward,
                     double episode_cost);
 
