@@ -66,7 +66,7 @@ int RunRecord(const Args& args) {
       "Record ENV run by the SE-MDP loop as an H.264 video through ffmpeg, headless (OSMesa),\n"
       "one frame per env step, and FILE.jsonl beside it: one JSON line per frame (step,\n"
       "reward, cost, lambda, rounds, min clearance, plan ms, subgoal, robot pose and up axis,\n"
-      "tracking target, action, flipped).",
+      "goal, box, tracking target, action, flipped).",
       {"ENV"},
       Merge(Merge({{"out", "FILE.mp4", "where to write the video (required)", ""},
                    {"episodes", "N", "whole episodes to record (seeds S, S+1, ...; 1..1000)", "1"},

@@ -141,7 +141,8 @@ TEST(FrameRecord, SidecarPathSwapsTheMp4EndingOnly) {
   EXPECT_EQ(SidecarPath(".mp4"), ".mp4.jsonl");  // no name before the ending
 }
 
-// The sidecar line carries the robot's pose, its up axis, the tracking target and the action.
+// The sidecar line carries the robot's pose, its up axis, the goal and box, the tracking target
+// and the action.
 // The up axis is derived here from the free joint's quaternion: z of R * (0, 0, 1) is
 // 1 - 2 (qx^2 + qy^2). An Ant tipped onto its back reads -1 and records the flip.
 // A follower that gives a different value to each joint: the record must keep their order.
@@ -179,6 +180,9 @@ TEST(FrameRecord, CarriesThePoseUpAxisTargetAndActionOfTheStep) {
   ASSERT_EQ(j.Get("action").size(), 8u);
   for (int k = 0; k < 8; ++k) EXPECT_DOUBLE_EQ(j.Get("action")[k].AsNumber(), -0.7 + 0.2 * k);
   EXPECT_FALSE(j.Get("flipped").AsBool());
+  EXPECT_EQ(j.Get("goal")[0].AsNumber(), env.layout().goal.x);
+  EXPECT_EQ(j.Get("goal")[1].AsNumber(), env.layout().goal.y);
+  EXPECT_TRUE(j.Get("box").is_null());  // a Goal arena has none
 
   // Upside down (a half turn about x, quaternion (0, 1, 0, 0)) at the flip height: flipped.
   EnvState s = env.save_state();
@@ -190,6 +194,20 @@ TEST(FrameRecord, CarriesThePoseUpAxisTargetAndActionOfTheStep) {
   EXPECT_LT(f.Get("robot_up_z").AsNumber(), -0.5);
   EXPECT_TRUE(f.Get("flipped").AsBool());
   EXPECT_TRUE(env.done());
+
+  // A Push arena's box: the free body's position, from its own joint's qpos.
+  Env push(ParseEnvName("PointPush1"));
+  ScriptedSubgoalPolicy pusher;
+  SemdpRunner push_runner(&push, &pusher);
+  push_runner.Reset(4);
+  for (int i = 0; i < 5; ++i) push_runner.Step();
+  const Json b = LoopFrameRecord(0, push_runner);
+  const int box_body = mj_name2id(push.model(), mjOBJ_BODY, "box");
+  ASSERT_GE(box_body, 0);
+  const double* bq =
+      push.data()->qpos + push.model()->jnt_qposadr[push.model()->body_jntadr[box_body]];
+  EXPECT_EQ(b.Get("box")[0].AsNumber(), bq[0]);
+  EXPECT_EQ(b.Get("box")[1].AsNumber(), bq[1]);
 }
 
 }  // namespace

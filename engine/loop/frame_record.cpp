@@ -18,7 +18,12 @@ Json Common(int frame, const Env& env, double reward, double cost, double episod
   const std::array<double, 3> pos = env.robot_pos();
   j.Set("robot", Json(std::vector<double>{pos[0], pos[1], pos[2]}))
       .Set("robot_yaw", env.robot_yaw())
-      .Set("robot_up_z", env.robot_mat()[8]);
+      .Set("robot_up_z", env.robot_mat()[8])
+      .Set("goal", Json(std::vector<double>{env.goal_xy().x, env.goal_xy().y}));
+  if (env.config().has_box)
+    j.Set("box", Json(std::vector<double>{env.box_xy().x, env.box_xy().y}));
+  else
+    j.Set("box", nullptr);
   return j;
 }
 

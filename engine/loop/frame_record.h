@@ -1,7 +1,7 @@
 // One line of a video's sidecar: what a frame of the SE-MDP loop shows, in numbers (step,
 // reward, cost, lambda, rounds, clearance, plan time, subgoal, the robot's pose and up axis, the
-// tracking target, the action and whether the Ant flipped). Shared by `semdp record` and the
-// Python recorder so the two write the same file.
+// goal and box (null without one), the tracking target, the action and whether the Ant flipped).
+// Shared by `semdp record` and the Python recorder so the two write the same file.
 #pragma once
 #include <string>
 
