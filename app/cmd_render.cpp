@@ -64,7 +64,7 @@ int RunRecord(const Args& args) {
   cli::Command cmd(
       "record",
       "Record ENV run by the SE-MDP loop as an H.264 video through ffmpeg, headless (OSMesa),\n"
-      "one frame per env step, and FILE.jsonl beside it: one JSON line per frame (step,\n"
+      "one frame per env step, and FILE.jsonl beside it: one JSON line per frame (step, time,\n"
       "reward, cost, lambda, rounds, min clearance, plan ms, subgoal, robot pose and up axis,\n"
       "goal, box, tracking target, action, flipped).",
       {"ENV"},

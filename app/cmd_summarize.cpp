@@ -8,6 +8,7 @@
 #include "engine/core/files.h"
 #include "engine/env/env.h"
 #include "engine/learn/episode_windows.h"
+#include "engine/loop/fall_report.h"
 
 namespace semdp::app {
 
@@ -38,6 +39,28 @@ int RunSummarizeLog(const Args& args) {
   for (const learn::EpisodeWindow& w : windows) episodes += w.episodes;
   std::printf("wrote %s (%d episodes in %zu windows of %lld env steps)\n", out.c_str(), episodes,
               windows.size(), every);
+  return 0;
+}
+
+int RunSummarizeFalls(const Args& args) {
+  cli::Command cmd(
+      "summarize-falls",
+      "Read a `semdp record` sidecar (FILE.jsonl) and say how its episodes ended by a fall\n"
+      "(the Ant's torso below 0.08 m): tipped over (ended with the up axis below 0.5) or sank\n"
+      "upright, when the fall began (the last run of frames tilted past up-axis 0.8), and what\n"
+      "the loop was doing then: walking along the plan, at the plan's end, or parked there (the\n"
+      "subgoal within 0.3 m for 50 env steps). Per activity: env steps and falls per 1000.",
+      {"SIDECAR"}, {{"out", "FILE", "also write one CSV line per episode here (atomically)", ""}});
+  if (!cmd.Parse(args)) return 0;
+  const std::string out = cmd.Has("out") ? cmd.Get("out") : "";
+  if (!out.empty()) CheckOutputPath(out);
+  // A sidecar holds about 0.7 KB per frame: 1 GiB is some 1,500 episodes of 1000 steps.
+  const FallReport report = ReadFallReport(ReadUserFile(cmd.Positional(0), 1LL << 30));
+  std::fputs(FallReportSummary(report).c_str(), stdout);
+  if (!out.empty()) {
+    WriteFileAtomic(out, FallReportCsv(report));
+    std::printf("wrote %s (%zu episodes)\n", out.c_str(), report.episodes.size());
+  }
   return 0;
 }
 

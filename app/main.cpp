@@ -21,6 +21,8 @@ const std::vector<CommandEntry>& AllCommands() {
       {"export-policy", "a checkpoint's actor alone, for shipping", RunExportPolicy},
       {"summarize-log", "a training log's episodes per window of env steps, as CSV",
        RunSummarizeLog},
+      {"summarize-falls", "how a recording's episodes ended by a fall, and what the loop did then",
+       RunSummarizeFalls},
       {"eval", "run the SE-MDP loop for episodes: reward, cost, success", RunEval},
       {"screenshot", "render one frame headless (OSMesa) to a PNG", RunScreenshot},
       {"record", "record an H.264 video headless, with a per-frame JSON sidecar", RunRecord},

@@ -9,6 +9,7 @@ Json Common(int frame, const Env& env, double reward, double cost, double episod
   j.Set("frame", frame)
       .Set("episode_seed", static_cast<unsigned long long>(env.seed()))
       .Set("step", env.step_count())
+      .Set("time_s", env.data()->time)
       .Set("reward", reward)
       .Set("cost", cost)
       .Set("episode_reward", episode_reward)

@@ -1,0 +1,217 @@
+#include "engine/loop/fall_report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "engine/core/error.h"
+#include "engine/core/json.h"
+
+namespace semdp {
+namespace {
+
+struct Frame {
+  uint64_t seed = 0;
+  int step = 0;
+  double time_s = 0, up_z = 1, torso_x = 0, torso_y = 0, torso_z = 0;
+  bool target_last = false, flipped = false;
+  double subgoal_x = 0, subgoal_y = 0;
+};
+
+const Json& Field(const Json& j, const char* key, int line) {
+  if (!j.Has(key))
+    throw Error(ErrorKind::kBadInput, "line " + std::to_string(line) + ": no \"" + key +
+                                          "\" (not a sidecar of the SE-MDP loop: semdp record)");
+  return j.Get(key);
+}
+
+Frame ParseFrame(const std::string& text, int line) {
+  Json j;
+  try {
+    j = Json::Parse(text);
+  } catch (const Error& e) {
+    throw Error(ErrorKind::kBadInput, "line " + std::to_string(line) + ": " + e.what());
+  }
+  if (!j.is_object())
+    throw Error(ErrorKind::kBadInput, "line " + std::to_string(line) + ": not a JSON object");
+  Frame f;
+  try {
+    f.seed = Field(j, "episode_seed", line).AsUint64();
+    f.step = static_cast<int>(Field(j, "step", line).AsInt64());
+    f.time_s = Field(j, "time_s", line).AsNumber();
+    f.up_z = Field(j, "robot_up_z", line).AsNumber();
+    const Json& robot = Field(j, "robot", line);
+    if (robot.size() != 3) throw Error(ErrorKind::kBadInput, "robot is not [x, y, z]");
+    f.torso_x = robot[0].AsNumber();
+    f.torso_y = robot[1].AsNumber();
+    f.torso_z = robot[2].AsNumber();
+    f.target_last = Field(j, "target_last", line).AsBool();
+    f.flipped = Field(j, "flipped", line).AsBool();
+    const Json& sg = Field(j, "subgoal", line);
+    if (sg.size() != 2) throw Error(ErrorKind::kBadInput, "subgoal is not [x, y]");
+    f.subgoal_x = sg[0].AsNumber();
+    f.subgoal_y = sg[1].AsNumber();
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    if (what.rfind("line ", 0) == 0) throw;
+    throw Error(ErrorKind::kBadInput, "line " + std::to_string(line) + ": " + what);
+  }
+  if (!std::isfinite(f.up_z) || !std::isfinite(f.torso_x) || !std::isfinite(f.torso_y) ||
+      !std::isfinite(f.torso_z) || !std::isfinite(f.time_s) || f.step < 1)
+    throw Error(ErrorKind::kBadInput,
+                "line " + std::to_string(line) + ": step below 1 or a non-finite pose or time");
+  return f;
+}
+
+int SpeedBand(double mps) {
+  int band = 0;
+  while (band < kSpeedBands - 1 && mps >= kSpeedBandTopMps[band]) ++band;
+  return band;
+}
+
+// Walking speed at frame i (see kSpeedSteps); 0 at the first frame or if no time passed.
+double SpeedAt(const std::vector<Frame>& frames, size_t i) {
+  const size_t from = i >= static_cast<size_t>(kSpeedSteps) ? i - kSpeedSteps : 0;
+  const double dt = frames[i].time_s - frames[from].time_s;
+  if (i == from || !(dt > 0)) return 0;
+  return std::hypot(frames[i].torso_x - frames[from].torso_x,
+                    frames[i].torso_y - frames[from].torso_y) /
+         dt;
+}
+
+EpisodeFall Analyze(const std::vector<Frame>& frames, FallReport* report) {
+  EpisodeFall ep;
+  ep.seed = frames.front().seed;
+  ep.steps = frames.back().step;
+  ep.flipped = frames.back().flipped;
+  ep.min_torso_z_m = std::numeric_limits<double>::infinity();
+  std::vector<LoopActivity> activity(frames.size());
+  double anchor_x = frames.front().subgoal_x, anchor_y = frames.front().subgoal_y;
+  int anchor_step = frames.front().step;  // since when the subgoal has stayed near the anchor
+  for (size_t i = 0; i < frames.size(); ++i) {
+    const Frame& f = frames[i];
+    if (std::hypot(f.subgoal_x - anchor_x, f.subgoal_y - anchor_y) > kParkedSubgoalMoveM) {
+      anchor_x = f.subgoal_x, anchor_y = f.subgoal_y, anchor_step = f.step;
+    }
+    LoopActivity a = LoopActivity::kWalking;
+    if (f.target_last)
+      a = f.step - anchor_step >= kParkedSteps ? LoopActivity::kParked : LoopActivity::kPlanEnd;
+    activity[i] = a;
+    if (a == LoopActivity::kWalking)
+      ++report->walking_steps_at_speed[SpeedBand(SpeedAt(frames, i))];
+    ++ep.steps_in[static_cast<int>(a)];
+    ++report->steps_in[static_cast<int>(a)];
+    ep.min_torso_z_m = std::min(ep.min_torso_z_m, f.torso_z);
+  }
+  if (ep.flipped) {
+    ep.tipped = frames.back().up_z < kTippedUpZ;
+    size_t start = frames.size() - 1;
+    if (frames[start].up_z < kTiltedUpZ)
+      while (start > 0 && frames[start - 1].up_z < kTiltedUpZ) --start;
+    ep.fall_start_step = frames[start].step;
+    ep.activity_at_fall = activity[start];
+    // The speed before the fall: at the fall's first frame the robot is already tipping.
+    ep.speed_at_fall_mps = SpeedAt(frames, start > 0 ? start - 1 : 0);
+    if (ep.activity_at_fall == LoopActivity::kWalking)
+      ++report->walking_falls_at_speed[SpeedBand(ep.speed_at_fall_mps)];
+    ++report->falls_in[static_cast<int>(ep.activity_at_fall)];
+    ++(ep.tipped ? report->tips : report->sinks);
+  }
+  return ep;
+}
+
+}  // namespace
+
+const char* LoopActivityName(LoopActivity a) {
+  switch (a) {
+    case LoopActivity::kWalking:
+      return "walking";
+    case LoopActivity::kPlanEnd:
+      return "plan_end";
+    case LoopActivity::kParked:
+      return "parked";
+  }
+  return "?";
+}
+
+FallReport ReadFallReport(const std::string& text) {
+  FallReport report;
+  std::vector<Frame> episode;
+  size_t pos = 0;
+  int line = 0;
+  while (pos < text.size()) {
+    size_t end = text.find('\n', pos);
+    if (end == std::string::npos) end = text.size();
+    const std::string s = text.substr(pos, end - pos);
+    pos = end + 1;
+    ++line;
+    if (s.find_first_not_of(" \t\r") == std::string::npos) continue;
+    const Frame f = ParseFrame(s, line);
+    if (!episode.empty() && (f.seed != episode.back().seed || f.step <= episode.back().step)) {
+      report.episodes.push_back(Analyze(episode, &report));
+      episode.clear();
+    }
+    episode.push_back(f);
+  }
+  if (!episode.empty()) report.episodes.push_back(Analyze(episode, &report));
+  if (report.episodes.empty()) throw Error(ErrorKind::kBadInput, "no frames in the sidecar");
+  return report;
+}
+
+static std::string FormatFixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+std::string FallReportCsv(const FallReport& r) {
+  std::string out =
+      "seed,steps,flipped,kind,fall_start_step,activity_at_fall,steps_walking,steps_plan_end,"
+      "steps_parked,min_torso_z_m,speed_at_fall_mps\n";
+  char buf[256];
+  for (const EpisodeFall& e : r.episodes) {
+    std::snprintf(buf, sizeof buf, "%llu,%d,%d,%s,%d,%s,%d,%d,%d,%.4f,%s\n",
+                  static_cast<unsigned long long>(e.seed), e.steps, e.flipped ? 1 : 0,
+                  !e.flipped ? "" : (e.tipped ? "tip" : "sink"), e.flipped ? e.fall_start_step : 0,
+                  e.flipped ? LoopActivityName(e.activity_at_fall) : "", e.steps_in[0],
+                  e.steps_in[1], e.steps_in[2], e.min_torso_z_m,
+                  e.flipped ? FormatFixed(e.speed_at_fall_mps, 3).c_str() : "");
+    out += buf;
+  }
+  return out;
+}
+
+std::string FallReportSummary(const FallReport& r) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "%zu episodes, %d ended by a fall: %d tipped over, %d sank upright\n",
+                r.episodes.size(), r.tips + r.sinks, r.tips, r.sinks);
+  std::string out = buf;
+  for (int a = 0; a < kLoopActivities; ++a) {
+    const int steps = r.steps_in[a];
+    std::snprintf(buf, sizeof buf, "%-9s %7d env steps, %3d falls began there (%.2f per 1000)\n",
+                  LoopActivityName(static_cast<LoopActivity>(a)), steps, r.falls_in[a],
+                  steps > 0 ? 1000.0 * r.falls_in[a] / steps : 0.0);
+    out += buf;
+  }
+  for (int band = 0; band < kSpeedBands; ++band) {
+    char label[32];
+    if (band == 0)
+      std::snprintf(label, sizeof label, "< %.1f m/s", kSpeedBandTopMps[0]);
+    else if (band == kSpeedBands - 1)
+      std::snprintf(label, sizeof label, ">= %.1f m/s", kSpeedBandTopMps[band - 1]);
+    else
+      std::snprintf(label, sizeof label, "%.1f-%.1f m/s", kSpeedBandTopMps[band - 1],
+                    kSpeedBandTopMps[band]);
+    const int steps = r.walking_steps_at_speed[band];
+    std::snprintf(buf, sizeof buf,
+                  "  walking %-11s %7d env steps, %3d falls began there (%.2f per 1000)\n", label,
+                  steps, r.walking_falls_at_speed[band],
+                  steps > 0 ? 1000.0 * r.walking_falls_at_speed[band] / steps : 0.0);
+    out += buf;
+  }
+  return out;
+}
+
+}  // namespace semdp
