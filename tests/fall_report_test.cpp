@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -155,6 +156,13 @@ TEST(FallReport, RejectsWhatIsNotALoopSidecarNamingTheLine) {
   EXPECT_NE(message(good + stripped.Dump()).find("line 2: no \"target_last\""), std::string::npos);
   EXPECT_NE(message(Line(1, 0, 0.0, 1.0, 0.14, false, 0.0, false)).find("line 1: step below 1"),
             std::string::npos);
+  Json huge_step = Json::Parse(Line(1, 2, 0.0, 1.0, 0.14, false, 0.0, false));
+  huge_step.Set("step", 3e10);
+  EXPECT_NE(message(good + huge_step.Dump()).find("line 2: step below 1 or above 1e9"),
+            std::string::npos);
+  Json nan_pose = Json::Parse(Line(1, 2, 0.0, 1.0, 0.14, false, 0.0, false));
+  nan_pose.Set("robot_up_z", std::nan(""));  // written as null: not a number
+  EXPECT_NE(message(good + nan_pose.Dump()).find("line 2: "), std::string::npos);
   EXPECT_EQ(message("\n  \n"), "no frames in the sidecar");
 }
 

@@ -38,7 +38,10 @@ Frame ParseFrame(const std::string& text, int line) {
   Frame f;
   try {
     f.seed = Field(j, "episode_seed", line).AsUint64();
-    f.step = static_cast<int>(Field(j, "step", line).AsInt64());
+    const long long step = Field(j, "step", line).AsInt64();
+    if (step < 1 || step > 1000000000LL)
+      throw Error(ErrorKind::kBadInput, "step below 1 or above 1e9");
+    f.step = static_cast<int>(step);
     f.time_s = Field(j, "time_s", line).AsNumber();
     f.up_z = Field(j, "robot_up_z", line).AsNumber();
     const Json& robot = Field(j, "robot", line);
@@ -58,9 +61,9 @@ Frame ParseFrame(const std::string& text, int line) {
     throw Error(ErrorKind::kBadInput, "line " + std::to_string(line) + ": " + what);
   }
   if (!std::isfinite(f.up_z) || !std::isfinite(f.torso_x) || !std::isfinite(f.torso_y) ||
-      !std::isfinite(f.torso_z) || !std::isfinite(f.time_s) || f.step < 1)
+      !std::isfinite(f.torso_z) || !std::isfinite(f.time_s))
     throw Error(ErrorKind::kBadInput,
-                "line " + std::to_string(line) + ": step below 1 or a non-finite pose or time");
+                "line " + std::to_string(line) + ": a non-finite pose or time");
   return f;
 }
 
