@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -285,6 +286,19 @@ TEST(RecordCommand, VideoHasTheFrameCountAndAMatchingSidecar) {
     ++lines;
   }
   EXPECT_EQ(lines, 12);
+  // The sidecar is what summarize-falls reads: one episode of 12 steps, no fall (a Point).
+  const auto falls = testing::RunSemdp("summarize-falls " + sidecar);
+  ASSERT_EQ(falls.exit_code, 0) << falls.err;
+  EXPECT_EQ(falls.out.rfind("1 episodes, 0 ended by a fall: 0 tipped over, 0 sank upright\n", 0),
+            0u)
+      << falls.out;
+  int steps = 0;
+  for (const char* activity : {"walking", "plan_end", "parked"}) {
+    const size_t at = falls.out.find(std::string("\n") + activity);
+    ASSERT_NE(at, std::string::npos) << activity << "\n" << falls.out;
+    steps += std::atoi(falls.out.c_str() + at + 1 + std::strlen(activity));
+  }
+  EXPECT_EQ(steps, 12) << falls.out;
   std::remove(out.c_str());
   std::remove(sidecar.c_str());
 }
