@@ -163,6 +163,9 @@ TEST(FallReport, RejectsWhatIsNotALoopSidecarNamingTheLine) {
   Json nan_pose = Json::Parse(Line(1, 2, 0.0, 1.0, 0.14, false, 0.0, false));
   nan_pose.Set("robot_up_z", std::nan(""));  // written as null: not a number
   EXPECT_NE(message(good + nan_pose.Dump()).find("line 2: "), std::string::npos);
+  Json nan_subgoal = Json::Parse(Line(1, 2, 0.0, 1.0, 0.14, false, 0.0, false));
+  nan_subgoal.Set("subgoal", Json(std::vector<double>{std::nan(""), 0.0}));
+  EXPECT_NE(message(good + nan_subgoal.Dump()).find("line 2: "), std::string::npos);
   EXPECT_EQ(message("\n  \n"), "no frames in the sidecar");
 }
 

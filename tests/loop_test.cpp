@@ -172,7 +172,7 @@ TEST(FrameRecord, CarriesThePoseUpAxisTargetAndActionOfTheStep) {
   const double* q = d->qpos;  // the Ant's free joint comes first: x y z, qw qx qy qz
   for (int k = 0; k < 3; ++k) EXPECT_DOUBLE_EQ(j.Get("robot")[k].AsNumber(), q[k]) << k;
   EXPECT_NEAR(j.Get("robot_up_z").AsNumber(), 1 - 2 * (q[4] * q[4] + q[5] * q[5]), 1e-9);
-  EXPECT_NEAR(j.Get("robot_yaw").AsNumber(), env.robot_yaw(), 0);
+  EXPECT_EQ(j.Get("robot_yaw").AsNumber(), env.robot_yaw());
   EXPECT_NEAR(j.Get("time_s").AsNumber(), 12 * 10 * 0.01, 1e-9);  // 12 env steps of 10 x 0.01 s
   const LoopStep& last = runner.last_step();
   EXPECT_EQ(j.Get("target")[0].AsNumber(), last.target.world.x());

@@ -19,51 +19,43 @@ struct Frame {
   double subgoal_x = 0, subgoal_y = 0;
 };
 
-const Json& Field(const Json& j, const char* key, int line) {
+const Json& Field(const Json& j, const char* key) {
   if (!j.Has(key))
-    throw Error(ErrorKind::kBadInput, "line " + std::to_string(line) + ": no \"" + key +
-                                          "\" (not a sidecar of the SE-MDP loop: semdp record)");
+    throw Error(ErrorKind::kBadInput,
+                std::string("no \"") + key + "\" (not a sidecar of the SE-MDP loop: semdp record)");
   return j.Get(key);
 }
 
+// Reads the fields the report needs; every error names the line.
 Frame ParseFrame(const std::string& text, int line) {
-  Json j;
-  try {
-    j = Json::Parse(text);
-  } catch (const Error& e) {
-    throw Error(ErrorKind::kBadInput, "line " + std::to_string(line) + ": " + e.what());
-  }
-  if (!j.is_object())
-    throw Error(ErrorKind::kBadInput, "line " + std::to_string(line) + ": not a JSON object");
   Frame f;
   try {
-    f.seed = Field(j, "episode_seed", line).AsUint64();
-    const long long step = Field(j, "step", line).AsInt64();
+    const Json j = Json::Parse(text);
+    if (!j.is_object()) throw Error(ErrorKind::kBadInput, "not a JSON object");
+    f.seed = Field(j, "episode_seed").AsUint64();
+    const long long step = Field(j, "step").AsInt64();
     if (step < 1 || step > 1000000000LL)
       throw Error(ErrorKind::kBadInput, "step below 1 or above 1e9");
     f.step = static_cast<int>(step);
-    f.time_s = Field(j, "time_s", line).AsNumber();
-    f.up_z = Field(j, "robot_up_z", line).AsNumber();
-    const Json& robot = Field(j, "robot", line);
+    f.time_s = Field(j, "time_s").AsNumber();
+    f.up_z = Field(j, "robot_up_z").AsNumber();
+    const Json& robot = Field(j, "robot");
     if (robot.size() != 3) throw Error(ErrorKind::kBadInput, "robot is not [x, y, z]");
     f.torso_x = robot[0].AsNumber();
     f.torso_y = robot[1].AsNumber();
     f.torso_z = robot[2].AsNumber();
-    f.target_last = Field(j, "target_last", line).AsBool();
-    f.flipped = Field(j, "flipped", line).AsBool();
-    const Json& sg = Field(j, "subgoal", line);
+    f.target_last = Field(j, "target_last").AsBool();
+    f.flipped = Field(j, "flipped").AsBool();
+    const Json& sg = Field(j, "subgoal");
     if (sg.size() != 2) throw Error(ErrorKind::kBadInput, "subgoal is not [x, y]");
     f.subgoal_x = sg[0].AsNumber();
     f.subgoal_y = sg[1].AsNumber();
+    for (double v : {f.time_s, f.up_z, f.torso_x, f.torso_y, f.torso_z, f.subgoal_x, f.subgoal_y})
+      if (!std::isfinite(v))
+        throw Error(ErrorKind::kBadInput, "a non-finite pose, time or subgoal");
   } catch (const Error& e) {
-    const std::string what = e.what();
-    if (what.rfind("line ", 0) == 0) throw;
-    throw Error(ErrorKind::kBadInput, "line " + std::to_string(line) + ": " + what);
+    throw Error(ErrorKind::kBadInput, "line " + std::to_string(line) + ": " + e.what());
   }
-  if (!std::isfinite(f.up_z) || !std::isfinite(f.torso_x) || !std::isfinite(f.torso_y) ||
-      !std::isfinite(f.torso_z) || !std::isfinite(f.time_s))
-    throw Error(ErrorKind::kBadInput,
-                "line " + std::to_string(line) + ": a non-finite pose or time");
   return f;
 }
 
