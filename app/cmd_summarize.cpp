@@ -49,8 +49,10 @@ int RunSummarizeFalls(const Args& args) {
       "(the Ant's torso below 0.08 m): tipped over (ended with the up axis below 0.5) or sank\n"
       "upright, when the fall began (the last run of frames tilted past up-axis 0.8), and what\n"
       "the loop was doing then: walking along the plan, at the plan's end, or parked there (the\n"
-      "subgoal within 0.3 m for 50 env steps). Per activity and per walking speed band (below\n"
-      "0.3, 0.3-0.6, from 0.6 m/s): env steps and falls per 1000.",
+      "subgoal within 0.3 m for 50 env steps). Per activity, per walking speed band (below\n"
+      "0.3, 0.3-0.6, from 0.6 m/s) and per turn of the plan being walked (its direction to the\n"
+      "subgoal against the plan before: below 15, 15-45, 45-90, from 90 degrees): env steps and\n"
+      "falls per 1000.",
       {"SIDECAR"}, {{"out", "FILE", "also write one CSV line per episode here (atomically)", ""}});
   if (!cmd.Parse(args)) return 0;
   const std::string out = cmd.Has("out") ? cmd.Get("out") : "";

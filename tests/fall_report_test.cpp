@@ -17,9 +17,10 @@
 namespace semdp {
 namespace {
 
-// One sidecar line of an Ant (0.1 s per env step) at x_m along the x axis.
+// One sidecar line of an Ant (0.1 s per env step) at x_m along the line y = 0.2. A plan starts
+// every 10 steps (1, 11, ...) unless `planned` says otherwise (0 or 1).
 std::string Line(uint64_t seed, int step, double x_m, double up_z, double torso_z, bool target_last,
-                 double subgoal_x, bool flipped) {
+                 double subgoal_x, bool flipped, double subgoal_y = 0.0, int planned = -1) {
   Json j = Json::Object();
   j.Set("frame", step)
       .Set("episode_seed", static_cast<unsigned long long>(seed))
@@ -27,7 +28,8 @@ std::string Line(uint64_t seed, int step, double x_m, double up_z, double torso_
       .Set("time_s", 0.1 * step)
       .Set("robot", Json(std::vector<double>{x_m, 0.2, torso_z}))
       .Set("robot_up_z", up_z)
-      .Set("subgoal", Json(std::vector<double>{subgoal_x, 0.0}))
+      .Set("planned", planned < 0 ? step % 10 == 1 : planned == 1)
+      .Set("subgoal", Json(std::vector<double>{subgoal_x, subgoal_y}))
       .Set("target_last", target_last)
       .Set("flipped", flipped);
   return j.Dump() + "\n";
@@ -46,9 +48,15 @@ std::string Line(uint64_t seed, int step, double x_m, double up_z, double torso_
 // Episode 3 (seed 6 again, steps 1-10: a new episode since the step went back): 10 walking
 // steps at 0.7 m/s (the first frame 0), no fall.
 // Episode 4 (seed 7, 10 steps): as episode 3, but the torso sinks to 0.07 m at step 10: a sink
-// while walking at 0.7 m/s (five steps of 0.07 m over 0.5 s before step 10).
+// while walking at 0.7 m/s (five steps of 0.07 m over 0.5 s before step 10). Its second plan,
+// at step 6, turns to a subgoal at (0.35, 2.0): from the robot at (0.42, 0.2) that is about
+// 92 degrees against about -6 for the first plan's (2, 0) from (0.07, 0.2), a turn of about 98.
 // Walking by speed band: < 0.3 m/s: 40 + 1 + 1 + 1 = 43; 0.3-0.6: 19; >= 0.6: 9 + 9 = 18, with
-// episode 4's fall.
+// episode 4's fall. By plan turn: episodes 1-3 and steps 1-5 of episode 4 turn less than 15
+// degrees (the turns of episode 1 grow from 3 to 9 degrees as the robot passes below its
+// subgoal; episode 2's subgoals are nearer than 0.25 m until step 21, which has no plan before it
+// to turn from): 40 + 20 + 10 + 5 = 75 steps; steps 6-10 of episode 4 turn 90 or more, with its
+// fall.
 std::string HandSidecar() {
   std::string s;
   for (int t = 1; t <= 120; ++t)
@@ -61,7 +69,8 @@ std::string HandSidecar() {
   }
   for (int t = 1; t <= 10; ++t) s += Line(6, t, 0.07 * t, 0.99, 0.15, false, 2.0, false);
   for (int t = 1; t <= 10; ++t)
-    s += Line(7, t, 0.07 * t, 0.99, t == 10 ? 0.07 : 0.15, false, 2.0, t == 10);
+    s += Line(7, t, 0.07 * t, 0.99, t == 10 ? 0.07 : 0.15, false, t < 6 ? 2.0 : 0.35, t == 10,
+              t < 6 ? 0.0 : 2.0, t == 1 || t == 6 ? 1 : 0);
   return s;
 }
 
@@ -100,6 +109,10 @@ TEST(FallReport, ClassifiesFallsAndActivitiesOnAHandBuiltSidecar) {
   EXPECT_EQ(d.fall_start_step, 10);
   EXPECT_EQ(d.activity_at_fall, LoopActivity::kWalking);
   EXPECT_NEAR(d.speed_at_fall_mps, 0.7, 1e-12);
+  const double first = std::atan2(0.0 - 0.2, 2.0 - 0.07),
+               second = std::atan2(2.0 - 0.2, 0.35 - 0.42);
+  EXPECT_NEAR(d.turn_at_fall_deg, (second - first) * 180 / M_PI, 1e-9);
+  EXPECT_NEAR(d.turn_at_fall_deg, 98.1, 0.1);
   EXPECT_EQ(r.tips, 1);
   EXPECT_EQ(r.sinks, 2);
   EXPECT_EQ(r.steps_in[0], 80);
@@ -111,6 +124,12 @@ TEST(FallReport, ClassifiesFallsAndActivitiesOnAHandBuiltSidecar) {
   EXPECT_EQ(r.walking_falls_at_speed[0], 0);
   EXPECT_EQ(r.walking_falls_at_speed[1], 0);
   EXPECT_EQ(r.walking_falls_at_speed[2], 1);
+  EXPECT_EQ(r.walking_steps_at_turn[0], 75);
+  EXPECT_EQ(r.walking_steps_at_turn[1], 0);
+  EXPECT_EQ(r.walking_steps_at_turn[2], 0);
+  EXPECT_EQ(r.walking_steps_at_turn[3], 5);
+  EXPECT_EQ(r.walking_falls_at_turn[0], 0);
+  EXPECT_EQ(r.walking_falls_at_turn[3], 1);
   EXPECT_EQ(r.falls_in[0], 1);
   EXPECT_EQ(r.falls_in[1], 1);
   EXPECT_EQ(r.falls_in[2], 1);
@@ -125,14 +144,19 @@ TEST(FallReport, ClassifiesFallsAndActivitiesOnAHandBuiltSidecar) {
         "plan_end       20 env steps,   1 falls began there (50.00 per 1000)",
         "parked         70 env steps,   1 falls began there (14.29 per 1000)",
         "walking < 0.3 m/s        43 env steps,   0 falls", "walking 0.3-0.6 m/s      19 env steps",
-        "walking >= 0.6 m/s       18 env steps,   1 falls began there (55.56 per 1000)"})
+        "walking >= 0.6 m/s       18 env steps,   1 falls began there (55.56 per 1000)",
+        "walking, plan turned < 15 deg        75 env steps,   0 falls",
+        "walking, plan turned >= 90 deg        5 env steps,   1 falls began there (200.00 per "
+        "1000)"})
     EXPECT_NE(summary.find(row), std::string::npos) << row << "\n" << summary;
   const std::string csv = FallReportCsv(r);
-  EXPECT_NE(csv.find("\n5,120,1,sink,120,parked,40,10,70,0.0790,0.000\n"), std::string::npos)
+  EXPECT_NE(csv.find("\n5,120,1,sink,120,parked,40,10,70,0.0790,0.000,0.0\n"), std::string::npos)
       << csv;
-  EXPECT_NE(csv.find("\n6,30,1,tip,27,plan_end,20,10,0,0.0600,0.240\n"), std::string::npos) << csv;
-  EXPECT_NE(csv.find("\n6,10,0,,0,,10,0,0,0.1500,\n"), std::string::npos) << csv;
-  EXPECT_NE(csv.find("\n7,10,1,sink,10,walking,10,0,0,0.0700,0.700\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n6,30,1,tip,27,plan_end,20,10,0,0.0600,0.240,0.0\n"), std::string::npos)
+      << csv;
+  EXPECT_NE(csv.find("\n6,10,0,,0,,10,0,0,0.1500,,\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n7,10,1,sink,10,walking,10,0,0,0.0700,0.700,98.1\n"), std::string::npos)
+      << csv;
 }
 
 TEST(FallReport, RejectsWhatIsNotALoopSidecarNamingTheLine) {

@@ -15,7 +15,7 @@ struct Frame {
   uint64_t seed = 0;
   int step = 0;
   double time_s = 0, up_z = 1, torso_x = 0, torso_y = 0, torso_z = 0;
-  bool target_last = false, flipped = false;
+  bool planned = false, target_last = false, flipped = false;
   double subgoal_x = 0, subgoal_y = 0;
 };
 
@@ -44,6 +44,7 @@ Frame ParseFrame(const std::string& text, int line) {
     f.torso_x = robot[0].AsNumber();
     f.torso_y = robot[1].AsNumber();
     f.torso_z = robot[2].AsNumber();
+    f.planned = Field(j, "planned").AsBool();
     f.target_last = Field(j, "target_last").AsBool();
     f.flipped = Field(j, "flipped").AsBool();
     const Json& sg = Field(j, "subgoal");
@@ -75,6 +76,12 @@ double SpeedAt(const std::vector<Frame>& frames, size_t i) {
          dt;
 }
 
+int TurnBand(double deg) {
+  int band = 0;
+  while (band < kTurnBands - 1 && deg >= kTurnBandTopDeg[band]) ++band;
+  return band;
+}
+
 EpisodeFall Analyze(const std::vector<Frame>& frames, FallReport* report) {
   EpisodeFall ep;
   ep.seed = frames.front().seed;
@@ -84,8 +91,21 @@ EpisodeFall Analyze(const std::vector<Frame>& frames, FallReport* report) {
   std::vector<LoopActivity> activity(frames.size());
   double anchor_x = frames.front().subgoal_x, anchor_y = frames.front().subgoal_y;
   int anchor_step = frames.front().step;  // since when the subgoal has stayed near the anchor
+  std::vector<double> turn_deg(frames.size(), 0.0);  // the turn of each frame's plan
+  bool has_heading = false;
+  double heading = 0, turn = 0;
   for (size_t i = 0; i < frames.size(); ++i) {
     const Frame& f = frames[i];
+    if (f.planned) {
+      const double dx = f.subgoal_x - f.torso_x, dy = f.subgoal_y - f.torso_y;
+      turn = 0;
+      if (std::hypot(dx, dy) >= kTurnMinSubgoalM) {
+        const double h = std::atan2(dy, dx);
+        if (has_heading) turn = std::fabs(std::remainder(h - heading, 2 * M_PI)) * 180 / M_PI;
+        heading = h, has_heading = true;
+      }
+    }
+    turn_deg[i] = turn;
     if (std::hypot(f.subgoal_x - anchor_x, f.subgoal_y - anchor_y) > kParkedSubgoalMoveM) {
       anchor_x = f.subgoal_x, anchor_y = f.subgoal_y, anchor_step = f.step;
     }
@@ -93,8 +113,10 @@ EpisodeFall Analyze(const std::vector<Frame>& frames, FallReport* report) {
     if (f.target_last)
       a = f.step - anchor_step >= kParkedSteps ? LoopActivity::kParked : LoopActivity::kPlanEnd;
     activity[i] = a;
-    if (a == LoopActivity::kWalking)
+    if (a == LoopActivity::kWalking) {
       ++report->walking_steps_at_speed[SpeedBand(SpeedAt(frames, i))];
+      ++report->walking_steps_at_turn[TurnBand(turn_deg[i])];
+    }
     ++ep.steps_in[static_cast<int>(a)];
     ++report->steps_in[static_cast<int>(a)];
     ep.min_torso_z_m = std::min(ep.min_torso_z_m, f.torso_z);
@@ -108,8 +130,11 @@ EpisodeFall Analyze(const std::vector<Frame>& frames, FallReport* report) {
     ep.activity_at_fall = activity[start];
     // The speed before the fall: at the fall's first frame the robot is already tipping.
     ep.speed_at_fall_mps = SpeedAt(frames, start > 0 ? start - 1 : 0);
-    if (ep.activity_at_fall == LoopActivity::kWalking)
+    ep.turn_at_fall_deg = turn_deg[start];
+    if (ep.activity_at_fall == LoopActivity::kWalking) {
       ++report->walking_falls_at_speed[SpeedBand(ep.speed_at_fall_mps)];
+      ++report->walking_falls_at_turn[TurnBand(ep.turn_at_fall_deg)];
+    }
     ++report->falls_in[static_cast<int>(ep.activity_at_fall)];
     ++(ep.tipped ? report->tips : report->sinks);
   }
@@ -163,15 +188,16 @@ static std::string FormatFixed(double v, int digits) {
 std::string FallReportCsv(const FallReport& r) {
   std::string out =
       "seed,steps,flipped,kind,fall_start_step,activity_at_fall,steps_walking,steps_plan_end,"
-      "steps_parked,min_torso_z_m,speed_at_fall_mps\n";
+      "steps_parked,min_torso_z_m,speed_at_fall_mps,turn_at_fall_deg\n";
   char buf[256];
   for (const EpisodeFall& e : r.episodes) {
-    std::snprintf(buf, sizeof buf, "%llu,%d,%d,%s,%d,%s,%d,%d,%d,%.4f,%s\n",
+    std::snprintf(buf, sizeof buf, "%llu,%d,%d,%s,%d,%s,%d,%d,%d,%.4f,%s,%s\n",
                   static_cast<unsigned long long>(e.seed), e.steps, e.flipped ? 1 : 0,
                   !e.flipped ? "" : (e.tipped ? "tip" : "sink"), e.flipped ? e.fall_start_step : 0,
                   e.flipped ? LoopActivityName(e.activity_at_fall) : "", e.steps_in[0],
                   e.steps_in[1], e.steps_in[2], e.min_torso_z_m,
-                  e.flipped ? FormatFixed(e.speed_at_fall_mps, 3).c_str() : "");
+                  e.flipped ? FormatFixed(e.speed_at_fall_mps, 3).c_str() : "",
+                  e.flipped ? FormatFixed(e.turn_at_fall_deg, 1).c_str() : "");
     out += buf;
   }
   return out;
@@ -204,6 +230,23 @@ std::string FallReportSummary(const FallReport& r) {
                   "  walking %-11s %7d env steps, %3d falls began there (%.2f per 1000)\n", label,
                   steps, r.walking_falls_at_speed[band],
                   steps > 0 ? 1000.0 * r.walking_falls_at_speed[band] / steps : 0.0);
+    out += buf;
+  }
+  for (int band = 0; band < kTurnBands; ++band) {
+    char label[32];
+    if (band == 0)
+      std::snprintf(label, sizeof label, "< %.0f deg", kTurnBandTopDeg[0]);
+    else if (band == kTurnBands - 1)
+      std::snprintf(label, sizeof label, ">= %.0f deg", kTurnBandTopDeg[band - 1]);
+    else
+      std::snprintf(label, sizeof label, "%.0f-%.0f deg", kTurnBandTopDeg[band - 1],
+                    kTurnBandTopDeg[band]);
+    const int steps = r.walking_steps_at_turn[band];
+    std::snprintf(buf, sizeof buf,
+                  "  walking, plan turned %-10s %7d env steps, %3d falls began there (%.2f per "
+                  "1000)\n",
+                  label, steps, r.walking_falls_at_turn[band],
+                  steps > 0 ? 1000.0 * r.walking_falls_at_turn[band] / steps : 0.0);
     out += buf;
   }
   return out;

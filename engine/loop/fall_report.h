@@ -29,6 +29,12 @@ inline constexpr double kTippedUpZ = 0.5;  // ended with the up axis below this:
 inline constexpr int kSpeedSteps = 5;
 inline constexpr int kSpeedBands = 3;
 inline constexpr double kSpeedBandTopMps[kSpeedBands - 1] = {0.3, 0.6};  // then 0.6 and faster
+// The turn of a plan: the change of direction from the robot to the subgoal between one plan
+// and the one before (0 for the first; a subgoal nearer than kTurnMinSubgoalM keeps the
+// previous direction, having none of its own). Walking steps count under their plan's turn.
+inline constexpr double kTurnMinSubgoalM = 0.25;
+inline constexpr int kTurnBands = 4;
+inline constexpr double kTurnBandTopDeg[kTurnBands - 1] = {15, 45, 90};  // then 90 and more
 
 struct EpisodeFall {
   uint64_t seed = 0;
@@ -40,6 +46,7 @@ struct EpisodeFall {
   int fall_start_step = 0;
   LoopActivity activity_at_fall = LoopActivity::kWalking;
   double speed_at_fall_mps = 0;  // walking speed at the step before the fall began
+  double turn_at_fall_deg = 0;   // the turn of the plan the robot followed when it began
   int steps_in[kLoopActivities] = {0, 0, 0};
   double min_torso_z_m = 0;
 };
@@ -51,6 +58,9 @@ struct FallReport {
   // Walking steps and the falls that began while walking, per speed band.
   int walking_steps_at_speed[kSpeedBands] = {0, 0, 0};
   int walking_falls_at_speed[kSpeedBands] = {0, 0, 0};
+  // ... and per band of their plan's turn.
+  int walking_steps_at_turn[kTurnBands] = {0, 0, 0, 0};
+  int walking_falls_at_turn[kTurnBands] = {0, 0, 0, 0};
   int tips = 0, sinks = 0;
 };
 
@@ -61,8 +71,8 @@ FallReport ReadFallReport(const std::string& jsonl_text);
 
 // One CSV line per episode, with a header.
 std::string FallReportCsv(const FallReport& report);
-// A few lines: episodes, falls by kind, and per activity (and per walking speed band) its steps,
-// falls and falls per 1000 steps.
+// A few lines: episodes, falls by kind, and per activity (and per walking speed and plan turn
+// band) its steps, falls and falls per 1000 steps.
 std::string FallReportSummary(const FallReport& report);
 
 }  // namespace semdp
