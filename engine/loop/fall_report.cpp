@@ -203,52 +203,43 @@ std::string FallReportCsv(const FallReport& r) {
   return out;
 }
 
+// "name   steps env steps, falls falls began there (rate per 1000)", the name padded to `width`.
+static std::string RateRow(const std::string& name, int width, int steps, int falls) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%-*s %7d env steps, %3d falls began there (%.2f per 1000)\n",
+                width, name.c_str(), steps, falls, steps > 0 ? 1000.0 * falls / steps : 0.0);
+  return buf;
+}
+
+// "< a unit", "a-b unit" or ">= b unit" for band `band` of `bands` with upper edges `tops`.
+static std::string BandLabel(int band, const double* tops, int bands, int digits,
+                             const char* unit) {
+  char buf[64];
+  if (band == 0)
+    std::snprintf(buf, sizeof buf, "< %.*f %s", digits, tops[0], unit);
+  else if (band == bands - 1)
+    std::snprintf(buf, sizeof buf, ">= %.*f %s", digits, tops[band - 1], unit);
+  else
+    std::snprintf(buf, sizeof buf, "%.*f-%.*f %s", digits, tops[band - 1], digits, tops[band],
+                  unit);
+  return buf;
+}
+
 std::string FallReportSummary(const FallReport& r) {
   char buf[256];
   std::snprintf(buf, sizeof buf,
                 "%zu episodes, %d ended by a fall: %d tipped over, %d sank upright\n",
                 r.episodes.size(), r.tips + r.sinks, r.tips, r.sinks);
   std::string out = buf;
-  for (int a = 0; a < kLoopActivities; ++a) {
-    const int steps = r.steps_in[a];
-    std::snprintf(buf, sizeof buf, "%-9s %7d env steps, %3d falls began there (%.2f per 1000)\n",
-                  LoopActivityName(static_cast<LoopActivity>(a)), steps, r.falls_in[a],
-                  steps > 0 ? 1000.0 * r.falls_in[a] / steps : 0.0);
-    out += buf;
-  }
-  for (int band = 0; band < kSpeedBands; ++band) {
-    char label[32];
-    if (band == 0)
-      std::snprintf(label, sizeof label, "< %.1f m/s", kSpeedBandTopMps[0]);
-    else if (band == kSpeedBands - 1)
-      std::snprintf(label, sizeof label, ">= %.1f m/s", kSpeedBandTopMps[band - 1]);
-    else
-      std::snprintf(label, sizeof label, "%.1f-%.1f m/s", kSpeedBandTopMps[band - 1],
-                    kSpeedBandTopMps[band]);
-    const int steps = r.walking_steps_at_speed[band];
-    std::snprintf(buf, sizeof buf,
-                  "  walking %-11s %7d env steps, %3d falls began there (%.2f per 1000)\n", label,
-                  steps, r.walking_falls_at_speed[band],
-                  steps > 0 ? 1000.0 * r.walking_falls_at_speed[band] / steps : 0.0);
-    out += buf;
-  }
-  for (int band = 0; band < kTurnBands; ++band) {
-    char label[32];
-    if (band == 0)
-      std::snprintf(label, sizeof label, "< %.0f deg", kTurnBandTopDeg[0]);
-    else if (band == kTurnBands - 1)
-      std::snprintf(label, sizeof label, ">= %.0f deg", kTurnBandTopDeg[band - 1]);
-    else
-      std::snprintf(label, sizeof label, "%.0f-%.0f deg", kTurnBandTopDeg[band - 1],
-                    kTurnBandTopDeg[band]);
-    const int steps = r.walking_steps_at_turn[band];
-    std::snprintf(buf, sizeof buf,
-                  "  walking, plan turned %-10s %7d env steps, %3d falls began there (%.2f per "
-                  "1000)\n",
-                  label, steps, r.walking_falls_at_turn[band],
-                  steps > 0 ? 1000.0 * r.walking_falls_at_turn[band] / steps : 0.0);
-    out += buf;
-  }
+  for (int a = 0; a < kLoopActivities; ++a)
+    out += RateRow(LoopActivityName(static_cast<LoopActivity>(a)), 9, r.steps_in[a], r.falls_in[a]);
+  for (int band = 0; band < kSpeedBands; ++band)
+    out += RateRow("  walking " + BandLabel(band, kSpeedBandTopMps, kSpeedBands, 1, "m/s"), 21,
+                   r.walking_steps_at_speed[band], r.walking_falls_at_speed[band]);
+  for (int band = 0; band < kTurnBands; ++band)
+    out +=
+        RateRow("  walking, plan turned " + BandLabel(band, kTurnBandTopDeg, kTurnBands, 0, "deg"),
+                33, r.walking_steps_at_turn[band], r.walking_falls_at_turn[band]);
   return out;
 }
 
