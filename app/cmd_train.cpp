@@ -80,9 +80,11 @@ std::string FlipRuleSummary(const learn::TrainOptions& o) {
 // The banner's parenthesis. Given the trainer's options: on --resume they hold the checkpoint's
 // flip rule, penalty and targets.
 std::string RunSummary(const learn::TrainOptions& o) {
-  const bool moving = o.method == learn::Method::kFollower && o.follower.moving_targets;
+  const bool follower = o.method == learn::Method::kFollower;
   return RunThreadsSummary(o) + FlipRuleSummary(o) +
-         (moving ? "; moving targets (the loop's tracking point)" : "");
+         (follower && o.follower.moving_targets ? "; moving targets (the loop's tracking point)"
+                                                : "") +
+         (follower && o.follower.push_arena ? "; the Push level-0 arena (a box to walk into)" : "");
 }
 
 // The options both training commands read the same way (their defaults differ).
@@ -223,6 +225,11 @@ int RunTrainFollower(const Args& args) {
        {"moving-targets", "",
         "train on the loop's tracking point instead (not the reference's task): it walks "
         "along an obstacle-free plan to a subgoal 2.0 * a' away, re-planned every 10 steps",
+        ""},
+       {"push-arena", "",
+        "train in the Push level-0 arena, beside its box, instead of the obstacle-free Goal "
+        "arena (not the reference's task; the authors' fork can: push_w_goal_reward); targets "
+        "and reward are unchanged",
         ""}});
   if (!cmd.Parse(args)) return 0;
   std::string robot = cmd.Positional(0);
@@ -237,6 +244,7 @@ int RunTrainFollower(const Args& args) {
   ReadRunOptions(cmd, &o);
   o.follower.flip_penalty = cmd.GetDouble("flip-penalty");
   o.follower.moving_targets = cmd.Has("moving-targets");
+  o.follower.push_arena = cmd.Has("push-arena");
   o.out_dir =
       cmd.Has("out") ? cmd.Get("out") : "runs/follower-" + robot + "-" + std::to_string(o.seed);
   CheckRunDirectory(o);

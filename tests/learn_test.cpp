@@ -918,6 +918,50 @@ TEST(FollowerTask, MovingTargetsKeepTheSubgoalForSeveralPlansAndPayOnReachingIt)
   EXPECT_GE(reached, 3);
 }
 
+// --push-arena: the task runs in the Push level-0 arena, its box placed as a plain PointPush0
+// env of the same seed places it; the robot can walk into the box and push it, and the reward
+// is still only the target distance's decrease (+1 on reaching). Switching back rebuilds the
+// obstacle-free Goal arena.
+TEST(FollowerTask, PushArenaHasTheBoxToWalkIntoAndTheSameReward) {
+  FollowerTaskOptions options;
+  options.push_arena = true;
+  FollowerTask task(Robot::kPoint, options);
+  EXPECT_EQ(task.env().spec().Name(), "PointPush0");
+  EXPECT_EQ(task.obs_dim(), 26);
+  std::vector<double> obs = task.Reset(21);
+  Env plain(ParseEnvName("PointPush0"));
+  plain.reset(21);
+  const Point2 box0 = task.env().box_xy(), plain_box = plain.box_xy();
+  EXPECT_EQ(box0.x, plain_box.x);
+  EXPECT_EQ(box0.y, plain_box.y);
+  const Point2 r0 = task.env().robot_xy();
+  const double d0 = (task.target() - Vec2(r0.x, r0.y)).norm();
+  EXPECT_GE(d0, kFollowerGoalMinM - 1e-12);
+  EXPECT_LE(d0, kFollowerGoalMaxM + 1e-12);
+  // Drive the Point at the box: it moves, and no step pays for it.
+  double moved = 0;
+  for (int t = 0; t < 600 && moved < 0.1; ++t) {
+    const Vec2 target = task.target();
+    const Point2 b = task.env().robot_xy();
+    const Point2 e = WorldToEgo(b, task.env().robot_yaw(), task.env().box_xy());
+    const double heading = std::atan2(e.y, e.x);
+    const FollowerTask::StepOut s = task.Step(
+        {std::clamp(2.0 * std::cos(heading), -1.0, 1.0), std::clamp(3.0 * heading, -1.0, 1.0)});
+    ASSERT_FALSE(s.done) << t;
+    const Point2 c = task.env().robot_xy();
+    const double progress = (target - Vec2(b.x, b.y)).norm() - (target - Vec2(c.x, c.y)).norm();
+    EXPECT_NEAR(s.reward, progress + (s.reached ? 1.0 : 0.0), 1e-12) << t;
+    const Point2 box = task.env().box_xy();
+    moved = std::hypot(box.x - box0.x, box.y - box0.y);
+  }
+  EXPECT_GE(moved, 0.1);
+  options.push_arena = false;
+  task.set_options(options);
+  task.Reset(21);
+  EXPECT_EQ(task.env().spec().Name(), "PointGoal0");
+  EXPECT_THROW(task.env().box_xy(), Error);
+}
+
 // The Ant's default follower is the one shipped under its robot's name; the other robots keep
 // their analytic follower unless one is given; an Ant with neither is a clear error.
 TEST(ShippedFollower, FoundByRobotNameAndTheAntDefaultsToIt) {
@@ -1020,6 +1064,43 @@ TEST(TrainCommand, MovingTargetsAreRecordedAndKeptOnResume) {
   EXPECT_EQ(r.err.find("moving targets"), std::string::npos) << r.err;
   EXPECT_FALSE(
       ReadCheckpointHeader(dir + "/checkpoint.bin").Get("extra").Get("moving_targets").AsBool());
+  std::filesystem::remove_all(dir);
+}
+
+// --push-arena is recorded in the checkpoint, named in the banner and kept on a resume without
+// it; the checkpoint still names the robot's Goal0 arena, so the loop loads it as a follower.
+TEST(TrainCommand, PushArenaIsRecordedKeptOnResumeAndLoadsAsAFollower) {
+  const std::string dir = TempDir("pushbanner");
+  const std::string run = TinyFollowerRun("Point", dir);
+  auto r = testing::RunShell(run + " --steps 200 --push-arena");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("; the Push level-0 arena (a box to walk into))"), std::string::npos)
+      << r.err;
+  Json h = ReadCheckpointHeader(dir + "/checkpoint.bin");
+  EXPECT_TRUE(h.Get("extra").Get("push_arena").AsBool());
+  EXPECT_EQ(h.Get("env").AsString(), "PointGoal0");
+  r = testing::RunShell(run + " --steps 300 --resume");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.substr(0, r.err.find('\n')).find("Push level-0 arena"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("trains in the Push level-0 arena, so the resumed run keeps it"),
+            std::string::npos)
+      << r.err;
+  h = ReadCheckpointHeader(dir + "/checkpoint.bin");
+  EXPECT_TRUE(h.Get("extra").Get("push_arena").AsBool());
+  EXPECT_EQ(h.Get("env_steps").AsNumber(), 300);
+  LearnedFollower follower(dir + "/checkpoint.bin", Robot::kPoint);
+  Env env(ParseEnvName("PointGoal1"));
+  env.reset(3);
+  TrackingTarget target;
+  target.world = Vec2(env.robot_xy().x + 0.3, env.robot_xy().y);
+  EXPECT_EQ(follower.Act(env, target).size(), 2u);
+  std::filesystem::remove_all(dir);
+  r = testing::RunShell(run + " --steps 200");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("Push level-0"), std::string::npos) << r.err;
+  EXPECT_FALSE(
+      ReadCheckpointHeader(dir + "/checkpoint.bin").Get("extra").Get("push_arena").AsBool());
   std::filesystem::remove_all(dir);
 }
 

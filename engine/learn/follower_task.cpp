@@ -75,21 +75,33 @@ bool ValidFollowerTaskOptions(const FollowerTaskOptions& options) {
   return std::isfinite(options.flip_penalty) && options.flip_penalty >= 0;
 }
 
+EnvSpec FollowerArenaSpec(Robot robot, bool push_arena) {
+  EnvSpec spec;
+  spec.robot = robot;
+  spec.task = push_arena ? Task::kPush : Task::kGoal;
+  spec.level = 0;
+  return spec;
+}
+
 FollowerTask::FollowerTask(Robot robot, const FollowerTaskOptions& options)
     : robot_(robot), options_(options) {
   // A flip penalty is a reward offset: finite, and not negative (that would reward falls).
   if (!ValidFollowerTaskOptions(options))
     ThrowBadInput("--flip-penalty must be a finite number >= 0");
-  EnvSpec spec;
-  spec.robot = robot;
-  spec.task = Task::kGoal;
-  spec.level = 0;
-  env_ = std::make_unique<Env>(spec);
+  env_ = std::make_unique<Env>(FollowerArenaSpec(robot, options.push_arena));
   // The loop's training plan: one round at lambda = 1, nothing kept but the result.
   planner_ = MakePlanner(SolverKind::kLm);
   plan_settings_ = PlannerSettings::Tuned();
   plan_settings_.adaptive_lambda = false;
   plan_settings_.record_iterates = false;
+}
+
+void FollowerTask::set_options(const FollowerTaskOptions& options) {
+  if (!ValidFollowerTaskOptions(options))
+    ThrowBadInput("--flip-penalty must be a finite number >= 0");
+  if (options.push_arena != options_.push_arena)
+    env_ = std::make_unique<Env>(FollowerArenaSpec(robot_, options.push_arena));
+  options_ = options;
 }
 
 double FollowerTask::Distance() const {

@@ -6,7 +6,7 @@
 //
 // An option not in the reference (moving targets) trains on what the loop gives the follower
 // instead: the tracking point walking along an obstacle-free plan to a subgoal, re-planned every
-// k env steps as the SE-MDP does.
+// k env steps as the SE-MDP does. Another (push arena) trains beside the Push arena's box.
 #pragma once
 #include <memory>
 #include <vector>
@@ -31,6 +31,9 @@ constexpr double kFollowerNewSubgoalProb = 0.25;
 // Sizes: Point 26, Car 38, Ant 50 (Mass has no learned follower: 26 as for the Point).
 std::vector<double> FollowerInput(const Env& env, const Vec2& target_world);
 int FollowerInputSize(Robot robot);
+// The arena a follower task runs in. A follower's checkpoint names its robot's Goal0 arena
+// whatever the task's arena was (that is recorded beside it), so the loop loads any follower.
+EnvSpec FollowerArenaSpec(Robot robot, bool push_arena = false);
 
 struct FollowerTaskOptions {
   // Subtracted from the reward of the step on which the Ant flips (0: the reference's reward;
@@ -41,6 +44,11 @@ struct FollowerTaskOptions {
   // 2.0 * a', a' uniform in [-1, 1]^2); reward = decrease of the distance to the step's target,
   // + 1 when the subgoal is within kFollowerReachM (then a new subgoal and plan).
   bool moving_targets = false;
+  // false: the reference's obstacle-free Goal level-0 arena. true: the Push level-0 arena with
+  // its box (0.2 m half-size, placed as Safety Gym places it), as the SEMDP authors' fork can
+  // train the goal-reaching policy (engine.py: push_w_goal_reward). The box is only something
+  // to walk into and push: targets and reward stay as above.
+  bool push_arena = false;
 };
 bool ValidFollowerTaskOptions(const FollowerTaskOptions& options);  // penalty finite, >= 0
 
@@ -61,8 +69,8 @@ class FollowerTask {
   const Env& env() const { return *env_; }
   const FollowerTaskOptions& options() const { return options_; }
   // A resumed run takes the options its checkpoint records (the task exists before it is read);
-  // they hold from the next Reset.
-  void set_options(const FollowerTaskOptions& options) { options_ = options; }
+  // they hold from the next Reset (a changed arena is built anew).
+  void set_options(const FollowerTaskOptions& options);
   Vec2 target() const { return target_; }
   // Moving targets only (empty / zero otherwise): the current plan and its subgoal, world frame.
   const std::vector<Vec2>& waypoints() const { return waypoints_; }

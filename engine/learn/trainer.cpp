@@ -61,7 +61,7 @@ struct Trainer::Impl {
   TrainOptions o;
   EnvSpec spec;
   std::unique_ptr<Env> env;
-  std::unique_ptr<FollowerTask> task;  // kFollower: its own env (robot, Goal0)
+  std::unique_ptr<FollowerTask> task;  // kFollower: its own env (robot, Goal0 or Push0)
   std::vector<double> task_obs;
   std::unique_ptr<SacAgent> agent;
   std::unique_ptr<ReplayBuffer> replay;
@@ -85,7 +85,7 @@ struct Trainer::Impl {
       if (spec.robot == Robot::kMass)
         ThrowBadInput("the Mass robot's follower is analytic: nothing to train");
       task = std::make_unique<FollowerTask>(spec.robot, o.follower);  // checks the penalty
-      spec = task->env().spec();
+      spec = FollowerArenaSpec(spec.robot);  // the name its checkpoint has, in any arena
     } else {
       env = std::make_unique<Env>(spec);
     }
@@ -299,13 +299,14 @@ struct Trainer::Impl {
                 (recorded ? "0" : "1") + ", so the resumed run keeps doing that");
   }
 
-  // The same for a follower run's task: its flip penalty and targets (older checkpoints had
-  // neither: penalty 0, fixed targets).
+  // The same for a follower run's task: its flip penalty, targets and arena (older checkpoints
+  // had none of them: penalty 0, fixed targets, the Goal arena).
   void KeepCheckpointFollowerTask(const Json& extra) {
     if (!task) return;
     FollowerTaskOptions recorded;
     if (extra.Has("flip_penalty")) recorded.flip_penalty = extra.Get("flip_penalty").AsNumber();
     if (extra.Has("moving_targets")) recorded.moving_targets = extra.Get("moving_targets").AsBool();
+    if (extra.Has("push_arena")) recorded.push_arena = extra.Get("push_arena").AsBool();
     if (!ValidFollowerTaskOptions(recorded))
       ThrowBadInput(ckpt_path + ": its flip_penalty is not a finite number >= 0");
     if (recorded.flip_penalty != o.follower.flip_penalty)
@@ -315,6 +316,10 @@ struct Trainer::Impl {
       AddNotice(std::string("the checkpoint's follower run trains on ") +
                 (recorded.moving_targets ? "moving" : "fixed") +
                 " targets, so the resumed run keeps them");
+    if (recorded.push_arena != o.follower.push_arena)
+      AddNotice(std::string("the checkpoint's follower run trains in the ") +
+                (recorded.push_arena ? "Push" : "Goal") +
+                " level-0 arena, so the resumed run keeps it");
     o.follower = recorded;
     task->set_options(recorded);
   }
@@ -340,7 +345,8 @@ struct Trainer::Impl {
         .Set("flip_terminal", o.flip_is_terminal);
     if (task)
       info.extra.Set("flip_penalty", task->options().flip_penalty)
-          .Set("moving_targets", task->options().moving_targets);
+          .Set("moving_targets", task->options().moving_targets)
+          .Set("push_arena", task->options().push_arena);
     if (o.method == Method::kSemdp)
       info.extra.Set("follower", o.loop.follower_path.empty() ? "analytic" : o.loop.follower_path)
           .Set("update_order", kSemdpUpdateOrder);

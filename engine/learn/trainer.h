@@ -21,7 +21,8 @@
 
 namespace semdp::learn {
 
-// kFollower: the goal-reaching follower of a robot (follower_task.h); env is <Robot>Goal0.
+// kFollower: the goal-reaching follower of a robot (follower_task.h); env is <Robot>Goal0 (its
+// task may run in the Push level-0 arena: FollowerTaskOptions::push_arena).
 enum class Method { kSemdp, kSac, kSacLagrangian, kFollower };
 const char* MethodName(Method m);
 Method ParseMethod(const std::string& name);  // semdp|sac|sac-lagrangian|follower; throws
