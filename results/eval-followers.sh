@@ -9,19 +9,10 @@
 # 100). A JSON already in OUT is reused, so a stopped measurement continues where it was.
 # Usage: results/eval-followers.sh SEMDP OUT THREADS FOLLOWER...
 set -euo pipefail
-if [ $# -lt 4 ]; then
-  echo "usage: $0 SEMDP OUT THREADS FOLLOWER..." >&2
-  exit 2
-fi
-semdp=$(realpath "$1") out=$(realpath -m "$2") threads=$3
-shift 3
-followers=()
-for f in "$@"; do
-  [ -f "$f" ] || { echo "$0: no follower at $f" >&2; exit 2; }
-  followers+=("$(realpath "$f")")
-done
-cd "$(dirname "$0")/.."
-policy=$(realpath "$(ls assets/policies/AntPush1-semdp-*.bin | head -n 1)")
+source "$(dirname "$0")/ant-loop-cases.sh"
+AntFollowerArgs 3 "SEMDP OUT THREADS FOLLOWER..." "$@"
+cases=$(AntLoopCases)
+threads=$3
 mkdir -p "$out"
 for follower in "${followers[@]}"; do
   name=$(basename "$follower" .bin)
@@ -33,8 +24,7 @@ for follower in "${followers[@]}"; do
     "$semdp" eval "$env" --policy "$high" --follower "$follower" --episodes 100 --seed 1000 \
       --threads "$threads" --json > "$json.tmp"
     mv "$json.tmp" "$json"
-  done <<< "antgoal1_scripted AntGoal1 scripted
-antpush1_shipped_policy AntPush1 $policy"
+  done <<< "$cases"
 done
 python3 - "$out" <<'PY'
 import csv, glob, json, os, sys

@@ -7,19 +7,9 @@
 # 100 episodes) stay in OUT/work/. A summary already in OUT is reused.
 # Usage: results/record-falls.sh SEMDP OUT FOLLOWER...
 set -euo pipefail
-if [ $# -lt 3 ]; then
-  echo "usage: $0 SEMDP OUT FOLLOWER..." >&2
-  exit 2
-fi
-semdp=$(realpath "$1") out=$(realpath -m "$2")
-shift 2
-followers=()
-for f in "$@"; do
-  [ -f "$f" ] || { echo "$0: no follower at $f" >&2; exit 2; }
-  followers+=("$(realpath "$f")")
-done
-cd "$(dirname "$0")/.."
-policy=$(realpath "$(ls assets/policies/AntPush1-semdp-*.bin | head -n 1)")
+source "$(dirname "$0")/ant-loop-cases.sh"
+AntFollowerArgs 2 "SEMDP OUT FOLLOWER..." "$@"
+cases=$(AntLoopCases)
 mkdir -p "$out/work"
 for follower in "${followers[@]}"; do
   name=$(basename "$follower" .bin)
@@ -34,6 +24,5 @@ for follower in "${followers[@]}"; do
     "$semdp" summarize-falls "${video%.mp4}.jsonl" --out "$out/falls_${tag}_$name.csv" \
       | grep -v '^wrote ' > "$txt.tmp"
     mv "$txt.tmp" "$txt"
-  done <<< "antgoal1_scripted AntGoal1 scripted
-antpush1_shipped_policy AntPush1 $policy"
+  done <<< "$cases"
 done
