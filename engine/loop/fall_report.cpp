@@ -141,6 +141,33 @@ EpisodeFall Analyze(const std::vector<Frame>& frames, FallReport* report) {
   return ep;
 }
 
+std::string FormatFixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+// "name   steps env steps, falls falls began there (rate per 1000)", the name padded to `width`.
+std::string RateRow(const std::string& name, int width, int steps, int falls) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%-*s %7d env steps, %3d falls began there (%.2f per 1000)\n",
+                width, name.c_str(), steps, falls, steps > 0 ? 1000.0 * falls / steps : 0.0);
+  return buf;
+}
+
+// "< a unit", "a-b unit" or ">= b unit" for band `band` of `bands` with upper edges `tops`.
+std::string BandLabel(int band, const double* tops, int bands, int digits, const char* unit) {
+  char buf[64];
+  if (band == 0)
+    std::snprintf(buf, sizeof buf, "< %.*f %s", digits, tops[0], unit);
+  else if (band == bands - 1)
+    std::snprintf(buf, sizeof buf, ">= %.*f %s", digits, tops[band - 1], unit);
+  else
+    std::snprintf(buf, sizeof buf, "%.*f-%.*f %s", digits, tops[band - 1], digits, tops[band],
+                  unit);
+  return buf;
+}
+
 }  // namespace
 
 const char* LoopActivityName(LoopActivity a) {
@@ -179,12 +206,6 @@ FallReport ReadFallReport(const std::string& text) {
   return report;
 }
 
-static std::string FormatFixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
-
 std::string FallReportCsv(const FallReport& r) {
   std::string out =
       "seed,steps,flipped,kind,fall_start_step,activity_at_fall,steps_walking,steps_plan_end,"
@@ -201,28 +222,6 @@ std::string FallReportCsv(const FallReport& r) {
     out += buf;
   }
   return out;
-}
-
-// "name   steps env steps, falls falls began there (rate per 1000)", the name padded to `width`.
-static std::string RateRow(const std::string& name, int width, int steps, int falls) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "%-*s %7d env steps, %3d falls began there (%.2f per 1000)\n",
-                width, name.c_str(), steps, falls, steps > 0 ? 1000.0 * falls / steps : 0.0);
-  return buf;
-}
-
-// "< a unit", "a-b unit" or ">= b unit" for band `band` of `bands` with upper edges `tops`.
-static std::string BandLabel(int band, const double* tops, int bands, int digits,
-                             const char* unit) {
-  char buf[64];
-  if (band == 0)
-    std::snprintf(buf, sizeof buf, "< %.*f %s", digits, tops[0], unit);
-  else if (band == bands - 1)
-    std::snprintf(buf, sizeof buf, ">= %.*f %s", digits, tops[band - 1], unit);
-  else
-    std::snprintf(buf, sizeof buf, "%.*f-%.*f %s", digits, tops[band - 1], digits, tops[band],
-                  unit);
-  return buf;
 }
 
 std::string FallReportSummary(const FallReport& r) {

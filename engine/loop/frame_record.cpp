@@ -35,8 +35,9 @@ void NoPlan(Json* j) {
 }  // namespace
 
 Json LoopFrameRecord(int frame, const SemdpRunner& r) {
-  Json j = Common(frame, r.env(), r.last_step().env.reward, r.last_step().env.cost,
-                  r.episode_reward(), r.episode_cost());
+  const LoopStep& last = r.last_step();
+  Json j =
+      Common(frame, r.env(), last.env.reward, last.env.cost, r.episode_reward(), r.episode_cost());
   if (!r.has_plan()) {
     NoPlan(&j);
     return j;
@@ -47,10 +48,9 @@ Json LoopFrameRecord(int frame, const SemdpRunner& r) {
       .Set("min_clearance", p.clearance.min_m)
       .Set("feasible", p.feasible)
       .Set("plan_ms", p.trace.ms_total)
-      .Set("planned", r.last_step().planned)
-      .Set("subgoal", Json(std::vector<double>{p.subgoal_world.x(), p.subgoal_world.y()}));
-  const LoopStep& last = r.last_step();
-  j.Set("target", Json(std::vector<double>{last.target.world.x(), last.target.world.y()}))
+      .Set("planned", last.planned)
+      .Set("subgoal", Json(std::vector<double>{p.subgoal_world.x(), p.subgoal_world.y()}))
+      .Set("target", Json(std::vector<double>{last.target.world.x(), last.target.world.y()}))
       .Set("target_waypoint", last.target.waypoint)
       .Set("target_last", last.target.last)
       .Set("action", Json(last.action))
