@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <thread>
 
@@ -1039,69 +1040,58 @@ TEST(TrainCommand, ResumeBannerShowsTheCheckpointsFlipRule) {
   std::filesystem::remove_all(dir);
 }
 
-// --moving-targets is recorded in the checkpoint, named in the banner, and kept on a resume
-// without it; a run without it records fixed targets.
-TEST(TrainCommand, MovingTargetsAreRecordedAndKeptOnResume) {
-  const std::string dir = TempDir("movingbanner");
+// A follower-task flag of train-follower (a Point run): recorded as `key` in the checkpoint's
+// extra, named in the banner as `banner`, kept with the note `kept` by a resume without it
+// (`resumed` then checks the resumed run's directory), and recorded false by a run without it.
+void ExpectFollowerFlagRecordedAndKept(const std::string& flag, const std::string& key,
+                                       const std::string& banner, const std::string& kept,
+                                       const std::function<void(const std::string&)>& resumed) {
+  const std::string dir = TempDir("flag" + key);
   const std::string run = TinyFollowerRun("Point", dir);
-  auto r = testing::RunShell(run + " --steps 200 --moving-targets");
+  const auto flag_of = [&] {
+    return ReadCheckpointHeader(dir + "/checkpoint.bin").Get("extra").Get(key).AsBool();
+  };
+  auto r = testing::RunShell(run + " --steps 200 " + flag);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.err.find("; moving targets (the loop's tracking point))"), std::string::npos)
+  EXPECT_NE(r.err.substr(0, r.err.find('\n')).find("; " + banner + ")"), std::string::npos)
       << r.err;
-  EXPECT_TRUE(
-      ReadCheckpointHeader(dir + "/checkpoint.bin").Get("extra").Get("moving_targets").AsBool());
+  EXPECT_TRUE(flag_of());
   r = testing::RunShell(run + " --steps 300 --resume");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.err.substr(0, r.err.find('\n')).find("moving targets"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("trains on moving targets, so the resumed run keeps them"),
-            std::string::npos)
-      << r.err;
-  EXPECT_TRUE(
-      ReadCheckpointHeader(dir + "/checkpoint.bin").Get("extra").Get("moving_targets").AsBool());
+  EXPECT_NE(r.err.substr(0, r.err.find('\n')).find(banner), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("note: the checkpoint's follower run " + kept), std::string::npos) << r.err;
+  EXPECT_TRUE(flag_of());
+  resumed(dir);
   std::filesystem::remove_all(dir);
   r = testing::RunShell(run + " --steps 200");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(r.err.find("moving targets"), std::string::npos) << r.err;
-  EXPECT_FALSE(
-      ReadCheckpointHeader(dir + "/checkpoint.bin").Get("extra").Get("moving_targets").AsBool());
+  EXPECT_EQ(r.err.find(banner), std::string::npos) << r.err;
+  EXPECT_FALSE(flag_of());
   std::filesystem::remove_all(dir);
 }
 
-// --push-arena is recorded in the checkpoint, named in the banner and kept on a resume without
-// it; the checkpoint still names the robot's Goal0 arena, so the loop loads it as a follower.
+TEST(TrainCommand, MovingTargetsAreRecordedAndKeptOnResume) {
+  ExpectFollowerFlagRecordedAndKept(
+      "--moving-targets", "moving_targets", "moving targets (the loop's tracking point)",
+      "trains on moving targets, so the resumed run keeps them", [](const std::string&) {});
+}
+
+// The checkpoint of a Push-arena run still names the robot's Goal0 arena, so the loop loads it
+// as a follower.
 TEST(TrainCommand, PushArenaIsRecordedKeptOnResumeAndLoadsAsAFollower) {
-  const std::string dir = TempDir("pushbanner");
-  const std::string run = TinyFollowerRun("Point", dir);
-  auto r = testing::RunShell(run + " --steps 200 --push-arena");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.err.find("; the Push level-0 arena (a box to walk into))"), std::string::npos)
-      << r.err;
-  Json h = ReadCheckpointHeader(dir + "/checkpoint.bin");
-  EXPECT_TRUE(h.Get("extra").Get("push_arena").AsBool());
-  EXPECT_EQ(h.Get("env").AsString(), "PointGoal0");
-  r = testing::RunShell(run + " --steps 300 --resume");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.err.substr(0, r.err.find('\n')).find("Push level-0 arena"), std::string::npos)
-      << r.err;
-  EXPECT_NE(r.err.find("trains in the Push level-0 arena, so the resumed run keeps it"),
-            std::string::npos)
-      << r.err;
-  h = ReadCheckpointHeader(dir + "/checkpoint.bin");
-  EXPECT_TRUE(h.Get("extra").Get("push_arena").AsBool());
-  EXPECT_EQ(h.Get("env_steps").AsNumber(), 300);
-  LearnedFollower follower(dir + "/checkpoint.bin", Robot::kPoint);
-  Env env(ParseEnvName("PointGoal1"));
-  env.reset(3);
-  TrackingTarget target;
-  target.world = Vec2(env.robot_xy().x + 0.3, env.robot_xy().y);
-  EXPECT_EQ(follower.Act(env, target).size(), 2u);
-  std::filesystem::remove_all(dir);
-  r = testing::RunShell(run + " --steps 200");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(r.err.find("Push level-0"), std::string::npos) << r.err;
-  EXPECT_FALSE(
-      ReadCheckpointHeader(dir + "/checkpoint.bin").Get("extra").Get("push_arena").AsBool());
-  std::filesystem::remove_all(dir);
+  ExpectFollowerFlagRecordedAndKept(
+      "--push-arena", "push_arena", "the Push level-0 arena (a box to walk into)",
+      "trains in the Push level-0 arena, so the resumed run keeps it", [](const std::string& dir) {
+        const Json h = ReadCheckpointHeader(dir + "/checkpoint.bin");
+        EXPECT_EQ(h.Get("env").AsString(), "PointGoal0");
+        EXPECT_EQ(h.Get("env_steps").AsNumber(), 300);
+        LearnedFollower follower(dir + "/checkpoint.bin", Robot::kPoint);
+        Env env(ParseEnvName("PointGoal1"));
+        env.reset(3);
+        TrackingTarget target;
+        target.world = Vec2(env.robot_xy().x + 0.3, env.robot_xy().y);
+        EXPECT_EQ(follower.Act(env, target).size(), 2u);
+      });
 }
 
 // By hand: {1, 2, 6} has mean 3, squared deviations 4 + 1 + 9 = 14, sample variance 7, so the
