@@ -60,10 +60,17 @@ Frame ParseFrame(const std::string& text, int line) {
   return f;
 }
 
-int SpeedBand(double mps) {
+// The band of `value` among `bands` with upper edges `tops` (the last band is open).
+int Band(double value, const double* tops, int bands) {
   int band = 0;
-  while (band < kSpeedBands - 1 && mps >= kSpeedBandTopMps[band]) ++band;
+  while (band < bands - 1 && value >= tops[band]) ++band;
   return band;
+}
+int SpeedBand(double mps) {
+  return Band(mps, kSpeedBandTopMps, kSpeedBands);
+}
+int TurnBand(double deg) {
+  return Band(deg, kTurnBandTopDeg, kTurnBands);
 }
 
 // Walking speed at frame i (see kSpeedSteps); 0 at the first frame or if no time passed.
@@ -74,12 +81,6 @@ double SpeedAt(const std::vector<Frame>& frames, size_t i) {
   return std::hypot(frames[i].torso_x - frames[from].torso_x,
                     frames[i].torso_y - frames[from].torso_y) /
          dt;
-}
-
-int TurnBand(double deg) {
-  int band = 0;
-  while (band < kTurnBands - 1 && deg >= kTurnBandTopDeg[band]) ++band;
-  return band;
 }
 
 EpisodeFall Analyze(const std::vector<Frame>& frames, FallReport* report) {
