@@ -78,7 +78,7 @@ std::string FlipRuleSummary(const learn::TrainOptions& o) {
 }
 
 // The banner's parenthesis. Given the trainer's options: on --resume they hold the checkpoint's
-// flip rule, penalty and targets.
+// flip rule, penalty, targets and arena.
 std::string RunSummary(const learn::TrainOptions& o) {
   const bool follower = o.method == learn::Method::kFollower;
   return RunThreadsSummary(o) + FlipRuleSummary(o) +

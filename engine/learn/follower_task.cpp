@@ -83,12 +83,8 @@ EnvSpec FollowerArenaSpec(Robot robot, bool push_arena) {
   return spec;
 }
 
-FollowerTask::FollowerTask(Robot robot, const FollowerTaskOptions& options)
-    : robot_(robot), options_(options) {
-  // A flip penalty is a reward offset: finite, and not negative (that would reward falls).
-  if (!ValidFollowerTaskOptions(options))
-    ThrowBadInput("--flip-penalty must be a finite number >= 0");
-  env_ = std::make_unique<Env>(FollowerArenaSpec(robot, options.push_arena));
+FollowerTask::FollowerTask(Robot robot, const FollowerTaskOptions& options) : robot_(robot) {
+  set_options(options);  // checks them and builds the arena
   // The loop's training plan: one round at lambda = 1, nothing kept but the result.
   planner_ = MakePlanner(SolverKind::kLm);
   plan_settings_ = PlannerSettings::Tuned();
@@ -97,9 +93,10 @@ FollowerTask::FollowerTask(Robot robot, const FollowerTaskOptions& options)
 }
 
 void FollowerTask::set_options(const FollowerTaskOptions& options) {
+  // A flip penalty is a reward offset: finite, and not negative (that would reward falls).
   if (!ValidFollowerTaskOptions(options))
     ThrowBadInput("--flip-penalty must be a finite number >= 0");
-  if (options.push_arena != options_.push_arena)
+  if (!env_ || options.push_arena != options_.push_arena)
     env_ = std::make_unique<Env>(FollowerArenaSpec(robot_, options.push_arena));
   options_ = options;
 }

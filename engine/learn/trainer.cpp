@@ -274,7 +274,7 @@ struct Trainer::Impl {
 
   std::vector<EvalEpisode> RunEval(int n, uint64_t seed) {
     if (task) {  // on the run's own targets, without the training-only penalty
-      FollowerTaskOptions eval = task->options();
+      FollowerTaskOptions eval = o.follower;
       eval.flip_penalty = 0;
       return FollowerEpisodes(spec.robot, agent.get(), n, seed, eval);
     }
@@ -321,7 +321,7 @@ struct Trainer::Impl {
                 (recorded.push_arena ? "Push" : "Goal") +
                 " level-0 arena, so the resumed run keeps it");
     o.follower = recorded;
-    task->set_options(recorded);
+    task->set_options(o.follower);
   }
 
   // Notices of a resume, joined into the one line the progress callback gets.
@@ -344,9 +344,9 @@ struct Trainer::Impl {
         .Set("blas_threads", BlasThreads())
         .Set("flip_terminal", o.flip_is_terminal);
     if (task)
-      info.extra.Set("flip_penalty", task->options().flip_penalty)
-          .Set("moving_targets", task->options().moving_targets)
-          .Set("push_arena", task->options().push_arena);
+      info.extra.Set("flip_penalty", o.follower.flip_penalty)
+          .Set("moving_targets", o.follower.moving_targets)
+          .Set("push_arena", o.follower.push_arena);
     if (o.method == Method::kSemdp)
       info.extra.Set("follower", o.loop.follower_path.empty() ? "analytic" : o.loop.follower_path)
           .Set("update_order", kSemdpUpdateOrder);

@@ -52,8 +52,9 @@ struct TrainOptions {
   // time limit, which holds for every robot but the Ant. false: mask 1, as runs trained before
   // this option did (a resumed run keeps what its checkpoint records).
   bool flip_is_terminal = true;
-  // Follower runs: the task's flip penalty and targets (defaults: the reference's task). A
-  // resumed run keeps its checkpoint's.
+  // Follower runs: the task's flip penalty, targets and arena (defaults: the reference's task).
+  // The run's one record of them: the task is built from it, checkpoints and evaluations read
+  // it, and a resume replaces it with the checkpoint's (and hands that to the task).
   FollowerTaskOptions follower;
   LoopSettings loop;  // planner and follower for the SE-MDP
   // Asked at every episode end; true stops the run there with a checkpoint (e.g. on Ctrl-C).
