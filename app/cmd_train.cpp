@@ -103,7 +103,12 @@ void ReadRunOptions(const cli::Command& cmd, learn::TrainOptions* o) {
   o->flip_is_terminal = !cmd.Has("flip-not-terminal");
 }
 
-// Both commands take it.
+// Options both commands take, worded the same.
+const cli::Option kSeedOption = {"seed", "S", "seed of the networks, exploration and episodes",
+                                 "0"};
+const cli::Option kResumeOption = {"resume", "", "continue the run in DIR from its checkpoint", ""};
+const cli::Option kNoReplayOption = {
+    "no-replay", "", "do not save DIR/replay.bin (a resumed run then restarts it empty)", ""};
 const cli::Option kNoActorsOption = {
     "no-actors", "",
     "do not keep each checkpoint's actor in DIR/actors/ (actor_STEPS.bin, about 0.3 MB each, "
@@ -124,10 +129,10 @@ int RunTrain(const Args& args) {
       {"method", "NAME", "semdp (SAC picks subgoals) | sac (raw actions) | sac-lagrangian",
        "semdp"},
       {"steps", "N", "env steps to train to (the paper: 9e6)", "9000000"},
-      {"seed", "S", "seed of the networks, exploration and episodes", "0"},
+      kSeedOption,
       {"out", "DIR", "run directory: log.csv, checkpoint.bin, replay.bin, curves.png",
        "runs/ENV-METHOD-SEED"},
-      {"resume", "", "continue the run in DIR from its checkpoint", ""},
+      kResumeOption,
       {"threads", "N",
        "1 | 2: two cores (SE-MDP: the update beside the env steps; sac, sac-lagrangian: the "
        "twin critics); the same results",
@@ -136,7 +141,7 @@ int RunTrain(const Args& args) {
       {"eval-episodes", "N", "episodes per evaluation (mean action, adaptive lambda)", "5"},
       {"checkpoint-every", "N", "env steps between checkpoints (at the next episode end)",
        "250000"},
-      {"no-replay", "", "do not save DIR/replay.bin (a resumed run then restarts it empty)", ""},
+      kNoReplayOption,
       kNoActorsOption,
       {"random-steps", "N", "uniform actions first (high-level steps for semdp)", "10000"},
       {"batch", "B", "SAC minibatch (1..65536)", "256"},
@@ -206,16 +211,16 @@ int RunTrainFollower(const Args& args) {
       "Use the checkpoint with --follower PATH.",
       {"ROBOT"},
       {{"steps", "N", "env steps (the paper: 1e6)", "1000000"},
-       {"seed", "S", "seed of the networks, exploration and episodes", "0"},
+       kSeedOption,
        {"out", "DIR", "run directory: log.csv, checkpoint.bin, replay.bin, curves.png",
         "runs/follower-ROBOT-SEED"},
-       {"resume", "", "continue the run in DIR from its checkpoint", ""},
+       kResumeOption,
        {"threads", "N", "1 | 2: the SAC update's twin critics on two cores (same results)", "1"},
        {"eval-every", "N", "env steps between evaluations (0: none)", "50000"},
        {"eval-episodes", "N", "episodes per evaluation (mean action)", "3"},
        {"checkpoint-every", "N", "env steps between checkpoints (at the next episode end)",
         "100000"},
-       {"no-replay", "", "do not save DIR/replay.bin (a resumed run then restarts it empty)", ""},
+       kNoReplayOption,
        kNoActorsOption,
        {"random-steps", "N", "uniform actions first", "10000"},
        {"hidden", "H", "hidden units per layer (paper 256, authors' code 512; 1..4096)", "256"},
