@@ -1,0 +1,40 @@
+// Helpers shared by the learning tests (checkpoints, the trainer, the train and eval commands).
+#pragma once
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
+
+#include "engine/learn/trainer.h"
+
+namespace semdp::learn {
+
+// A fresh path under the temp directory, unique to this test process (nothing there yet).
+inline std::string TempDir(const std::string& name) {
+  const std::string d = (std::filesystem::temp_directory_path() /
+                         ("semdp_learn_" + std::to_string(::getpid()) + "_" + name))
+                            .string();
+  std::filesystem::remove_all(d);
+  return d;
+}
+
+// A short PointGoal1 SE-MDP run with small networks: checkpoints every 1000 env steps, an
+// evaluation episode every 2000.
+inline TrainOptions ShortRun(const std::string& dir, long long steps) {
+  TrainOptions o;
+  o.env = "PointGoal1";
+  o.env_steps = steps;
+  o.seed = 4;
+  o.out_dir = dir;
+  o.eval_every = 2000;
+  o.eval_episodes = 1;
+  o.checkpoint_every = 1000;
+  o.sac.random_steps = 50;
+  o.sac.batch = 32;
+  o.sac.hidden = 16;
+  o.sac.replay_capacity = 10000;
+  return o;
+}
+
+}  // namespace semdp::learn
