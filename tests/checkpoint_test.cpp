@@ -247,6 +247,7 @@ TEST(ReplayBufferFile, RoundTripPartlyFilledAndWrappedAndRefusesBadFiles) {
   std::filesystem::remove_all(dir);
 }
 
+// An exported policy holds the actor alone: it acts exactly as the full checkpoint (mean and,
 // with the same seed, sampled actions), is a tenth of the size, and cannot resume a run.
 TEST(Checkpoint, ExportedPolicyActsAsItsCheckpointAndCannotResume) {
   const std::string dir = TempDir("export");
