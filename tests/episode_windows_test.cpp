@@ -1,7 +1,6 @@
 // The training log's episode windows (semdp summarize-log), against sums done by hand.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 
@@ -91,11 +90,7 @@ TEST(EpisodeWindows, RejectsBadWindowsAndLogsThatGoBack) {
 
 // The command writes the CSV of the same windows; bad input is one line and exit 2.
 TEST(SummarizeLogCommand, WritesTheWindowsAndRejectsBadInput) {
-  const std::string dir =
-      (std::filesystem::temp_directory_path() / ("semdp_summarize_" + std::to_string(::getpid())))
-          .string();
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
+  const std::string dir = testing::FreshTempDir("summarize");
   HandLog().Write(dir + "/log.csv", dir + "/curves.png");
   const std::string semdp = std::string(SEMDP_BINARY) + " summarize-log ";
   auto r = testing::RunShell(semdp + dir + "/log.csv --every 1000 --out " + dir + "/w.csv");

@@ -2,7 +2,6 @@
 // are worked out below, and the command on the same file.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -194,11 +193,7 @@ TEST(FallReport, RejectsWhatIsNotALoopSidecarNamingTheLine) {
 }
 
 TEST(SummarizeFallsCommand, PrintsTheSummaryWritesTheCsvAndRejectsBadInput) {
-  const std::string dir =
-      (std::filesystem::temp_directory_path() / ("semdp_falls_" + std::to_string(::getpid())))
-          .string();
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
+  const std::string dir = testing::FreshTempDir("falls");
   std::ofstream(dir + "/run.jsonl") << HandSidecar();
   const std::string semdp = std::string(SEMDP_BINARY) + " summarize-falls ";
   auto r = testing::RunShell(semdp + dir + "/run.jsonl --out " + dir + "/falls.csv");

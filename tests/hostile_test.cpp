@@ -26,13 +26,7 @@ namespace fs = std::filesystem;
 constexpr double kCaseSeconds = 20;  // the hangs this suite guards against ran for minutes
 
 std::string Dir() {
-  static const std::string d = [] {
-    const std::string p =
-        (fs::temp_directory_path() / ("semdp_hostile_" + std::to_string(::getpid()))).string();
-    fs::remove_all(p);
-    fs::create_directories(p);
-    return p;
-  }();
+  static const std::string d = testing::FreshTempDir("hostile");
   return d;
 }
 

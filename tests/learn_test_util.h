@@ -1,20 +1,17 @@
 // Helpers shared by the learning tests (checkpoints, the trainer, the train and eval commands).
 #pragma once
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <string>
 
 #include "engine/learn/trainer.h"
+#include "test_util.h"
 
 namespace semdp::learn {
 
-// A fresh path under the temp directory, unique to this test process (nothing there yet).
+// testing::TempPath with nothing there yet (the trainer creates its run directory itself).
 inline std::string TempDir(const std::string& name) {
-  const std::string d = (std::filesystem::temp_directory_path() /
-                         ("semdp_learn_" + std::to_string(::getpid()) + "_" + name))
-                            .string();
+  const std::string d = testing::TempPath("learn_" + name);
   std::filesystem::remove_all(d);
   return d;
 }

@@ -3,7 +3,6 @@
 
 #include <gtest/gtest.h>
 #include <stb_image.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -11,6 +10,7 @@
 
 #include "engine/core/error.h"
 #include "engine/core/files.h"
+#include "test_util.h"
 
 namespace semdp {
 namespace {
@@ -52,7 +52,7 @@ TEST(LinePlot, TicksAreRoundMultiplesInsideTheAxis) {
 }
 
 TEST(LinePlot, WritesAPngOfTheAskedSize) {
-  const std::string path = "/tmp/semdp_plot_test_" + std::to_string(::getpid()) + ".png";
+  const std::string path = testing::TempPath("plot_test.png");
   PlotSeries s{"train", {0, 1, 2}, {0, 1, 4}};
   WritePlotPng(path, {{"reward", "steps", {s}}, {"cost", "steps", {s}}}, 400, 150);
   const std::string png = ReadFile(path);
@@ -79,7 +79,7 @@ namespace {
 // Dots without lines land where the documented plot area puts them, worked out by hand; no
 // line joins them.
 TEST(LinePlot, DotsLandAtTheirPointsAndNoLineJoinsThem) {
-  const std::string path = "/tmp/semdp_plot_dots_" + std::to_string(::getpid()) + ".png";
+  const std::string path = testing::TempPath("plot_dots.png");
   PlotSeries s{"", {0, 1}, {0, 1}, {200, 0, 0}};
   s.line = false;
   s.dots = true;

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 namespace semdp::testing {
@@ -41,6 +42,22 @@ inline CommandOutput RunShell(const std::string& command) {
 // Runs `semdp ARGS` (ARGS is a shell-quoted string) and captures both streams.
 inline CommandOutput RunSemdp(const std::string& args) {
   return RunShell(std::string(SEMDP_BINARY) + " " + args);
+}
+
+// A path under the temp directory, unique to this test process (semdp_<pid>_<name>); nothing is
+// created there.
+inline std::string TempPath(const std::string& name) {
+  return (std::filesystem::temp_directory_path() /
+          ("semdp_" + std::to_string(::getpid()) + "_" + name))
+      .string();
+}
+
+// The same path as a new, empty directory (whatever was there is removed first).
+inline std::string FreshTempDir(const std::string& name) {
+  const std::string dir = TempPath(name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
 }
 
 inline int CountLines(const std::string& s) {

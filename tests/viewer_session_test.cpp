@@ -14,6 +14,7 @@
 #include "engine/core/files.h"
 #include "engine/learn/learned_follower.h"
 #include "engine/learn/sac_policies.h"
+#include "test_util.h"
 #include "ui/session/input_script.h"
 #include "ui/session/persisted_settings.h"
 #include "ui/session/viewer_session.h"
@@ -248,10 +249,7 @@ TEST(ViewerSession, SwitchingEnvironmentBuildsFirstAndABadNameChangesNothing) {
 }
 
 TEST(PersistedSettings, RoundTripsAndToleratesOldOrCorruptFiles) {
-  const std::string dir =
-      (std::filesystem::temp_directory_path() / ("semdp_settings_" + std::to_string(::getpid())))
-          .string();
-  std::filesystem::create_directories(dir);
+  const std::string dir = testing::FreshTempDir("settings");
   const char* old = std::getenv("XDG_CONFIG_HOME");
   const std::string saved = old ? old : "";
   ::setenv("XDG_CONFIG_HOME", dir.c_str(), 1);

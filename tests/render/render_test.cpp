@@ -193,18 +193,13 @@ TEST(OverlaySetTest, ParsesNamesAndRejectsUnknownOnes) {
   EXPECT_THROW(OverlaySet::Parse(""), Error);
 }
 
-std::string TempPath(const std::string& name) {
-  return (std::filesystem::temp_directory_path() /
-          ("semdp_render_" + std::to_string(::getpid()) + "_" + name))
-      .string();
-}
-
 // --ui draws the viewer's docked layout: at 800x450 (font scale 0.75) a 218 px left column
 // (290 x 0.75 = 217.5, whole pixels), a 248 px right column and a 131 px strip leave the scene
 // the rectangle (218, 0) 334 x 319. That part of the frame is the scene as a plain screenshot of
 // 334x319 draws it; the columns and the strip are the panels' (their opaque background).
 TEST(ScreenshotCommand, PanelsDockAroundTheSceneAsInTheViewer) {
-  const std::string a = TempPath("plain.png"), b = TempPath("ui.png");
+  const std::string a = testing::TempPath("render_plain.png"),
+                    b = testing::TempPath("render_ui.png");
   // Every overlay but the HUD, whose solve time differs from run to run.
   const std::string common =
       " PointPush1 --seed 2 --steps 15 --overlays "
@@ -267,7 +262,7 @@ int FfprobeFrames(const std::string& path) {
 }
 
 TEST(RecordCommand, VideoHasTheFrameCountAndAMatchingSidecar) {
-  const std::string out = TempPath("clip.mp4");
+  const std::string out = testing::TempPath("render_clip.mp4");
   const std::string sidecar = out.substr(0, out.size() - 4) + ".jsonl";
   const auto r =
       testing::RunSemdp("record PointGoal1 --frames 12 --size 160x96 --seed 4 --out " + out);
@@ -304,7 +299,7 @@ TEST(RecordCommand, VideoHasTheFrameCountAndAMatchingSidecar) {
 }
 
 TEST(RecordCommand, MissingFfmpegOrUnwritablePathFailsBeforeAnyWork) {
-  const std::string out = TempPath("none.mp4");
+  const std::string out = testing::TempPath("render_none.mp4");
   // With PATH emptied ffmpeg cannot be found.
   const auto missing = testing::RunShell("env PATH=/nonexistent " + std::string(SEMDP_BINARY) +
                                          " record PointGoal1 --frames 5 --out " + out);

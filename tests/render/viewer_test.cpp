@@ -20,16 +20,11 @@
 namespace semdp {
 namespace {
 
-std::string Temp(const std::string& name) {
-  return (std::filesystem::temp_directory_path() /
-          ("semdp_view_" + std::to_string(::getpid()) + "_" + name))
-      .string();
-}
-
 // Runs the viewer on `script`; returns the log lines (one JSON object per frame).
 std::vector<Json> RunViewer(const std::string& env, const std::string& script, int frames,
                             const std::string& extra = "") {
-  const std::string script_path = Temp("script.txt"), log = Temp("log.jsonl");
+  const std::string script_path = testing::TempPath("view_script.txt"),
+                    log = testing::TempPath("view_log.jsonl");
   WriteFileAtomic(script_path, script);
   const std::string cmd = "xvfb-run -a -s '-screen 0 1600x900x24' " + std::string(SEMDP_VIEWER) +
                           " " + env + " --fresh --camera top --size 1280x720 --frames " +
@@ -117,8 +112,9 @@ TEST(Viewer, APressOnAColumnDragsNothing) {
 // x 380, width 1280 - 380 - 380 = 520, height 500.
 TEST(Viewer, DraggingTheEdgesResizesTheColumnsAndTheView) {
   ASSERT_EQ(std::system("command -v xdotool > /dev/null"), 0) << "xdotool is not installed";
-  const std::string log = Temp("resize.jsonl"), script = Temp("resize.txt"),
-                    driver = Temp("resize.sh");
+  const std::string log = testing::TempPath("view_resize.jsonl"),
+                    script = testing::TempPath("view_resize.txt"),
+                    driver = testing::TempPath("view_resize.sh");
   WriteFileAtomic(script, "# the pointer is driven from outside\n");
   // Each pointer event, then a pause of some frames so ImGui sees hover, press, motion, release.
   const std::string drag = [] {
@@ -236,7 +232,7 @@ TEST(Viewer, SlowPlansRunBesideTheFramesAndHonourTheTimeLimit) {
 }
 
 TEST(Viewer, BadScriptIsAClearError) {
-  const std::string script = Temp("bad.txt");
+  const std::string script = testing::TempPath("view_bad.txt");
   WriteFileAtomic(script, "3 wiggle 1 2\n");
   const auto r = testing::RunShell("xvfb-run -a " + std::string(SEMDP_VIEWER) +
                                    " PointGoal1 --fresh --frames 2 --script " + script);
@@ -250,7 +246,8 @@ TEST(Viewer, BadScriptIsAClearError) {
 // settings; each is one line and exit 2 (or a clean run), with no --log left behind. SIGTERM
 // ends the viewer with exit 130 and neither a log nor a .partial.
 TEST(Viewer, HostileScriptsAndSignalsLeaveNothingHalfWritten) {
-  const std::string script = Temp("hostile.txt"), log = Temp("hostile.jsonl");
+  const std::string script = testing::TempPath("view_hostile.txt"),
+                    log = testing::TempPath("view_hostile.jsonl");
   const std::string viewer = "xvfb-run -a " + std::string(SEMDP_VIEWER) + " PointGoal1 --fresh ";
   WriteFileAtomic(script, "0 down 100 100\n1 move 120 110\n2 up 120 110\n");
   auto r = testing::RunShell(viewer + "--frames 4 --script " + script + " --log " + log);
@@ -267,7 +264,7 @@ TEST(Viewer, HostileScriptsAndSignalsLeaveNothingHalfWritten) {
     EXPECT_FALSE(std::filesystem::exists(log)) << bad;
     EXPECT_FALSE(std::filesystem::exists(log + ".partial")) << bad;
   }
-  for (const std::string& path : {Temp("missing.txt"), std::string("/tmp")}) {
+  for (const std::string& path : {testing::TempPath("view_missing.txt"), std::string("/tmp")}) {
     r = testing::RunShell(viewer + "--frames 2 --script " + path);
     EXPECT_EQ(r.exit_code, 2) << path << r.err;
   }
