@@ -69,9 +69,13 @@ std::string RunThreadsSummary(const learn::TrainOptions& o) {
 // over the command line, with a note).
 std::string FlipRuleSummary(const learn::TrainOptions& o) {
   if (ParseEnvName(o.env).robot != Robot::kAnt) return "";
-  std::string rule = o.flip_is_terminal
-                         ? "; a flip is a terminal transition"
-                         : "; a flip is stored with terminal mask 1 (--flip-not-terminal)";
+  // Without the terminal rule the SE-MDP drops the high-level step that a flip cut short (it
+  // is shorter than the others); the other methods store the flip's step with mask 1.
+  std::string rule =
+      o.flip_is_terminal ? "; a flip is a terminal transition"
+      : o.method == learn::Method::kSemdp
+          ? "; the high-level step a flip cuts short is dropped (--flip-not-terminal)"
+          : "; a flip is stored with terminal mask 1 (--flip-not-terminal)";
   if (o.follower.flip_penalty > 0)
     rule += ", flip penalty " + FormatNumber(o.follower.flip_penalty);
   return rule;
@@ -118,8 +122,9 @@ const cli::Option kNoActorsOption = {
 // Both commands take it; only the Ant can flip.
 const cli::Option kFlipNotTerminalOption = {
     "flip-not-terminal", "",
-    "Ant: store a flip with terminal mask 1 (bootstrap past it): the reference's rule, which "
-    "runs before this option used",
+    "Ant: a flip is not a terminal transition, as in runs before this option: stored with "
+    "terminal mask 1 (bootstrap past it), or in the SE-MDP the high-level step it cuts short "
+    "is dropped",
     ""};
 
 }  // namespace

@@ -61,6 +61,32 @@ TEST(TrainCommand, ResumeBannerShowsTheCheckpointsFlipRule) {
   std::filesystem::remove_all(dir);
 }
 
+// An SE-MDP Ant run without the terminal rule drops the high-level step a flip cuts short (it
+// stores no mask-1 flip), and its banner and a resume's note say that, not the raw rule.
+TEST(TrainCommand, SemdpAntRunSaysItDropsTheStepAFlipCutsShort) {
+  const std::string dir = TempDir("semdpflip");
+  const std::string run = std::string(SEMDP_BINARY) +
+                          " train AntPush1 --hidden 16 --batch 32 --random-steps 50 "
+                          "--eval-every 0 --no-replay --no-actors --out " +
+                          dir;
+  const std::string rule =
+      "; the high-level step a flip cuts short is dropped (--flip-not-terminal)";
+  auto r = testing::RunShell(run + " --steps 20 --flip-not-terminal");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.substr(0, r.err.find('\n')).find(rule), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("terminal mask 1"), std::string::npos) << r.err;
+  r = testing::RunShell(run + " --steps 40 --resume");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.substr(0, r.err.find('\n')).find(rule), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("note: the checkpoint drops the high-level steps that Ant flips cut "
+                       "short, so the resumed run keeps doing that"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(
+      ReadCheckpointHeader(dir + "/checkpoint.bin").Get("extra").Get("flip_terminal").AsBool());
+  std::filesystem::remove_all(dir);
+}
+
 // A follower-task flag of train-follower (a Point run): recorded as `key` in the checkpoint's
 // extra, named in the banner as `banner`, kept with the note `kept` by a resume without it
 // (`resumed` then checks the resumed run's directory), and recorded false by a run without it.

@@ -288,15 +288,18 @@ struct Trainer::Impl {
 
   void WriteLogAndPlot() { log.Write(log_path, plot_path); }
 
-  // A resumed run stores flips as its checkpoint says (checkpoints from before the option stored
-  // them with mask 1), so that it continues as it began.
+  // A resumed run stores flips as its checkpoint says (checkpoints from before the option hold
+  // no rule: flips were not terminal), so that it continues as it began.
   void KeepCheckpointFlipRule(const Json& extra) {
     const bool recorded = extra.Has("flip_terminal") && extra.Get("flip_terminal").AsBool();
     if (recorded == o.flip_is_terminal) return;
     o.flip_is_terminal = recorded;
-    if (spec.robot == Robot::kAnt)
-      AddNotice(std::string("the checkpoint stores Ant flips with terminal mask ") +
-                (recorded ? "0" : "1") + ", so the resumed run keeps doing that");
+    if (spec.robot != Robot::kAnt) return;
+    const std::string rule = recorded ? "stores Ant flips with terminal mask 0"
+                             : o.method == Method::kSemdp
+                                 ? "drops the high-level steps that Ant flips cut short"
+                                 : "stores Ant flips with terminal mask 1";
+    AddNotice("the checkpoint " + rule + ", so the resumed run keeps doing that");
   }
 
   // The same for a follower run's task: its flip penalty, targets and arena (older checkpoints

@@ -49,8 +49,9 @@ struct TrainOptions {
   double lagrange_lr = 0.05;
   // An Ant flip ends the episode for good, so its transition is stored with terminal mask 0
   // (no bootstrap past it). The reference's mask of 1 assumes that episodes end only on the
-  // time limit, which holds for every robot but the Ant. false: mask 1, as runs trained before
-  // this option did (a resumed run keeps what its checkpoint records).
+  // time limit, which holds for every robot but the Ant. false: as runs trained before this
+  // option did, mask 1, and in the SE-MDP the high-level step a flip cut short is dropped (a
+  // resumed run keeps what its checkpoint records).
   bool flip_is_terminal = true;
   // Follower runs: the task's flip penalty, targets and arena (defaults: the reference's task).
   // The run's one record of them: the task is built from it, checkpoints and evaluations read
