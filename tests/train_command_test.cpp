@@ -61,8 +61,9 @@ TEST(TrainCommand, ResumeBannerShowsTheCheckpointsFlipRule) {
   std::filesystem::remove_all(dir);
 }
 
-// An SE-MDP Ant run without the terminal rule drops the high-level step a flip cuts short (it
-// stores no mask-1 flip), and its banner and a resume's note say that, not the raw rule.
+// An SE-MDP Ant run without the terminal rule drops the high-level step a flip cuts short
+// (KeepHighLevelTransition's test) instead of storing it with mask 1; its banner and a resume's
+// note say that, not the mask-1 wording of the other methods.
 TEST(TrainCommand, SemdpAntRunSaysItDropsTheStepAFlipCutsShort) {
   const std::string dir = TempDir("semdpflip");
   const std::string run = std::string(SEMDP_BINARY) +
