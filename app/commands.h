@@ -19,6 +19,7 @@ int RunTrainFollower(const Args& args);
 int RunExportPolicy(const Args& args);
 int RunSummarizeLog(const Args& args);
 int RunSummarizeFalls(const Args& args);
+int RunCompareEvals(const Args& args);
 int RunView(const Args& args);
 int RunScreenshot(const Args& args);
 int RunRecord(const Args& args);

@@ -24,6 +24,8 @@ const std::vector<CommandEntry>& AllCommands() {
       {"summarize-falls", "how a recording's episodes ended by a fall, and what the loop did then",
        RunSummarizeFalls},
       {"eval", "run the SE-MDP loop for episodes: reward, cost, success", RunEval},
+      {"compare-evals", "two evaluations of the same episodes, episode by episode",
+       RunCompareEvals},
       {"screenshot", "render one frame headless (OSMesa) to a PNG", RunScreenshot},
       {"record", "record an H.264 video headless, with a per-frame JSON sidecar", RunRecord},
       {"bench", "measure speed: bench env | plan | render | sac", RunBench},
