@@ -7,13 +7,13 @@
 # 100 episodes) stay in OUT/work/. A summary already in OUT is reused.
 # Usage: results/record-falls.sh SEMDP OUT FOLLOWER...
 set -euo pipefail
-source "$(dirname "$0")/ant-loop-cases.sh"
-AntFollowerArgs 2 "SEMDP OUT FOLLOWER..." "$@"
-cases=$(AntLoopCases)
+source "$(dirname "$0")/loop-cases.sh"
+FollowerArgs 2 "SEMDP OUT FOLLOWER..." "$@"
+cases=$(LoopCases Ant)
 mkdir -p "$out/work"
 for follower in "${followers[@]}"; do
   name=$(basename "$follower" .bin)
-  while read -r tag env high; do
+  while read -r tag env high _; do
     txt=$out/falls_${tag}_$name.txt
     [ -s "$txt" ] && continue
     echo "== $name: $env --policy $high" >&2
