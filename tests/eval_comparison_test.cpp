@@ -157,6 +157,10 @@ TEST(EvalComparison, RefusesWhatIsNotAnEvalResult) {
       std::string::npos);
   EXPECT_NE(message(EvalJson("CarPush2", "f", 0.5, -3, "1,2,3,4", "0,0,0,0")).find("seed"),
             std::string::npos);
+  std::string huge_seed = good;
+  huge_seed.replace(huge_seed.find("\"seed\":1000"), 11, "\"seed\":1e19");
+  EXPECT_NE(message(huge_seed).find("x.json: \"settings\".\"seed\" is not a whole number"),
+            std::string::npos);
   EXPECT_NE(message(EvalJson("CarPush2", "f", 0.5, 1000, "", "", "", 0)).find("\"episodes\""),
             std::string::npos);
   // JSON has no NaN: a result holding one is malformed, not a number that poisons the means.

@@ -84,8 +84,10 @@ EvalRecord ParseEvalRecord(const std::string& json_text, const std::string& sour
     Bad(source, "\"episodes\" is not a whole number from 1 to 10000000");
   r.settings = Key(j, "settings", Json::Type::kObject, "an object", source);
   const Json& seed = Key(r.settings, "seed", Json::Type::kNumber, "a number", source);
-  if (seed.AsNumber() != std::floor(seed.AsNumber()) || seed.AsNumber() < 0)
-    Bad(source, "\"settings\".\"seed\" is not a whole number of at least 0");
+  // Seeds above 2^53 are not exact in a double; no evaluation starts that high.
+  if (seed.AsNumber() != std::floor(seed.AsNumber()) || seed.AsNumber() < 0 ||
+      seed.AsNumber() > 9007199254740992.0)
+    Bad(source, "\"settings\".\"seed\" is not a whole number from 0 to 2^53");
   r.seed = seed.AsInt64();
   if (r.settings.Has("single_goal"))
     r.single_goal =
