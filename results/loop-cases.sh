@@ -41,9 +41,7 @@ PY
 }
 
 ShippedPolicy() {
-  local p
-  p=$(ls "assets/policies/$1-semdp-9M-seed0.bin") || return 1
-  realpath "$p"
+  realpath -e "assets/policies/$1-semdp-9M-seed0.bin"
 }
 
 LoopCases() {
