@@ -93,6 +93,17 @@ TEST(EvalComparison, PairsEpisodesListsChangesAndCountsEarlyEnds) {
   const EvalRecord old =
       ParseEvalRecord(EvalJson("AntPush1", "f1.bin", 0.5, 1000, "1,2,3,4", "0,1,0,0"), "old");
   EXPECT_FALSE(CompareEvals(old, b, 1000).has_early_ends);
+  // Every episode ran its 1000 steps in both (a Car, say): one line says none ended early.
+  const EvalRecord full = ParseEvalRecord(
+      EvalJson("AntPush1", "f1.bin", 0.5, 1000, "1,2,3,4", "0,1,0,0", "1000,1000,1000,1000"),
+      "full");
+  const EvalComparison none = CompareEvals(full, full, 1000);
+  ASSERT_TRUE(none.has_early_ends);
+  EXPECT_EQ(none.early_a + none.early_b, 0);
+  const std::string none_text = EvalComparisonText(none, full, full);
+  EXPECT_NE(none_text.find("ended early: none in A or B\n"), std::string::npos) << none_text;
+  EXPECT_EQ(none_text.find("points"), std::string::npos) << none_text;
+  EXPECT_EQ(EvalComparisonJson(none, full, full).Get("ended_early_b").AsNumber(), 0);
   // The same result against itself: nothing changed, every difference zero.
   const EvalComparison same = CompareEvals(a, a, 1000);
   EXPECT_TRUE(same.changes.empty());
