@@ -181,13 +181,15 @@ std::string EvalComparisonText(const EvalComparison& c, const EvalRecord& a, con
   };
   line("reward", c.reward_a, c.reward_b, c.reward, 3);
   line("cost", c.cost_a, c.cost_b, c.cost, 3);
-  if (c.has_early_ends && c.early_a == 0 && c.early_b == 0) {
-    // Most robots cannot end an episode early; one line says so without a row of zeros.
-    out << "ended early: none in A or B\n";
-  } else if (c.has_early_ends) {
-    out << "ended early: A " << c.early_a << ", B " << c.early_b << " of " << c.episodes
-        << ", B - A " << Fixed(100 * c.early.mean, 1, true) << " points (standard error "
-        << Fixed(100 * c.early.se, 1) << ")\n";
+  if (c.has_early_ends) {
+    if (c.early_a == 0 && c.early_b == 0) {
+      // Most robots cannot end an episode early; one line says so without a row of zeros.
+      out << "ended early: none in A or B\n";
+    } else {
+      out << "ended early: A " << c.early_a << ", B " << c.early_b << " of " << c.episodes
+          << ", B - A " << Fixed(100 * c.early.mean, 1, true) << " points (standard error "
+          << Fixed(100 * c.early.se, 1) << ")\n";
+    }
   }
   return out.str();
 }
