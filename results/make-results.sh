@@ -4,8 +4,8 @@
 # 1000-step episodes with new goals, 100 episodes from seed 1000), eval_fixed_lambda.json (the
 # training's single lambda round), eval_truth.json (Table V's w/ gt, for the environments the
 # paper ran it on), eps_sweep.csv/png (Fig. 7); then results/table4.csv, one row per policy and
-# one per environment over its seeds (mean of the seeds' means, their spread), beside the paper's
-# numbers in results/paper.csv.
+# one per environment and follower over its seeds (mean of the seeds' means, their spread), beside
+# the paper's numbers in results/paper.csv.
 # Usage: results/make-results.sh [path/to/semdp] [NAME-filter]   (default: build/semdp, all)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -35,32 +35,34 @@ paper = {r["env"]: {k: num(v) for k, v in r.items() if k != "env"}
          for r in csv.DictReader(open("results/paper.csv"))}
 def mean_of(js, key):
     return statistics.mean(j[key] for j in js) if js else nan
-rows, by_env = [], {}
+rows, by_group = [], {}
 for path in sorted(glob.glob("results/*-semdp-*/eval_lidar.json")):
     lidar = json.load(open(path))
     name = os.path.basename(os.path.dirname(path))
     truth_path = os.path.join(os.path.dirname(path), "eval_truth.json")
     truth = json.load(open(truth_path)) if os.path.exists(truth_path) else None
     rows.append((lidar["env"], name, [lidar], [truth] if truth else []))
-    by_env.setdefault(lidar["env"], []).append((lidar, truth))
+    # Seeds are pooled only when they share the follower: another follower is another method.
+    by_group.setdefault((lidar["env"], lidar["follower"]), []).append((lidar, truth))
 with open("results/table4.csv.partial", "w") as f:
-    f.write("env,policy,seeds,reward_mean,reward_std,reward_se,cost_mean,success_rate,paper_reward,"
-            "paper_cost,reward_minus_paper,cost_minus_paper,gt_reward_mean,gt_cost_mean,paper_gt_reward,"
-            "paper_gt_cost\n")
+    f.write("env,policy,follower,seeds,reward_mean,reward_std,reward_se,cost_mean,success_rate,"
+            "paper_reward,paper_cost,reward_minus_paper,cost_minus_paper,gt_reward_mean,"
+            "gt_cost_mean,paper_gt_reward,paper_gt_cost\n")
     # spread: over the episodes (one policy) or the seeds' means; se: the standard error of the
     # row's mean (sample standard deviation over sqrt(n) of the same values).
     def line(env, policy, lidars, truths, spread, se):
         p = paper.get(env, {})
         pr, pc = p.get("semdp_reward", nan), p.get("semdp_cost", nan)
         r, c = mean_of(lidars, "reward_mean"), mean_of(lidars, "cost_mean")
-        f.write(f"{env},{policy},{len(lidars)},{r:.4f},{spread:.4f},{se:.4f},{c:.4f},"
+        f.write(f"{env},{policy},{lidars[0]['follower']},{len(lidars)},{r:.4f},{spread:.4f},"
+                f"{se:.4f},{c:.4f},"
                 f"{mean_of(lidars, 'success_rate'):.3f},{pr},{pc},{r - pr:.4f},{c - pc:.4f},"
                 f"{mean_of(truths, 'reward_mean'):.4f},{mean_of(truths, 'cost_mean'):.4f},"
                 f"{p.get('tableV_gt_reward', nan)},{p.get('tableV_gt_cost', nan)}\n")
     se = lambda v: statistics.stdev(v) / len(v) ** 0.5 if len(v) > 1 else 0.0
     for env, name, lidars, truths in rows:  # the spread over episodes
         line(env, name, lidars, truths, lidars[0]["reward_std"], se(lidars[0]["rewards"]))
-    for env, pairs in sorted(by_env.items()):
+    for (env, _), pairs in sorted(by_group.items()):
         if len(pairs) < 2: continue
         lidars = [l for l, _ in pairs]
         truths = [t for _, t in pairs if t]  # the spread over seeds
