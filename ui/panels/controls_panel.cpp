@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cfloat>
 #include <cstdio>
 #include <filesystem>
 
@@ -91,7 +92,12 @@ void PolicySection(const PanelData& d, PanelRequests* out) {
   const std::string preview = current >= 0 && labelled
                                   ? d.policy_labels[current]
                                   : std::filesystem::path(d.policy_name).filename().string();
-  if (ImGui::BeginCombo("subgoals", preview.c_str())) {
+  // The whole column's width: policy file names differ at their end (seed0, seed1), which a
+  // labelled combo cut off. The section's header names it; hovering shows the full path.
+  ImGui::SetNextItemWidth(-FLT_MIN);
+  const bool open = ImGui::BeginCombo("##subgoals", preview.c_str());
+  if (!open && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", d.policy_name.c_str());
+  if (open) {
     for (size_t i = 0; labelled && i < d.policy_choices.size(); ++i)
       if (ImGui::Selectable(d.policy_labels[i].c_str(), static_cast<int>(i) == current))
         out->policy = d.policy_choices[i];
