@@ -12,6 +12,7 @@
 
 #include "engine/core/error.h"
 #include "engine/core/files.h"
+#include "engine/learn/checkpoint.h"
 #include "engine/learn/learned_follower.h"
 #include "engine/learn/sac_policies.h"
 #include "test_util.h"
@@ -246,6 +247,51 @@ TEST(ViewerSession, SwitchingEnvironmentBuildsFirstAndABadNameChangesNothing) {
   ASSERT_NE(at, choices.end());
   EXPECT_EQ(s.policy_labels()[at - choices.begin()], "MassPush1-semdp-9M-seed0.bin");
   EXPECT_EQ(std::vector<std::string>(choices.begin(), choices.begin() + 3), builtin);
+}
+
+// A trained policy picked in the session runs with the follower it was trained with (its
+// recorded extra.follower, as eval uses it); a built-in policy keeps the follower in use; a
+// follower the user chose (--follower, or an edit in the panel) stays, whatever is picked.
+TEST(ViewerSession, APickedPolicyBringsItsRecordedFollowerUnlessTheUserChoseOne) {
+  const std::string push = AssetPath("policies/CarPush2-semdp-push-9M-seed0.bin");
+  const std::string plain = AssetPath("policies/CarPush2-semdp-9M-seed0.bin");
+  // What each policy records, read from the files themselves.
+  const auto recorded = [](const std::string& policy) {
+    return learn::RecordedFollowerOf(learn::ReadCheckpointHeader(policy));
+  };
+  const std::string push_follower = std::filesystem::path(recorded(push).name).filename().string();
+  const std::string plain_follower =
+      std::filesystem::path(recorded(plain).name).filename().string();
+  ASSERT_NE(push_follower, plain_follower);
+  const auto learned = [](const std::string& file) { return "learned (" + file + ")"; };
+
+  ViewerSession s(Config("CarPush2", 1000));
+  EXPECT_EQ(s.loop().follower_path, "");
+  const std::string analytic = s.runner().follower_name();
+  s.SwitchPolicy(push);
+  Frame(&s);
+  EXPECT_EQ(s.runner().follower_name(), learned(push_follower));
+  s.SwitchPolicy(plain);
+  Frame(&s);
+  EXPECT_EQ(s.runner().follower_name(), learned(plain_follower));
+  s.SwitchPolicy("scripted");
+  EXPECT_EQ(s.runner().follower_name(), learned(plain_follower));
+  // The panel's "analytic" button: the user's choice, kept when a policy is picked.
+  LoopSettings edited = s.loop();
+  edited.follower_path = "";
+  s.SetLoop(edited);
+  EXPECT_EQ(s.runner().follower_name(), analytic);
+  s.SwitchPolicy(push);
+  Frame(&s);
+  EXPECT_EQ(s.runner().follower_name(), analytic);
+
+  SessionConfig pinned = Config("CarPush2", 1000);
+  pinned.loop.follower_path = recorded(plain).found;
+  pinned.follower_pinned = true;
+  ViewerSession p(pinned);
+  p.SwitchPolicy(push);
+  Frame(&p);
+  EXPECT_EQ(p.runner().follower_name(), learned(plain_follower));
 }
 
 TEST(PersistedSettings, RoundTripsAndToleratesOldOrCorruptFiles) {

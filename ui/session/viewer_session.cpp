@@ -8,8 +8,10 @@
 #include "engine/core/error.h"
 #include "engine/core/files.h"
 #include "engine/env/env_spec.h"
+#include "engine/learn/checkpoint.h"
 #include "engine/learn/learned_follower.h"
 #include "engine/learn/sac_policies.h"
+#include "engine/learn/trainer.h"
 #include "engine/loop/loop_controls.h"
 
 namespace semdp::ui {
@@ -33,12 +35,25 @@ bool IsBuiltinPolicy(const std::string& name) {
   return name == "mouse" || name == "scripted" || name == "random";
 }
 
+// The follower to run `policy` with: an SE-MDP checkpoint's recorded one (throws when it is not
+// here), else `current` (a built-in policy, or a checkpoint from before followers were recorded,
+// keeps the follower in use).
+std::string FollowerForPolicy(const std::string& policy, const std::string& current) {
+  if (IsBuiltinPolicy(policy)) return current;
+  const Json h = learn::ReadCheckpointHeader(policy);
+  if (h.Get("method").AsString() != learn::MethodName(learn::Method::kSemdp)) return current;
+  const learn::RecordedFollower recorded = learn::RecordedFollowerOf(h);
+  if (!recorded.recorded) return current;
+  return learn::RecordedFollowerPath(recorded, policy, "a follower in the Follower panel");
+}
+
 }  // namespace
 
 ViewerSession::ViewerSession(const SessionConfig& config)
     : env_(std::make_unique<Env>(ParseEnvName(config.env))),
       mouse_policy_(std::make_unique<MousePolicy>()),
       loop_(config.loop),
+      follower_pinned_(config.follower_pinned),
       seed_(config.seed) {
   loop_.load_follower = learn::LoadLearnedFollower;
   // The Ant has no analytic follower: refuse it at once when none is shipped either.
@@ -141,11 +156,16 @@ void ViewerSession::SwitchPolicy(const std::string& name) {
   // Built first and swapped in only when complete: a bad name or file changes nothing.
   std::unique_ptr<SubgoalPolicy> made;
   if (name != "mouse") made = learn::MakeAnySubgoalPolicy(name, seed_, env_->name());
+  // A trained policy acts as it was trained: with its recorded follower, unless the user chose
+  // one.
+  LoopSettings loop = loop_;
+  if (!follower_pinned_) loop.follower_path = FollowerForPolicy(name, loop_.follower_path);
   auto runner =
-      std::make_unique<SemdpRunner>(env_.get(), made ? made.get() : mouse_policy_.get(), loop_);
+      std::make_unique<SemdpRunner>(env_.get(), made ? made.get() : mouse_policy_.get(), loop);
   const bool had = runner_ != nullptr;
   DropPlan();
   runner_ = std::move(runner);  // the old runner goes first: it points at the old policy
+  loop_ = std::move(loop);
   if (made) policy_ = std::move(made);
   AdoptPolicyName(name);
   if (had) RequestPlan(true);
@@ -269,6 +289,7 @@ void ViewerSession::SetLoop(const LoopSettings& loop) {
   LoopSettings next = loop;
   next.load_follower = learn::LoadLearnedFollower;
   runner_->set_settings(next);  // throws for a bad follower: nothing changed
+  if (next.follower_path != loop_.follower_path) follower_pinned_ = true;
   loop_ = std::move(next);
   if (runner_->has_plan() || pending_id_ != 0) RequestPlan(false);
 }

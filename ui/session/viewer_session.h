@@ -27,6 +27,9 @@ struct SessionConfig {
   uint64_t seed = 0;
   std::string policy = "scripted";  // mouse | scripted | random | a checkpoint
   LoopSettings loop;                // its load_follower is set by the session
+  // loop.follower_path was chosen by the user (--follower): a checkpoint's recorded follower
+  // does not replace it. Editing the follower in the panel pins it too.
+  bool follower_pinned = false;
 };
 
 // What a mouse drag on the floor is doing.
@@ -136,6 +139,7 @@ class ViewerSession {
   std::unique_ptr<MousePolicy> mouse_policy_;
   std::unique_ptr<SemdpRunner> runner_;
   LoopSettings loop_;
+  bool follower_pinned_ = false;  // SessionConfig::follower_pinned, or set by a panel edit
   std::string policy_name_;
   std::string checkpoint_;                     // a trained policy given by path
   std::vector<std::string> policy_choices_;    // updated by AdoptPolicyName

@@ -119,6 +119,7 @@ int Run(int argc, char** argv) {
   config.quality = cmd.Has("quality");
   app::ParseLoopOptions(cmd, &config.session.loop);
   app::UseCheckpointFollower(settings.policy, &config.session.loop);
+  config.session.follower_pinned = cmd.Has("follower");
   // The Ant has no analytic follower: refuse it at once when none is shipped either.
   learn::ResolveFollowerPath(ParseEnvName(config.session.env).robot,
                              config.session.loop.follower_path, AssetPath("policies"));
