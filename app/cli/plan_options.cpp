@@ -83,12 +83,19 @@ void NoteOtherPhysics(const std::string& path) {
   if (!note.empty()) std::fprintf(stderr, "note: %s\n", note.c_str());
 }
 
-void UseCheckpointFollower(const std::string& policy, LoopSettings* choice) {
-  if (policy.empty() || !std::filesystem::is_regular_file(policy)) return;
+std::optional<learn::RecordedFollower> CheckpointFollower(const std::string& policy) {
+  if (policy.empty() || !std::filesystem::is_regular_file(policy)) return std::nullopt;
   const Json h = learn::ReadCheckpointHeader(policy);
-  if (h.Get("method").AsString() != learn::MethodName(learn::Method::kSemdp)) return;
-  const learn::RecordedFollower recorded = learn::RecordedFollowerOf(h);
-  if (!recorded.recorded) return;
+  if (h.Get("method").AsString() != learn::MethodName(learn::Method::kSemdp)) return std::nullopt;
+  learn::RecordedFollower recorded = learn::RecordedFollowerOf(h);
+  if (!recorded.recorded) return std::nullopt;
+  return recorded;
+}
+
+void UseCheckpointFollower(const std::string& policy, LoopSettings* choice) {
+  const std::optional<learn::RecordedFollower> has = CheckpointFollower(policy);
+  if (!has) return;
+  const learn::RecordedFollower& recorded = *has;
   if (!choice->follower_path.empty()) {
     std::error_code ec;
     if (recorded.found.empty() ||

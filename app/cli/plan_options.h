@@ -1,10 +1,12 @@
 // The planner options shared by `plan`, `bench plan` and the rendering commands.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "app/cli/cli.h"
+#include "engine/learn/checkpoint.h"
 #include "engine/loop/semdp_runner.h"
 #include "engine/loop/tracking_point.h"
 #include "engine/planner/obstacle_points.h"
@@ -28,6 +30,10 @@ void ParseLoopOptions(const cli::Command& cmd, LoopSettings* loop);
 // file name in assets/policies); an explicit --follower still wins, with a note when it is not
 // the recorded one. Throws semdp::Error (bad input) when the recorded follower is nowhere.
 void UseCheckpointFollower(const std::string& policy, LoopSettings* loop);
+
+// What the SE-MDP checkpoint at `policy` records of its follower; nullopt when `policy` is not a
+// file, not an SE-MDP checkpoint, or from before followers were recorded.
+std::optional<learn::RecordedFollower> CheckpointFollower(const std::string& policy);
 
 // Prints a note on stderr when the checkpoint at `path` was trained on other dynamics than this
 // build's (see kPhysicsId); nothing for names that are not files (scripted, random, ...).

@@ -2,16 +2,16 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <optional>
 
 #include "app/cli/cli.h"
+#include "app/cli/plan_options.h"
 #include "engine/core/clock.h"
 #include "engine/core/error.h"
 #include "engine/core/files.h"
 #include "engine/env/env_spec.h"
-#include "engine/learn/checkpoint.h"
 #include "engine/learn/learned_follower.h"
 #include "engine/learn/sac_policies.h"
-#include "engine/learn/trainer.h"
 #include "engine/loop/loop_controls.h"
 
 namespace semdp::ui {
@@ -40,11 +40,9 @@ bool IsBuiltinPolicy(const std::string& name) {
 // keeps the follower in use).
 std::string FollowerForPolicy(const std::string& policy, const std::string& current) {
   if (IsBuiltinPolicy(policy)) return current;
-  const Json h = learn::ReadCheckpointHeader(policy);
-  if (h.Get("method").AsString() != learn::MethodName(learn::Method::kSemdp)) return current;
-  const learn::RecordedFollower recorded = learn::RecordedFollowerOf(h);
-  if (!recorded.recorded) return current;
-  return learn::RecordedFollowerPath(recorded, policy, "a follower in the Follower panel");
+  const std::optional<learn::RecordedFollower> recorded = app::CheckpointFollower(policy);
+  if (!recorded) return current;
+  return learn::RecordedFollowerPath(*recorded, policy, "a follower in the Follower panel");
 }
 
 }  // namespace
