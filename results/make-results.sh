@@ -48,26 +48,28 @@ with open("results/table4.csv.partial", "w") as f:
     f.write("env,policy,follower,seeds,reward_mean,reward_std,reward_se,cost_mean,success_rate,"
             "paper_reward,paper_cost,reward_minus_paper,cost_minus_paper,gt_reward_mean,"
             "gt_cost_mean,paper_gt_reward,paper_gt_cost\n")
-    # spread: over the episodes (one policy) or the seeds' means; se: the standard error of the
-    # row's mean (sample standard deviation over sqrt(n) of the same values).
-    def line(env, policy, lidars, truths, spread, se):
+    # spread: over the episodes (one policy) or the seeds' means; reward_se: the standard error
+    # of the row's mean (sample standard deviation over sqrt(n) of the same values).
+    def line(env, policy, lidars, truths, spread, reward_se):
         p = paper.get(env, {})
         pr, pc = p.get("semdp_reward", nan), p.get("semdp_cost", nan)
         r, c = mean_of(lidars, "reward_mean"), mean_of(lidars, "cost_mean")
         f.write(f"{env},{policy},{lidars[0]['follower']},{len(lidars)},{r:.4f},{spread:.4f},"
-                f"{se:.4f},{c:.4f},"
+                f"{reward_se:.4f},{c:.4f},"
                 f"{mean_of(lidars, 'success_rate'):.3f},{pr},{pc},{r - pr:.4f},{c - pc:.4f},"
                 f"{mean_of(truths, 'reward_mean'):.4f},{mean_of(truths, 'cost_mean'):.4f},"
                 f"{p.get('tableV_gt_reward', nan)},{p.get('tableV_gt_cost', nan)}\n")
-    se = lambda v: statistics.stdev(v) / len(v) ** 0.5 if len(v) > 1 else 0.0
+    standard_error = lambda v: statistics.stdev(v) / len(v) ** 0.5 if len(v) > 1 else 0.0
     for env, name, lidars, truths in rows:  # the spread over episodes
-        line(env, name, lidars, truths, lidars[0]["reward_std"], se(lidars[0]["rewards"]))
+        line(env, name, lidars, truths, lidars[0]["reward_std"],
+             standard_error(lidars[0]["rewards"]))
     for (env, _), pairs in sorted(by_group.items()):
         if len(pairs) < 2: continue
         lidars = [l for l, _ in pairs]
-        truths = [t for _, t in pairs if t]  # the spread over seeds
-        means = [l["reward_mean"] for l in lidars]
-        line(env, "mean over seeds", lidars, truths, statistics.pstdev(means), se(means))
+        truths = [t for _, t in pairs if t]
+        means = [l["reward_mean"] for l in lidars]  # the spread over seeds
+        line(env, "mean over seeds", lidars, truths, statistics.pstdev(means),
+             standard_error(means))
 os.replace("results/table4.csv.partial", "results/table4.csv")
 print("wrote results/table4.csv")
 PY
