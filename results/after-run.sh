@@ -27,7 +27,8 @@ shift 3
 [[ $name =~ ^([A-Za-z]+[0-9])-semdp-[A-Za-z0-9.-]+-seed[0-9]+$ ]] ||
   fail "NAME must be ENV-semdp-TAG-seedN (for instance CarPush2-semdp-push-9M-seed3): $name"
 env=${BASH_REMATCH[1]}
-"$semdp" envs | grep -qw -- "$env" || fail "unknown environment in NAME: $env"
+envs=$("$semdp" envs) || { echo "after-run.sh: $semdp envs failed" >&2; exit 1; }
+grep -qw -- "$env" <<< "$envs" || fail "unknown environment in NAME: $env"
 for base in "$@"; do
   [[ -f $base ]] || fail "no baseline evaluation: $base"
   python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); assert j["episodes"] in (100, 500)' \
