@@ -29,10 +29,13 @@ shift 3
 env=${BASH_REMATCH[1]}
 envs=$("$semdp" envs) || { echo "after-run.sh: $semdp envs failed" >&2; exit 1; }
 grep -qw -- "$env" <<< "$envs" || fail "unknown environment in NAME: $env"
-for base in "$@"; do
+bases=("$@") counts=()  # each baseline's episode count, read once
+for base in "${bases[@]}"; do
   [[ -f $base ]] || fail "no baseline evaluation: $base"
-  python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); assert j["episodes"] in (100, 500)' \
-    "$base" 2> /dev/null || fail "not a 100- or 500-episode semdp eval --json result: $base"
+  count=$(python3 -c 'import json,sys; n=json.load(open(sys.argv[1]))["episodes"]
+assert n in (100, 500); print(n)' "$base" 2> /dev/null) ||
+    fail "not a 100- or 500-episode semdp eval --json result: $base"
+  counts+=("$count")
 done
 
 if ((wait_run)); then
@@ -67,8 +70,8 @@ print("== the 100 episodes are the first 100 of the 500" if same else
       "after-run.sh: the 100 episodes differ from the first 100 of the 500", file=sys.stderr)
 sys.exit(0 if same else 1)
 PY
-for base in "$@"; do
-  count=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["episodes"])' "$base")
+for i in "${!counts[@]}"; do
+  base=${bases[i]} count=${counts[i]}
   new=$out/eval_lidar.json
   [[ $count == 500 ]] && new=$out/eval_lidar_500.json
   tag=$(basename "$(dirname "$base")")
