@@ -24,9 +24,9 @@ semdp=$1 run=${2%/} name=$3
 shift 3
 [[ -x $semdp && -f $semdp ]] || fail "not an executable: $semdp"
 [[ -d $run ]] || fail "no run folder: $run"
-[[ $name =~ ^([A-Za-z]+[0-9])-semdp-[A-Za-z0-9.-]+-seed[0-9]+$ ]] ||
+[[ $name =~ ^([A-Za-z]+[0-9])-semdp-[A-Za-z0-9.-]+-seed([0-9]+)$ ]] ||
   fail "NAME must be ENV-semdp-TAG-seedN (for instance CarPush2-semdp-push-9M-seed3): $name"
-env=${BASH_REMATCH[1]}
+env=${BASH_REMATCH[1]} seed=${BASH_REMATCH[2]}
 envs=$("$semdp" envs) || { echo "after-run.sh: $semdp envs failed" >&2; exit 1; }
 grep -qw -- "$env" <<< "$envs" || fail "unknown environment in NAME: $env"
 bases=("$@") counts=()  # each baseline's episode count, read once
@@ -44,7 +44,11 @@ if ((wait_run)); then
 fi
 checkpoint=$run/checkpoint.bin
 [[ -f $checkpoint ]] || { echo "after-run.sh: no checkpoint: $checkpoint" >&2; exit 1; }
-steps=$(head -c 2000 "$checkpoint" | grep -ao '"env_steps":[0-9]*' | head -1 | cut -d: -f2)
+header=$(head -c 2000 "$checkpoint" | tr -c '[:print:]' '\n')
+# Before anything is written: the run must be the one NAME says.
+grep -q "\"env\":\"$env\"" <<< "$header" || fail "$checkpoint is not a $env checkpoint (NAME: $name)"
+grep -q "\"seed\":$seed," <<< "$header" || fail "$checkpoint was not trained with seed $seed (NAME: $name)"
+steps=$(grep -o '"env_steps":[0-9]*' <<< "$header" | head -1 | cut -d: -f2)
 echo "== $name from $checkpoint (${steps:-?} env steps), $(date '+%F %T')"
 
 out=results/$name
