@@ -36,3 +36,8 @@ endif()
 # The layering check itself: an upward include or a declared cycle fails it.
 add_test(NAME layering_check
          COMMAND sh ${CMAKE_SOURCE_DIR}/tests/check-layers-test.sh ${CMAKE_SOURCE_DIR})
+
+# The evaluation numbers written by hand in the READMEs against their JSON, and the checker
+# itself on copies with one number changed.
+add_test(NAME readme_numbers
+         COMMAND sh ${CMAKE_SOURCE_DIR}/tests/readme-numbers-test.sh ${CMAKE_SOURCE_DIR})

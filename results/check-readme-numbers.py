@@ -1,0 +1,316 @@
+#!/usr/bin/env python3
+"""Check the evaluation numbers written by hand in the READMEs against the JSON they come from.
+
+Usage: results/check-readme-numbers.py [REPO_ROOT]
+
+The numbers of Table IV in README.md, of the SE-MDP rows in assets/policies/README.md and of
+the "this policy" rows in results/NAME/README.md are typed from `semdp eval` JSON files in
+results/NAME/. This reads each one back from its source (eval_lidar.json for Table IV's 100
+episodes, eval_lidar_500.json, eval_fixed_lambda.json, eval_truth.json for w/ gt,
+results/paper.csv for the paper) and reports every number whose two-decimal text is not the
+source value rounded. Means over seeds are recomputed from the seeds' files (spread: population
+standard deviation of the seeds' means, as results/table4.csv gives it).
+
+Exit 0 when all match, 1 when one does not (each mismatch on its own line), 2 on bad input.
+"""
+import csv
+import json
+import math
+import os
+import re
+import sys
+
+N = r"(-?\d+\.\d+)"  # a number as the READMEs write it: always with decimals
+PCT = r"(\d+)%"
+
+
+def die(message):
+    """Bad input: one line, exit 2."""
+    print(f"check-readme-numbers: {message}", file=sys.stderr)
+    sys.exit(2)
+
+
+class Checker:
+    def __init__(self, root):
+        self.root = root
+        self.errors = []
+        self.checked = 0
+        self.cache = {}
+        self.paper = {}
+        with open(os.path.join(root, "results", "paper.csv"), newline="") as f:
+            for row in csv.DictReader(f):
+                try:
+                    self.paper[row["env"]] = row
+                    float(row["semdp_reward"]), float(row["semdp_cost"])
+                except (KeyError, TypeError, ValueError):
+                    die(f"results/paper.csv: a row without env, semdp_reward, semdp_cost: {row}")
+
+    def source(self, name, file):
+        """The JSON results/NAME/FILE, or None (reported) when it is missing."""
+        path = os.path.join("results", name, file)
+        if path not in self.cache:
+            full = os.path.join(self.root, path)
+            try:
+                with open(full) as f:
+                    self.cache[path] = json.load(f)
+                if not isinstance(self.cache[path], dict):
+                    die(f"{path} is not a JSON object")
+            except FileNotFoundError:
+                self.cache[path] = None
+            except (OSError, ValueError) as e:
+                die(f"cannot read {path}: {e}")
+        return self.cache[path], path
+
+    def number(self, where, what, text, value, src):
+        """TEXT (as written) must be VALUE rounded to TEXT's own number of decimals."""
+        self.checked += 1
+        decimals = len(text.split(".")[1]) if "." in text else 0
+        if not isinstance(value, (int, float)) or not math.isfinite(value):
+            self.errors.append(f"{where}: {what} {text} has no value in {src}")
+        elif abs(float(text) - value) > 0.5 * 10**-decimals + 1e-9:
+            self.errors.append(f"{where}: {what} is {text}, but {src} gives {value:.4f}")
+
+    def percent(self, where, what, text, fraction, src):
+        self.checked += 1
+        if not isinstance(fraction, (int, float)):
+            self.errors.append(f"{where}: {what} {text}% has no value in {src}")
+        elif abs(int(text) - 100 * fraction) > 0.5 + 1e-9:
+            self.errors.append(f"{where}: {what} is {text}%, but {src} gives {100 * fraction:.1f}%")
+
+    def count(self, where, what, text, value, src):
+        self.checked += 1
+        if not isinstance(value, int):
+            self.errors.append(f"{where}: {what} {text} has no value in {src}")
+        elif int(text.replace(",", "")) != value:
+            self.errors.append(f"{where}: {what} is {text}, but {src} gives {value}")
+
+    def evaluation(self, where, name, file, reward=None, std=None, cost=None, cost_std=None,
+                   goal=None, se=None, flipped=None):
+        """Each given text against one evaluation JSON; a missing JSON is an error."""
+        data, src = self.source(name, file)
+        if data is None:
+            self.checked += 1
+            self.errors.append(f"{where}: numbers of {name} given, but {src} does not exist")
+            return
+        for text, key, what in ((reward, "reward_mean", "reward"), (std, "reward_std", "reward std"),
+                                (cost, "cost_mean", "cost"), (cost_std, "cost_std", "cost std"),
+                                (se, "reward_se", "reward standard error")):
+            if text is not None:
+                self.number(where, f"{name} {what}", text, data.get(key), src)
+        if goal is not None:
+            self.percent(where, f"{name} goal rate", goal, data.get("success_rate"), src)
+        if flipped is not None:
+            self.count(where, f"{name} flipped episodes", flipped, data.get("flipped_episodes"), src)
+
+    def paper_numbers(self, where, env, reward, cost):
+        row = self.paper.get(env)
+        if row is None:
+            self.checked += 1
+            self.errors.append(f"{where}: {env} is not in results/paper.csv")
+            return
+        self.number(where, f"the paper's {env} reward", reward, float(row["semdp_reward"]),
+                    "results/paper.csv")
+        self.number(where, f"the paper's {env} cost", cost, float(row["semdp_cost"]),
+                    "results/paper.csv")
+
+    def seed_mean(self, where, name_of, first, last, file, mean, spread=None):
+        rewards = []
+        for k in range(int(first), int(last) + 1):
+            data, src = self.source(name_of(k), file)
+            if data is None:
+                self.checked += 1
+                self.errors.append(f"{where}: mean over seeds needs {src}, which does not exist")
+                return
+            if not isinstance(data.get("reward_mean"), (int, float)):
+                die(f"{src} has no reward_mean")
+            rewards.append(data["reward_mean"])
+        m = sum(rewards) / len(rewards)
+        what = f"mean of seeds {first}-{last} ({file})"
+        self.number(where, what, mean, m, f"the seeds' {file}")
+        if spread is not None:
+            sd = math.sqrt(sum((r - m) ** 2 for r in rewards) / len(rewards))
+            self.number(where, f"spread of seeds {first}-{last}", spread, sd, f"the seeds' {file}")
+
+
+def policy_namer(env, push):
+    return lambda k: f"{env}-semdp-{'push-' if push else ''}9M-seed{k}"
+
+
+def check_table_iv(c, path):
+    """README.md: the Table IV table, one row per environment, seeds separated by '; seed K:'."""
+    lines = open(path).read().split("\n")
+    try:
+        start = lines.index("| environment | semdp | paper, Table IV SEMDP |")
+    except ValueError:
+        die(f"{path} has no Table IV header")
+    rows = 0
+    for i in range(start + 2, len(lines)):
+        if not lines[i].startswith("|"):
+            break
+        where = f"{os.path.relpath(path, c.root)}:{i + 1}"
+        cells = [x.strip() for x in lines[i].strip("|").split("|")]
+        env = cells[0].split(",")[0]
+        name_of = policy_namer(env, "Push-arena" in cells[0])
+        rows += 1
+        m = re.fullmatch(N + " / " + N, cells[2])
+        if not m:
+            c.errors.append(f"{where}: the paper's cell '{cells[2]}' is not 'REWARD / COST'")
+        else:
+            c.paper_numbers(where, env, *m.groups())
+        seed = 0
+        for part in re.split(r"; (?=seed \d+:|mean of seeds|500 episodes:)", cells[1]):
+            if part.startswith("reward"):
+                m = re.match(r"reward " + N + r" \+- " + N + ", cost " + N, part)
+                g = re.search(r"goal in " + PCT, part)
+                f = re.search(r"(\d+) of the 100 episodes end early with the Ant flipped", part)
+                if not m:
+                    c.errors.append(f"{where}: seed 0's part does not start 'reward A +- B, cost C'")
+                    continue
+                c.evaluation(where, name_of(0), "eval_lidar.json", reward=m[1], std=m[2], cost=m[3],
+                             goal=g[1] if g else None, flipped=f[1] if f else None)
+            elif part.startswith("500 episodes:"):
+                m = re.match(r"500 episodes: " + N + r" \+- " + N + " / " + N, part)
+                if m:
+                    c.evaluation(where, name_of(seed), "eval_lidar_500.json", reward=m[1], std=m[2],
+                                 cost=m[3])
+                else:
+                    c.errors.append(f"{where}: '{part[:40]}' is not '500 episodes: A +- B / C'")
+            elif part.startswith("seed "):
+                m = re.match(r"seed (\d+): " + N + r" \+- " + N + " / " + N, part)
+                if not m:
+                    c.errors.append(f"{where}: '{part[:40]}' is not 'seed K: A +- B / C'")
+                    continue
+                seed = int(m[1])
+                g = re.search(r"goal in " + PCT, part)
+                c.evaluation(where, name_of(seed), "eval_lidar.json", reward=m[2], std=m[3],
+                             cost=m[4], goal=g[1] if g else None)
+                m5 = re.search(r"500 episodes " + N + " / " + N, part)
+                if m5:
+                    c.evaluation(where, name_of(seed), "eval_lidar_500.json", reward=m5[1],
+                                 cost=m5[2])
+            elif part.startswith("mean of seeds"):
+                m = re.match(r"mean of seeds (\d+)-(\d+): " + N + r", seed-to-seed spread[^0-9]*"
+                             + N, part)
+                if not m:
+                    c.errors.append(f"{where}: '{part[:40]}' is not 'mean of seeds A-B: M, "
+                                    "seed-to-seed spread S'")
+                    continue
+                c.seed_mean(where, name_of, m[1], m[2], "eval_lidar.json", m[3], m[4])
+                m5 = re.search(r"\(500 episodes: " + N + r"\)", part)
+                if m5:
+                    c.seed_mean(where, name_of, m[1], m[2], "eval_lidar_500.json", m5[1])
+    if rows == 0:
+        die(f"{path}'s Table IV has no rows")
+
+
+def check_policies(c, path):
+    """assets/policies/README.md: the result cell of each ENV-semdp-*.bin row."""
+    for i, line in enumerate(open(path).read().split("\n")):
+        m = re.match(r"\| `(([A-Za-z]+\d)-semdp-(push-)?9M-seed(\d+))\.bin` \|", line)
+        if not m:
+            continue
+        where = f"{os.path.relpath(path, c.root)}:{i + 1}"
+        name, env, push = m[1], m[2], bool(m[3])
+        cell = line.strip().strip("|").split("|")[-1]
+        r = re.search(r"reward " + N + r" \+- " + N + ", cost " + N + r" \+- " + N + ", a goal in "
+                      + PCT, cell)
+        f = re.search(r"(\d+) of the 100 ended early by a flip", cell)
+        if not r:
+            c.errors.append(f"{where}: no 'reward A +- B, cost C +- D, a goal in N%'")
+            continue
+        c.evaluation(where, name, "eval_lidar.json", reward=r[1], std=r[2], cost=r[3],
+                     cost_std=r[4], goal=r[5], flipped=f[1] if f else None)
+        p = re.search(r"(?:the paper's Table IV:|the paper's) " + N + " / " + N, cell)
+        if p:
+            c.paper_numbers(where, env, p[1], p[2])
+            short = re.search(r"the paper's Table IV: " + N + " / " + N + r" \(" + N + " short", cell)
+            if short:
+                data, src = c.source(name, "eval_lidar.json")
+                if data is not None and isinstance(data.get("reward_mean"), (int, float)):
+                    c.number(where, f"{name} shortfall", short[3],
+                             float(c.paper[env]["semdp_reward"]) - data["reward_mean"], src)
+        g = re.search(r"w/ gt " + N + " / " + N, cell)
+        if g:
+            c.evaluation(where, name, "eval_truth.json", reward=g[1], cost=g[2])
+        s = re.search(r"single lambda round " + N + " / " + N, cell)
+        if s:
+            c.evaluation(where, name, "eval_fixed_lambda.json", reward=s[1], cost=s[2])
+        five = re.search(r"500 episodes " + N + r"(?: \+- " + N + ")? / " + N, cell)
+        if five:
+            c.evaluation(where, name, "eval_lidar_500.json", reward=five[1], std=five[2],
+                         cost=five[3])
+        mean = re.search(r"mean of seeds (\d+)-(\d+)(?: on this follower)?:? " + N
+                         + r"(?:, spread " + N + ")?", cell)
+        if mean:
+            c.seed_mean(where, policy_namer(env, push), mean[1], mean[2], "eval_lidar.json",
+                        mean[3], mean[4])
+
+
+def check_results_readmes(c):
+    """results/NAME/README.md: the rows that name this policy, its seeds or the paper."""
+    base = os.path.join(c.root, "results")
+    for name in sorted(os.listdir(base)):
+        path = os.path.join(base, name, "README.md")
+        m = re.fullmatch(r"([A-Za-z]+\d)-semdp-(push-)?9M-seed(\d+)", name)
+        if not m or not os.path.isfile(path):
+            continue
+        env, push = m[1], bool(m[2])
+        for i, line in enumerate(open(path).read().split("\n")):
+            cells = [x.strip() for x in line.strip().strip("|").split("|")]
+            if not line.startswith("|") or len(cells) != 3:
+                continue
+            where = f"{os.path.relpath(path, c.root)}:{i + 1}"
+            label, rew, cost = cells
+            r = re.fullmatch(N + r"(?: \+- " + N + r")?(?: \(standard error " + N + r"\))?", rew)
+            if not r or not re.fullmatch(N, cost):
+                continue
+            goal = re.search(r"a goal in " + PCT, label)
+            goal = goal[1] if goal else None
+            if label.startswith("this policy, Table IV's 100 episodes"):
+                c.evaluation(where, name, "eval_lidar.json", r[1], r[2], cost, goal=goal, se=r[3])
+            elif label.startswith("this policy, 500 episodes"):
+                c.evaluation(where, name, "eval_lidar_500.json", r[1], r[2], cost, goal=goal,
+                             se=r[3])
+            elif label.startswith("this policy, the training's single lambda round"):
+                c.evaluation(where, name, "eval_fixed_lambda.json", r[1], r[2], cost, goal=goal)
+            elif label == "the paper's Table IV SEMDP":
+                c.paper_numbers(where, env, r[1], cost)
+            else:
+                s = re.fullmatch(r"seed (\d+) on (this follower|the shipped Car follower), "
+                                 r"(100|500) episodes", label)
+                if s:
+                    other = policy_namer(env, push if s[2] == "this follower" else False)(s[1])
+                    file = "eval_lidar.json" if s[3] == "100" else "eval_lidar_500.json"
+                    c.evaluation(where, other, file, r[1], r[2], cost, goal=goal)
+
+
+def main(argv):
+    if len(argv) > 2 or (len(argv) == 2 and argv[1].startswith("-")):
+        print("usage: results/check-readme-numbers.py [REPO_ROOT]", file=sys.stderr)
+        return 2
+    root = argv[1] if len(argv) == 2 else os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    for f in ("README.md", "assets/policies/README.md", "results/paper.csv"):
+        if not os.path.isfile(os.path.join(root, f)):
+            print(f"check-readme-numbers: {os.path.join(root, f)} does not exist", file=sys.stderr)
+            return 2
+    c = Checker(root)
+    check_table_iv(c, os.path.join(root, "README.md"))
+    after_readme = c.checked
+    check_policies(c, os.path.join(root, "assets", "policies", "README.md"))
+    after_policies = c.checked
+    check_results_readmes(c)
+    counts = (after_readme, after_policies - after_readme, c.checked - after_policies)
+    # A pattern that stopped matching would check nothing and pass: refuse that.
+    for what, n in zip(("README.md's Table IV", "assets/policies/README.md",
+                        "results/*/README.md"), counts):
+        if n == 0:
+            c.errors.append(f"no number checked in {what}: has its format changed?")
+    for e in c.errors:
+        print(e)
+    print(f"checked {c.checked} numbers (Table IV {counts[0]}, policies {counts[1]}, results "
+          f"READMEs {counts[2]}): {len(c.errors)} mismatch{'es' if len(c.errors) != 1 else ''}")
+    return 1 if c.errors else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))

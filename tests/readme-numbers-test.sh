@@ -1,0 +1,83 @@
+#!/bin/sh
+# results/check-readme-numbers.py on the repository (every hand-written evaluation number must
+# be its JSON's, rounded) and on copies with one number changed, in the text or in a JSON: each
+# such change must fail, naming the file and line.
+# Usage: readme-numbers-test.sh SOURCE_DIR
+set -u
+src=$1
+check="$src/results/check-readme-numbers.py"
+t=$(mktemp -d)
+trap 'rm -rf "$t"' EXIT
+fail=0
+if ! python3 "$check" "$src" > "$t/repo.log" 2>&1; then
+  echo "FAIL: the repository's READMEs do not match their results:"; cat "$t/repo.log"; fail=1
+fi
+
+# A fresh copy of what the checker reads.
+copy() {
+  rm -rf "$t/r"
+  mkdir -p "$t/r/assets/policies"
+  cp "$src/README.md" "$t/r/"
+  cp "$src/assets/policies/README.md" "$t/r/assets/policies/"
+  cp -r "$src/results" "$t/r/"
+}
+# expect_mismatch WHAT PATTERN: the checker exits 1 and its output contains PATTERN.
+expect_mismatch() {
+  python3 "$check" "$t/r" > "$t/out.log" 2>&1
+  rc=$?
+  if [ $rc != 1 ]; then
+    echo "FAIL: $1: exit $rc, not 1"; cat "$t/out.log"; fail=1
+  elif ! grep -q -- "$2" "$t/out.log"; then
+    echo "FAIL: $1: no line with '$2':"; cat "$t/out.log"; fail=1
+  fi
+}
+
+copy
+sed -i 's/| MassPush1 | reward 4.47 +- 4.40/| MassPush1 | reward 4.48 +- 4.40/' "$t/r/README.md"
+expect_mismatch "Table IV seed 0 reward" "^README.md:[0-9]*: MassPush1-semdp-9M-seed0 reward is 4.48"
+
+copy
+sed -i 's/mean of seeds 0-3: 4.21,/mean of seeds 0-3: 4.22,/' "$t/r/README.md"
+expect_mismatch "Table IV mean over seeds" "^README.md:[0-9]*: mean of seeds 0-3 (eval_lidar.json) is 4.22"
+
+copy
+sed -i 's/single lambda round 6.80 \/ 0.09/single lambda round 6.80 \/ 0.19/' "$t/r/assets/policies/README.md"
+expect_mismatch "policy row single lambda round" \
+  "^assets/policies/README.md:[0-9]*: CarPush1-semdp-9M-seed0 cost is 0.19"
+
+copy
+sed -i 's/| the paper.s Table IV SEMDP | 4.22 | 0.29 |/| the paper'"'"'s Table IV SEMDP | 4.22 | 0.30 |/' \
+  "$t/r/results/CarPush2-semdp-push-9M-seed1/README.md"
+expect_mismatch "results README paper row" \
+  "^results/CarPush2-semdp-push-9M-seed1/README.md:[0-9]*: the paper's CarPush2 cost is 0.30, but"
+
+# A source changed, not the text: the 500-episode evaluation of CarPush1.
+copy
+python3 - "$t/r/results/CarPush1-semdp-9M-seed0/eval_lidar_500.json" <<'EOF'
+import json, sys
+d = json.load(open(sys.argv[1]))
+d["reward_mean"] += 0.01
+json.dump(d, open(sys.argv[1], "w"))
+EOF
+expect_mismatch "a changed JSON" "^README.md:[0-9]*: CarPush1-semdp-9M-seed0 reward is 6.58, but"
+
+# A number whose source was removed.
+copy
+rm "$t/r/results/PointPush2-semdp-9M-seed0/eval_lidar_500.json"
+expect_mismatch "a missing JSON" "PointPush2-semdp-9M-seed0.*eval_lidar_500.json does not exist"
+
+# A table whose format changed must not pass by checking nothing.
+copy
+sed -i 's/reward \([0-9.]*\) +- \([0-9.]*\), cost \([0-9.]*\) +- /reward \1 (sd \2), cost \3 +- /' \
+  "$t/r/assets/policies/README.md"
+expect_mismatch "a changed format" "no 'reward A +- B, cost C +- D, a goal in N%'"
+
+# Bad input: exit 2 with one line.
+python3 "$check" "$t/nothing-here" > "$t/bad.log" 2>&1
+rc=$?
+if [ $rc != 2 ] || [ "$(wc -l < "$t/bad.log")" != 1 ]; then
+  echo "FAIL: a missing root gave exit $rc and:"; cat "$t/bad.log"; fail=1
+fi
+
+[ $fail = 0 ] && echo "readme numbers: the repository matches; 7 kinds of mismatch found; bad root exit 2"
+exit $fail
