@@ -82,4 +82,4 @@ for i in "${!counts[@]}"; do
   echo "== $tag ($count episodes) -> $name"
   "$semdp" compare-evals "$base" "$new" --out "$out/compare_${tag}_$count.json"
 done
-echo "== done $(date '+%F %T'): write results/$name/README.md and the README's numbers by hand"
+echo "== done $(date '+%F %T'): write results/$name/README.md and the README's numbers by hand, then check them with results/check-readme-numbers.py"
