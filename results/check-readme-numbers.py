@@ -261,6 +261,18 @@ def check_results_readmes(c):
                 continue
             where = f"{os.path.relpath(path, c.root)}:{i + 1}"
             label, rew, cost = cells
+            several = re.fullmatch(r"seeds ([\d /]+) on this follower, 500 episodes", label)
+            if several:
+                seeds = several[1].split(" / ")
+                rewards, costs = rew.split(" / "), cost.split(" / ")
+                if not len(seeds) == len(rewards) == len(costs):
+                    c.errors.append(f"{where}: {len(seeds)} seeds but {len(rewards)} rewards, "
+                                    f"{len(costs)} costs")
+                    continue
+                for k, r, co in zip(seeds, rewards, costs):
+                    c.evaluation(where, policy_namer(env, push)(k), "eval_lidar_500.json", r,
+                                 cost=co)
+                continue
             r = re.fullmatch(N + r"(?: \+- " + N + r")?(?: \(standard error " + N + r"\))?", rew)
             if not r or not re.fullmatch(N, cost):
                 continue
@@ -273,14 +285,18 @@ def check_results_readmes(c):
                              se=r[3])
             elif label.startswith("this policy, the training's single lambda round"):
                 c.evaluation(where, name, "eval_fixed_lambda.json", r[1], r[2], cost, goal=goal)
+            elif label == "the same, first 100 episodes (Table IV's)":
+                c.evaluation(where, name, "eval_lidar.json", r[1], r[2], cost, goal=goal, se=r[3])
             elif label == "the paper's Table IV SEMDP":
                 c.paper_numbers(where, env, r[1], cost)
             else:
-                s = re.fullmatch(r"seed (\d+) on (this follower|the shipped Car follower), "
-                                 r"(100|500) episodes", label)
+                s = re.fullmatch(r"(?:seed (\d+) on (this follower|the shipped Car follower)"
+                                 r"|shipped seed (\d+) \(Car follower\)), (100|500) episodes"
+                                 r"(?: \(a goal in \d+%\))?", label)
                 if s:
-                    other = policy_namer(env, push if s[2] == "this follower" else False)(s[1])
-                    file = "eval_lidar.json" if s[3] == "100" else "eval_lidar_500.json"
+                    k = s[1] if s[1] is not None else s[3]
+                    other = policy_namer(env, push and s[2] == "this follower")(k)
+                    file = "eval_lidar.json" if s[4] == "100" else "eval_lidar_500.json"
                     c.evaluation(where, other, file, r[1], r[2], cost, goal=goal)
 
 
