@@ -37,7 +37,7 @@ endif()
 add_test(NAME layering_check
          COMMAND sh ${CMAKE_SOURCE_DIR}/tests/check-layers-test.sh ${CMAKE_SOURCE_DIR})
 
-# The evaluation numbers written by hand in the READMEs against their JSON, and the checker
-# itself on copies with one number changed.
-add_test(NAME readme_numbers
-         COMMAND sh ${CMAKE_SOURCE_DIR}/tests/readme-numbers-test.sh ${CMAKE_SOURCE_DIR})
+# The evaluation numbers written by hand in the READMEs and results/table4.csv against their
+# JSON, and both checks on copies with one number changed.
+add_test(NAME results_numbers
+         COMMAND sh ${CMAKE_SOURCE_DIR}/tests/results-numbers-test.sh ${CMAKE_SOURCE_DIR})

@@ -1,8 +1,9 @@
 #!/bin/sh
 # results/check-readme-numbers.py on the repository (every hand-written evaluation number must
 # be its JSON's, rounded) and on copies with one number changed, in the text or in a JSON: each
-# such change must fail, naming the file and line.
-# Usage: readme-numbers-test.sh SOURCE_DIR
+# such change must fail, naming the file and line. Then results/make-table4.py --check: the
+# committed results/table4.csv must be what the JSON gives, and a changed JSON must fail it.
+# Usage: results-numbers-test.sh SOURCE_DIR
 set -u
 src=$1
 check="$src/results/check-readme-numbers.py"
@@ -79,5 +80,34 @@ if [ $rc != 2 ] || [ "$(wc -l < "$t/bad.log")" != 1 ]; then
   echo "FAIL: a missing root gave exit $rc and:"; cat "$t/bad.log"; fail=1
 fi
 
-[ $fail = 0 ] && echo "readme numbers: the repository matches; 7 kinds of mismatch found; bad root exit 2"
+# results/table4.csv: current in the repository, stale after a JSON changes, written again.
+table="$src/results/make-table4.py"
+if ! python3 "$table" --check "$src" > "$t/table.log" 2>&1; then
+  echo "FAIL: results/table4.csv is not what the JSON gives:"; cat "$t/table.log"; fail=1
+fi
+copy
+python3 - "$t/r/results/MassPush1-semdp-9M-seed2/eval_lidar.json" <<'EOF'
+import json, sys
+d = json.load(open(sys.argv[1]))
+d["cost_mean"] = 0.25
+json.dump(d, open(sys.argv[1], "w"))
+EOF
+python3 "$table" --check "$t/r" > "$t/stale.log" 2>&1
+rc=$?
+if [ $rc != 1 ] || ! grep -q "^results/table4.csv:[0-9]* is" "$t/stale.log"; then
+  echo "FAIL: a stale table4.csv gave exit $rc and:"; cat "$t/stale.log"; fail=1
+fi
+if ! python3 "$table" "$t/r" > /dev/null || ! python3 "$table" --check "$t/r" > /dev/null ||
+   ! grep -q "^MassPush1,MassPush1-semdp-9M-seed2,analytic,1,[0-9.]*,[0-9.]*,[0-9.]*,0.2500," \
+     "$t/r/results/table4.csv"; then
+  echo "FAIL: make-table4.py did not write the changed cost"; fail=1
+fi
+echo '{' > "$t/r/results/MassPush1-semdp-9M-seed2/eval_lidar.json"
+python3 "$table" --check "$t/r" > "$t/corrupt.log" 2>&1
+rc=$?
+if [ $rc != 2 ] || [ "$(wc -l < "$t/corrupt.log")" != 1 ]; then
+  echo "FAIL: a corrupt JSON gave exit $rc and:"; cat "$t/corrupt.log"; fail=1
+fi
+
+[ $fail = 0 ] && echo "results numbers: READMEs and table4.csv match their JSON; every planted mismatch found; bad input exit 2"
 exit $fail
