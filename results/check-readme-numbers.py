@@ -159,6 +159,7 @@ def check_table_iv(c, path):
             c.paper_numbers(where, env, *m.groups())
         seed = 0
         for part in re.split(r"; (?=seed \d+:|mean of seeds|500 episodes:)", cells[1]):
+            used = []  # the matches whose numbers were checked
             if part.startswith("reward"):
                 m = re.match(r"reward " + N + r" \+- " + N + ", cost " + N, part)
                 g = re.search(r"goal in " + PCT, part)
@@ -168,11 +169,13 @@ def check_table_iv(c, path):
                     continue
                 c.evaluation(where, name_of(0), "eval_lidar.json", reward=m[1], std=m[2], cost=m[3],
                              goal=g[1] if g else None, flipped=f[1] if f else None)
+                used.append(m)
             elif part.startswith("500 episodes:"):
                 m = re.match(r"500 episodes: " + N + r" \+- " + N + " / " + N, part)
                 if m:
                     c.evaluation(where, name_of(seed), "eval_lidar_500.json", reward=m[1], std=m[2],
                                  cost=m[3])
+                    used.append(m)
                 else:
                     c.errors.append(f"{where}: '{part[:40]}' is not '500 episodes: A +- B / C'")
             elif part.startswith("seed "):
@@ -184,10 +187,12 @@ def check_table_iv(c, path):
                 g = re.search(r"goal in " + PCT, part)
                 c.evaluation(where, name_of(seed), "eval_lidar.json", reward=m[2], std=m[3],
                              cost=m[4], goal=g[1] if g else None)
+                used.append(m)
                 m5 = re.search(r"500 episodes " + N + " / " + N, part)
                 if m5:
                     c.evaluation(where, name_of(seed), "eval_lidar_500.json", reward=m5[1],
                                  cost=m5[2])
+                    used.append(m5)
             elif part.startswith("mean of seeds"):
                 m = re.match(r"mean of seeds (\d+)-(\d+): " + N + r", seed-to-seed spread[^0-9]*"
                              + N, part)
@@ -196,9 +201,19 @@ def check_table_iv(c, path):
                                     "seed-to-seed spread S'")
                     continue
                 c.seed_mean(where, name_of, m[1], m[2], "eval_lidar.json", m[3], m[4])
+                used.append(m)
                 m5 = re.search(r"\(500 episodes: " + N + r"\)", part)
                 if m5:
                     c.seed_mean(where, name_of, m[1], m[2], "eval_lidar_500.json", m5[1])
+                    used.append(m5)
+            else:
+                c.errors.append(f"{where}: a part this check does not read: '{part[:40]}'")
+            # Every decimal in the cell must be one that was checked: text the patterns above do
+            # not read (a new kind of number, a typo in a label) fails instead of passing unread.
+            spans = [u.span(g) for u in used for g in range(1, u.re.groups + 1) if u[g] is not None]
+            for x in re.finditer(N, part):
+                if not any(a <= x.start() < b for a, b in spans):
+                    c.errors.append(f"{where}: {x[0]} in '{part[:40]}...' is not checked")
     if rows == 0:
         die(f"{path}'s Table IV has no rows")
 

@@ -67,6 +67,11 @@ copy
 rm "$t/r/results/PointPush2-semdp-9M-seed0/eval_lidar_500.json"
 expect_mismatch "a missing JSON" "PointPush2-semdp-9M-seed0.*eval_lidar_500.json does not exist"
 
+# A number in Table IV that no pattern reads (here after a typo in its label) is an error.
+copy
+sed -i 's/; seed 1: 4.60/; seeds 1: 4.60/' "$t/r/README.md"
+expect_mismatch "an unread number" "^README.md:[0-9]*: 4.60 in '.*' is not checked"
+
 # A table whose format changed must not pass by checking nothing.
 copy
 sed -i 's/reward \([0-9.]*\) +- \([0-9.]*\), cost \([0-9.]*\) +- /reward \1 (sd \2), cost \3 +- /' \
