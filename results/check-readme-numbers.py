@@ -14,6 +14,7 @@ standard deviation of the seeds' means, as results/table4.csv gives it).
 Exit 0 when all match, 1 when one does not (each mismatch on its own line), 2 on bad input.
 """
 import csv
+import io
 import json
 import math
 import os
@@ -30,6 +31,23 @@ def die(message):
     sys.exit(2)
 
 
+MAX_BYTES = 64 << 20  # no evaluation JSON or README is near this; a larger file is not one
+
+
+def read_text(path):
+    """The text of a regular file of bounded size; anything else (missing, a FIFO, a device,
+    unreadable, not UTF-8) is bad input."""
+    try:
+        if not os.path.isfile(path):
+            die(f"{path} is not a regular file")
+        if os.path.getsize(path) > MAX_BYTES:
+            die(f"{path} is larger than {MAX_BYTES >> 20} MiB")
+        with open(path, encoding="utf-8") as f:
+            return f.read()
+    except (OSError, UnicodeDecodeError) as e:
+        die(f"cannot read {path}: {e}")
+
+
 class Checker:
     def __init__(self, root):
         self.root = root
@@ -37,28 +55,28 @@ class Checker:
         self.checked = 0
         self.cache = {}
         self.paper = {}
-        with open(os.path.join(root, "results", "paper.csv"), newline="") as f:
-            for row in csv.DictReader(f):
-                try:
-                    self.paper[row["env"]] = row
-                    float(row["semdp_reward"]), float(row["semdp_cost"])
-                except (KeyError, TypeError, ValueError):
-                    die(f"results/paper.csv: a row without env, semdp_reward, semdp_cost: {row}")
+        paper_csv = read_text(os.path.join(root, "results", "paper.csv"))
+        for row in csv.DictReader(io.StringIO(paper_csv)):
+            try:
+                self.paper[row["env"]] = row
+                float(row["semdp_reward"]), float(row["semdp_cost"])
+            except (KeyError, TypeError, ValueError):
+                die(f"results/paper.csv: a row without env, semdp_reward, semdp_cost: {row}")
 
     def source(self, name, file):
         """The JSON results/NAME/FILE, or None (reported) when it is missing."""
         path = os.path.join("results", name, file)
         if path not in self.cache:
             full = os.path.join(self.root, path)
-            try:
-                with open(full) as f:
-                    self.cache[path] = json.load(f)
+            if not os.path.lexists(full):  # a number without its source: a mismatch, not bad input
+                self.cache[path] = None
+            else:
+                try:
+                    self.cache[path] = json.loads(read_text(full))
+                except ValueError as e:
+                    die(f"cannot read {path}: {e}")
                 if not isinstance(self.cache[path], dict):
                     die(f"{path} is not a JSON object")
-            except FileNotFoundError:
-                self.cache[path] = None
-            except (OSError, ValueError) as e:
-                die(f"cannot read {path}: {e}")
         return self.cache[path], path
 
     def number(self, where, what, text, value, src):
@@ -138,7 +156,7 @@ def policy_namer(env, push):
 
 def check_table_iv(c, path):
     """README.md: the Table IV table, one row per environment, seeds separated by '; seed K:'."""
-    lines = open(path).read().split("\n")
+    lines = read_text(path).split("\n")
     try:
         start = lines.index("| environment | semdp | paper, Table IV SEMDP |")
     except ValueError:
@@ -220,7 +238,7 @@ def check_table_iv(c, path):
 
 def check_policies(c, path):
     """assets/policies/README.md: the result cell of each ENV-semdp-*.bin row."""
-    for i, line in enumerate(open(path).read().split("\n")):
+    for i, line in enumerate(read_text(path).split("\n")):
         m = re.match(r"\| `(([A-Za-z]+\d)-semdp-(push-)?9M-seed(\d+))\.bin` \|", line)
         if not m:
             continue
@@ -270,7 +288,7 @@ def check_results_readmes(c):
         if not m or not os.path.isfile(path):
             continue
         env, push = m[1], bool(m[2])
-        for i, line in enumerate(open(path).read().split("\n")):
+        for i, line in enumerate(read_text(path).split("\n")):
             cells = [x.strip() for x in line.strip().strip("|").split("|")]
             if not line.startswith("|") or len(cells) != 3:
                 continue

@@ -26,12 +26,30 @@ def die(message):
     sys.exit(2)
 
 
+MAX_BYTES = 64 << 20  # no evaluation JSON or README is near this; a larger file is not one
+
+
+def read_text(path):
+    """The text of a regular file of bounded size; anything else (missing, a FIFO, a device,
+    unreadable, not UTF-8) is bad input."""
+    try:
+        if not os.path.isfile(path):
+            die(f"{path} is not a regular file")
+        if os.path.getsize(path) > MAX_BYTES:
+            die(f"{path} is larger than {MAX_BYTES >> 20} MiB")
+        with open(path, encoding="utf-8") as f:
+            return f.read()
+    except (OSError, UnicodeDecodeError) as e:
+        die(f"cannot read {path}: {e}")
+
+
 def read_json(path):
     try:
-        with open(path) as f:
-            data = json.load(f)
-    except (OSError, ValueError) as e:
+        data = json.loads(read_text(path))
+    except ValueError as e:
         die(f"cannot read {path}: {e}")
+    if not isinstance(data, dict):
+        die(f"{path} is not a JSON object")
     for key in ("env", "follower", "reward_mean", "reward_std", "cost_mean", "success_rate",
                 "rewards"):
         if key not in data:
@@ -43,10 +61,9 @@ def read_paper(path):
     """Table IV's SEMDP column and Table V's SEMDP and w/ gt columns, by environment."""
     num = lambda v: float(v) if v else NAN
     try:
-        with open(path, newline="") as f:
-            return {r["env"]: {k: num(v) for k, v in r.items() if k != "env"}
-                    for r in csv.DictReader(f)}
-    except (OSError, KeyError, ValueError) as e:
+        return {r["env"]: {k: num(v) for k, v in r.items() if k != "env"}
+                for r in csv.DictReader(io.StringIO(read_text(path)))}
+    except (KeyError, TypeError, ValueError) as e:
         die(f"cannot read {path}: {e}")
 
 
@@ -109,11 +126,7 @@ def main(argv):
     text = table(root)
     target = os.path.join(root, "results", "table4.csv")
     if check:
-        try:
-            with open(target) as f:
-                old = f.read()
-        except OSError as e:
-            die(f"cannot read {target}: {e}")
+        old = read_text(target)
         if old == text:
             print(f"results/table4.csv is what the JSON gives ({text.count(chr(10)) - 1} rows)")
             return 0

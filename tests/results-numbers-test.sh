@@ -113,6 +113,18 @@ rc=$?
 if [ $rc != 2 ] || [ "$(wc -l < "$t/corrupt.log")" != 1 ]; then
   echo "FAIL: a corrupt JSON gave exit $rc and:"; cat "$t/corrupt.log"; fail=1
 fi
+# A FIFO where a JSON should be: one line and exit 2 from both, not a hang.
+copy
+rm "$t/r/results/CarPush1-semdp-9M-seed0/eval_truth.json"
+mkfifo "$t/r/results/CarPush1-semdp-9M-seed0/eval_truth.json"
+for which in readme table; do
+  if [ $which = readme ]; then set -- "$check"; else set -- "$table" --check; fi
+  timeout 20 python3 "$@" "$t/r" > "$t/fifo.log" 2>&1
+  rc=$?
+  if [ $rc != 2 ] || ! grep -q "is not a regular file" "$t/fifo.log"; then
+    echo "FAIL: $* on a FIFO gave exit $rc and:"; cat "$t/fifo.log"; fail=1
+  fi
+done
 
 [ $fail = 0 ] && echo "results numbers: READMEs and table4.csv match their JSON; every planted mismatch found; bad input exit 2"
 exit $fail
