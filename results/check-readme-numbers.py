@@ -333,6 +333,29 @@ def check_results_readmes(c):
                     c.evaluation(where, other, file, r[1], r[2], cost, goal=goal)
 
 
+def check_follower_readmes(c):
+    """results/*-follower-*/README.md: the kept actors' loop table, each row from its two JSONs
+    (results/eval-followers.sh writes them): scripted AntGoal1, and AntPush1 under the shipped
+    policy."""
+    base = os.path.join(c.root, "results")
+    row = re.compile(r"\| `(actor_\d+)` \| " + N + r" \+- " + N + r", (\d+) \| " + N + r" \+- " + N
+                     + ", " + N + r", (\d+) \|")
+    for name in sorted(os.listdir(base)):
+        path = os.path.join(base, name, "README.md")
+        if "-follower-" not in name or not os.path.isfile(path):
+            continue
+        for i, line in enumerate(read_text(path).split("\n")):
+            m = row.match(line)
+            if not m:
+                continue
+            where = f"{os.path.relpath(path, c.root)}:{i + 1}"
+            actor = m[1]
+            for file, (reward, se, cost, flips) in (
+                    (f"loop_antgoal1_scripted_{actor}.json", (m[2], m[3], None, m[4])),
+                    (f"loop_antpush1_shipped_policy_{actor}.json", (m[5], m[6], m[7], m[8]))):
+                c.evaluation(where, name, file, reward=reward, se=se, cost=cost, flipped=flips)
+
+
 def main(argv):
     if len(argv) > 2 or (len(argv) == 2 and argv[1].startswith("-")):
         print("usage: results/check-readme-numbers.py [REPO_ROOT]", file=sys.stderr)
@@ -348,16 +371,20 @@ def main(argv):
     check_policies(c, os.path.join(root, "assets", "policies", "README.md"))
     after_policies = c.checked
     check_results_readmes(c)
-    counts = (after_readme, after_policies - after_readme, c.checked - after_policies)
+    after_results = c.checked
+    check_follower_readmes(c)
+    counts = (after_readme, after_policies - after_readme, after_results - after_policies,
+              c.checked - after_results)
     # A pattern that stopped matching would check nothing and pass: refuse that.
     for what, n in zip(("README.md's Table IV", "assets/policies/README.md",
-                        "results/*/README.md"), counts):
+                        "results/*-semdp-*/README.md", "results/*-follower-*/README.md"), counts):
         if n == 0:
             c.errors.append(f"no number checked in {what}: has its format changed?")
     for e in c.errors:
         print(e)
     print(f"checked {c.checked} numbers (Table IV {counts[0]}, policies {counts[1]}, results "
-          f"READMEs {counts[2]}): {len(c.errors)} mismatch{'es' if len(c.errors) != 1 else ''}")
+          f"READMEs {counts[2]}, follower READMEs {counts[3]}): {len(c.errors)} "
+          f"mismatch{'es' if len(c.errors) != 1 else ''}")
     return 1 if c.errors else 0
 
 

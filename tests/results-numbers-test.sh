@@ -52,6 +52,12 @@ sed -i 's/| the paper.s Table IV SEMDP | 4.22 | 0.29 |/| the paper'"'"'s Table I
 expect_mismatch "results README paper row" \
   "^results/CarPush2-semdp-push-9M-seed1/README.md:[0-9]*: the paper's CarPush2 cost is 0.30, but"
 
+copy
+sed -i 's/| `actor_0000900660` | 15.21 +- 1.53, 20 |/| `actor_0000900660` | 15.21 +- 1.53, 21 |/' \
+  "$t/r/results/Ant-follower-push-1M-seed0/README.md"
+expect_mismatch "a follower table's flips" \
+  "^results/Ant-follower-push-1M-seed0/README.md:[0-9]*: Ant-follower-push-1M-seed0 flipped episodes is 21"
+
 # A source changed, not the text: the 500-episode evaluation of CarPush1.
 copy
 python3 - "$t/r/results/CarPush1-semdp-9M-seed0/eval_lidar_500.json" <<'EOF'
