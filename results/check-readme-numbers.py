@@ -23,31 +23,12 @@ import os
 import re
 import sys
 
+sys.dont_write_bytecode = True  # no __pycache__ in results/
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from results_io import die, read_text  # noqa: E402
+
 N = r"(-?\d+\.\d+)"  # a number as the READMEs write it: always with decimals
 PCT = r"(\d+)%"
-
-
-def die(message):
-    """Bad input: one line, exit 2."""
-    print(f"check-readme-numbers: {message}", file=sys.stderr)
-    sys.exit(2)
-
-
-MAX_BYTES = 64 << 20  # no evaluation JSON or README is near this; a larger file is not one
-
-
-def read_text(path):
-    """The text of a regular file of bounded size; anything else (missing, a FIFO, a device,
-    unreadable, not UTF-8) is bad input."""
-    try:
-        if not os.path.isfile(path):
-            die(f"{path} is not a regular file")
-        if os.path.getsize(path) > MAX_BYTES:
-            die(f"{path} is larger than {MAX_BYTES >> 20} MiB")
-        with open(path, encoding="utf-8") as f:
-            return f.read()
-    except (OSError, UnicodeDecodeError) as e:
-        die(f"cannot read {path}: {e}")
 
 
 class Checker:
