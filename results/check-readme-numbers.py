@@ -21,6 +21,7 @@ import json
 import math
 import os
 import re
+import statistics
 import sys
 
 sys.dont_write_bytecode = True  # no __pycache__ in results/
@@ -125,12 +126,12 @@ class Checker:
             if not isinstance(data.get("reward_mean"), (int, float)):
                 die(f"{src} has no reward_mean")
             rewards.append(data["reward_mean"])
-        m = sum(rewards) / len(rewards)
+        m = statistics.mean(rewards)
         what = f"mean of seeds {first}-{last} ({file})"
         self.number(where, what, mean, m, f"the seeds' {file}")
         if spread is not None:
-            sd = math.sqrt(sum((r - m) ** 2 for r in rewards) / len(rewards))
-            self.number(where, f"spread of seeds {first}-{last}", spread, sd, f"the seeds' {file}")
+            self.number(where, f"spread of seeds {first}-{last}", spread,
+                        statistics.pstdev(rewards), f"the seeds' {file}")
 
 
 def policy_namer(env, push):
@@ -344,10 +345,6 @@ def main(argv):
         print("usage: results/check-readme-numbers.py [REPO_ROOT]", file=sys.stderr)
         return 2
     root = argv[1] if len(argv) == 2 else os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-    for f in ("README.md", "assets/policies/README.md", "results/paper.csv"):
-        if not os.path.isfile(os.path.join(root, f)):
-            print(f"check-readme-numbers: {os.path.join(root, f)} does not exist", file=sys.stderr)
-            return 2
     c = Checker(root)
     check_table_iv(c, os.path.join(root, "README.md"))
     after_readme = c.checked
