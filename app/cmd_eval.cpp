@@ -13,6 +13,7 @@
 #include "engine/core/json.h"
 #include "engine/core/line_plot.h"
 #include "engine/learn/checkpoint.h"
+#include "engine/learn/kept_actors.h"
 #include "engine/learn/learned_follower.h"
 #include "engine/learn/trainer.h"
 #include "engine/loop/semdp_runner.h"
@@ -82,17 +83,34 @@ void SetSummary(const EvalSummary& s, Json* j) {
       .Set("flipped_episodes", s.flipped);
 }
 
+// Which follower tracks the plans: its file name, "analytic", or "none" for a baseline
+// checkpoint (it acts on raw actions).
+std::string FollowerName(const EnvSpec& spec, const std::string& policy, const LoopSettings& c) {
+  const bool uses_loop = policy == "scripted" || policy == "random" ||
+                         learn::ReadCheckpointHeader(policy).Get("method").AsString() ==
+                             learn::MethodName(learn::Method::kSemdp);
+  if (!uses_loop) return "none";
+  const std::string path =
+      learn::ResolveFollowerPath(spec.robot, c.follower_path, AssetPath("policies"));
+  return path.empty() ? "analytic" : std::filesystem::path(path).filename().string();
+}
+
+// The directory --out names, made if needed.
+std::string OutDir(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir))
+    ThrowBadInput("--out: cannot make directory '" + dir + "'");
+  return dir;
+}
+
 // --eps-sweep: the same episodes at each eps' (the paper's Fig. 7 trade-off), a table on
 // stdout (or JSON), DIR/eps_sweep.csv and DIR/eps_sweep.png (reward against cost with eps'
 // labels, then reward and cost against eps').
 template <typename Evaluate>
 int EpsSweep(const cli::Command& cmd, const EnvSpec& spec, const std::string& policy,
              LoopSettings choice, const std::vector<double>& sweep, Evaluate evaluate) {
-  const std::string dir = cmd.Get("out");
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec || !std::filesystem::is_directory(dir))
-    ThrowBadInput("--out: cannot make directory '" + dir + "'");
+  const std::string dir = OutDir(cmd.Get("out"));
   std::ostringstream csv;
   csv << "eps_m,episodes,reward_mean,reward_std,cost_mean,cost_std,success_rate\n";
   PlotSeries reward, cost;
@@ -102,7 +120,7 @@ int EpsSweep(const cli::Command& cmd, const EnvSpec& spec, const std::string& po
   Json rows = Json::Array();
   for (double eps : sweep) {
     choice.eps_m = eps;
-    const EvalStats st = evaluate(choice);
+    const EvalStats st = evaluate(choice, policy, "");
     const EvalSummary sum = Summarize(st);
     char line[256];
     std::snprintf(line, sizeof line, "%.3f,%zu,%.6f,%.6f,%.6f,%.6f,%.4f\n", eps, st.rewards.size(),
@@ -163,6 +181,135 @@ int EpsSweep(const cli::Command& cmd, const EnvSpec& spec, const std::string& po
   return 0;
 }
 
+// OUT/checkpoint_evals.json (`head` with the rows), .csv (a row per actor) and .png (reward and
+// cost against env steps, each +- one standard error), all atomically.
+void WriteCheckpointEvals(const std::string& dir, const EnvSpec& spec, const std::string& run,
+                          Json head, const std::vector<Json>& rows) {
+  std::ostringstream csv;
+  csv << "env_steps,episodes,reward_mean,reward_std,reward_se,cost_mean,cost_std,cost_se,"
+         "success_rate,flipped_episodes,actor\n";
+  PlotSeries reward, reward_lo, reward_hi, cost, cost_lo, cost_hi;
+  reward.label = "reward (mean per episode)";
+  cost.label = "cost (mean per episode)";
+  reward_lo.label = reward_hi.label = cost_lo.label = cost_hi.label = "+- one standard error";
+  for (PlotSeries* s : {&reward_lo, &reward_hi}) s->rgb[0] = 150, s->rgb[1] = 175, s->rgb[2] = 230;
+  cost.rgb[0] = 200, cost.rgb[1] = 60, cost.rgb[2] = 40;
+  for (PlotSeries* s : {&cost_lo, &cost_hi}) s->rgb[0] = 235, s->rgb[1] = 165, s->rgb[2] = 150;
+  reward.dots = cost.dots = true;
+  Json array = Json::Array();
+  for (const Json& row : rows) {
+    array.Push(row);
+    auto num = [&](const char* key) { return row.Get(key).AsNumber(); };
+    char line[320];
+    std::snprintf(line, sizeof line, "%.0f,%zu,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.4f,%.0f,%s\n",
+                  num("env_steps"), row.Get("rewards").size(), num("reward_mean"),
+                  num("reward_std"), num("reward_se"), num("cost_mean"), num("cost_std"),
+                  num("cost_se"), num("success_rate"), num("flipped_episodes"),
+                  std::filesystem::path(row.Get("policy").AsString()).filename().c_str());
+    csv << line;
+    const double x = num("env_steps");
+    reward.x.push_back(x), reward.y.push_back(num("reward_mean"));
+    reward_lo.x.push_back(x), reward_lo.y.push_back(num("reward_mean") - num("reward_se"));
+    reward_hi.x.push_back(x), reward_hi.y.push_back(num("reward_mean") + num("reward_se"));
+    cost.x.push_back(x), cost.y.push_back(num("cost_mean"));
+    cost_lo.x.push_back(x), cost_lo.y.push_back(num("cost_mean") - num("cost_se"));
+    cost_hi.x.push_back(x), cost_hi.y.push_back(num("cost_mean") + num("cost_se"));
+  }
+  WriteFileAtomic(dir + "/checkpoint_evals.json", head.Set("rows", array).Dump() + "\n");
+  WriteFileAtomic(dir + "/checkpoint_evals.csv", csv.str());
+  PlotPanel rp, cp;
+  rp.title = spec.Name() + ", the actors of " + run + " (" +
+             std::to_string(static_cast<long long>(head.Get("episodes").AsNumber())) +
+             " episodes each): reward";
+  rp.x_label = "env steps of training";
+  rp.series = {reward_lo, reward_hi, reward};
+  cp.title = "cost";
+  cp.x_label = "env steps of training";
+  cp.series = {cost_lo, cost_hi, cost};
+  WritePlotPng(dir + "/checkpoint_evals.png", {rp, cp});
+}
+
+// --checkpoints DIR: the same episodes for each actor a training run kept (all, or one per
+// --every env steps), each with the follower it records unless --follower is given: the
+// evaluation in Table IV's protocol across training, where the run's curves show its training
+// episodes. A table on stdout (or JSON). OUT/checkpoint_evals.json, .csv and .png are rewritten
+// after each actor, so a stopped evaluation keeps what it has, and --resume evaluates only the
+// actors that the JSON does not hold yet (with the same episodes, settings and follower).
+template <typename Evaluate>
+int CheckpointSweep(const cli::Command& cmd, const EnvSpec& spec, const LoopSettings& base,
+                    const std::vector<learn::KeptActor>& actors, Evaluate evaluate) {
+  const std::string dir = OutDir(cmd.Has("out") ? cmd.Get("out") : cmd.Get("checkpoints"));
+  const std::string json_path = dir + "/checkpoint_evals.json";
+  const int episodes = cmd.GetInt("episodes", 1, 100000);
+  Json head = Json::Object();
+  head.Set("env", spec.Name())
+      .Set("checkpoints", cmd.Get("checkpoints"))
+      .Set("every", static_cast<double>(cmd.GetInt64("every", 0)))
+      .Set("episodes", episodes)
+      .Set("settings", RunSettingsJson(cmd, base));
+  // --resume: the rows already there, by actor file, if they were run as these would be.
+  std::vector<Json> done;
+  if (cmd.Has("resume")) {
+    if (!std::filesystem::exists(json_path))
+      ThrowBadInput("--resume: no " + json_path + " to continue");
+    const Json before = Json::Parse(ReadUserFile(json_path));
+    for (const char* key : {"env", "episodes", "settings"})
+      if (before.Get(key).Dump() != head.Get(key).Dump())
+        ThrowBadInput("--resume: " + json_path + " was run with other " + key + " (" +
+                      before.Get(key).Dump() + "); start a new --out");
+    done = before.Get("rows").AsArray();
+  }
+  const bool explicit_follower = !base.follower_path.empty();
+  const std::string run = std::filesystem::path(cmd.Get("checkpoints")).lexically_normal().string();
+  std::vector<Json> rows;
+  for (size_t i = 0; i < actors.size(); ++i) {
+    const learn::KeptActor& a = actors[i];
+    LoopSettings c = base;
+    // An explicit --follower: noted once against the first actor's record, then used for all.
+    if (!explicit_follower || i == 0) UseCheckpointFollower(a.path, &c);
+    if (i == 0) NoteOtherPhysics(a.path);
+    const std::string follower = FollowerName(spec, a.path, c);
+    const Json* have = nullptr;
+    for (const Json& r : done)
+      if (r.Get("policy").AsString() == a.path) have = &r;
+    if (have != nullptr && have->Get("follower").AsString() != follower)
+      ThrowBadInput("--resume: " + a.path + " was evaluated with follower " +
+                    have->Get("follower").AsString() + ", now " + follower + "; start a new --out");
+    Json row = Json::Object();
+    if (have != nullptr) {
+      row = *have;
+    } else {
+      char tag[96];
+      std::snprintf(tag, sizeof tag, "actor %zu/%zu at %lld env steps, ", i + 1, actors.size(),
+                    a.env_steps);
+      const EvalStats st = evaluate(c, a.path, tag);
+      row.Set("policy", a.path).Set("env_steps", static_cast<double>(a.env_steps));
+      SetSummary(Summarize(st), &row);
+      row.Set("follower", follower).Set("rewards", Json(st.rewards)).Set("costs", Json(st.costs));
+    }
+    rows.push_back(row);
+    WriteCheckpointEvals(dir, spec, run, head, rows);
+    if (!cmd.Has("json")) {
+      std::printf(
+          "%lld env steps  reward %.3f +- %.3f (standard error %.3f)  cost %.2f +- %.2f  "
+          "success %.0f%%",
+          a.env_steps, row.Get("reward_mean").AsNumber(), row.Get("reward_std").AsNumber(),
+          row.Get("reward_se").AsNumber(), row.Get("cost_mean").AsNumber(),
+          row.Get("cost_std").AsNumber(), 100 * row.Get("success_rate").AsNumber());
+      if (spec.robot == Robot::kAnt)
+        std::printf("  ended by a flip %.0f", row.Get("flipped_episodes").AsNumber());
+      std::printf("%s\n", have != nullptr ? "  (kept from before)" : "");
+      std::fflush(stdout);
+    }
+  }
+  if (cmd.Has("json")) {
+    std::fputs(ReadFile(json_path).c_str(), stdout);
+  } else {
+    std::printf("wrote %s/checkpoint_evals.json, .csv and .png\n", dir.c_str());
+  }
+  return 0;
+}
+
 }  // namespace
 
 int RunEval(const Args& args) {
@@ -175,7 +322,21 @@ int RunEval(const Args& args) {
        "evaluate at each eps' of a comma-separated list (the paper's Fig. 7: 0.3,0.4,0.5,0.6,0.7) "
        "and write DIR/eps_sweep.csv and DIR/eps_sweep.png",
        ""},
-      {"out", "DIR", "where --eps-sweep writes its CSV and plot", "eps-sweep"},
+      {"checkpoints", "DIR",
+       "evaluate each actor a run kept (its DIR/actors/) with the same episodes and write "
+       "OUT/checkpoint_evals.json, .csv and .png (reward and cost against env steps)",
+       ""},
+      {"every", "N",
+       "with --checkpoints: the first actor at or past each multiple of N env steps, and the "
+       "last (0: every actor)",
+       "0"},
+      {"resume", "",
+       "with --checkpoints: keep the actors OUT/checkpoint_evals.json holds, evaluate the rest",
+       ""},
+      {"out", "DIR",
+       "where --eps-sweep (default eps-sweep) or --checkpoints (default its DIR) writes its "
+       "files",
+       "eps-sweep"},
       {"threads", "N", "episodes on N threads (1..64), each with its own env: the same episodes",
        "1"},
       {"json", "", "print one JSON object", ""}};
@@ -198,6 +359,20 @@ int RunEval(const Args& args) {
   const std::string policy_name = cmd.Get("policy");
   const bool checkpoint = policy_name != "scripted" && policy_name != "random";
   const int threads = cmd.GetInt("threads", 1, 64);
+  const bool sweep_checkpoints = cmd.Has("checkpoints");
+  std::vector<learn::KeptActor> actors;
+  if (sweep_checkpoints) {
+    if (cmd.Has("policy")) ThrowBadInput("--checkpoints and --policy: give one of them");
+    if (cmd.Has("eps-sweep")) ThrowBadInput("--checkpoints and --eps-sweep: give one of them");
+    const long long every = cmd.GetInt64("every", 0);
+    actors = learn::ThinKeptActors(learn::ListKeptActors(cmd.Get("checkpoints")), every);
+    const std::string env = learn::ReadCheckpointHeader(actors[0].path).Get("env").AsString();
+    if (env != spec.Name())
+      ThrowBadInput("--checkpoints: the actors in '" + cmd.Get("checkpoints") + "' are " + env +
+                    "'s, not " + spec.Name() + "'s");
+  } else if (cmd.Has("every") || cmd.Has("resume")) {
+    ThrowBadInput(std::string(cmd.Has("every") ? "--every" : "--resume") + " needs --checkpoints");
+  }
   if (checkpoint) {
     if (!std::filesystem::exists(policy_name))
       ThrowBadInput("--policy: no such checkpoint '" + policy_name + "' (or use scripted, random)");
@@ -211,16 +386,18 @@ int RunEval(const Args& args) {
       if (!(e > 0) || e > 5) ThrowBadInput("--eps-sweep: every eps' must be in (0, 5] m");
   }
 
-  // Episodes seed .. seed+episodes-1 of the loop (or of a baseline checkpoint) with `c`.
-  auto evaluate = [&](const LoopSettings& c) {
+  // Episodes seed .. seed+episodes-1 of the loop with `policy` (scripted, random or a
+  // checkpoint, which may be a baseline's) and `c`; `tag` starts the progress line's text.
+  auto evaluate = [&](const LoopSettings& c, const std::string& policy, const char* tag) {
+    const bool from_file = policy != "scripted" && policy != "random";
     EvalStats st;
     const double t0 = NowSeconds();
     auto report = [&](int e) {
       const double rate = (e + 1) / (NowSeconds() - t0);
       std::fprintf(stderr,
-                   "\reval: eps' %g, episode %d/%d, reward %.2f, cost %.0f, %.2f episodes/s, "
+                   "\reval: %seps' %g, episode %d/%d, reward %.2f, cost %.0f, %.2f episodes/s, "
                    "ETA %.0f s ",
-                   c.eps_m, e + 1, episodes, st.rewards.back(), st.costs.back(), rate,
+                   tag, c.eps_m, e + 1, episodes, st.rewards.back(), st.costs.back(), rate,
                    (episodes - e - 1) / rate);
     };
     // Each episode is counted and reported as it ends (a Car or Ant episode takes seconds).
@@ -233,10 +410,10 @@ int RunEval(const Args& args) {
       st.plan_ms.insert(st.plan_ms.end(), ep.plan_ms.begin(), ep.plan_ms.end());
       report(e);
     };
-    if (checkpoint) {
+    if (from_file) {
       // A checkpoint: the mean action; the SE-MDP with adaptive lambda, or raw actions.
-      learn::EvaluateCheckpoint(policy_name, spec.Name(), episodes, seed, env_options.single_goal,
-                                c, add, threads);
+      learn::EvaluateCheckpoint(policy, spec.Name(), episodes, seed, env_options.single_goal, c,
+                                add, threads);
     } else {
       // The scripted or random policy: each thread its own env, policy and runner.
       struct Loop {
@@ -247,7 +424,7 @@ int RunEval(const Args& args) {
       };
       auto make_worker = [&]() -> learn::EpisodeWorker {
         auto loop = std::make_shared<Loop>(spec, env_options);
-        loop->policy = MakeSubgoalPolicy(policy_name, seed);
+        loop->policy = MakeSubgoalPolicy(policy, seed);
         loop->runner = std::make_unique<SemdpRunner>(&loop->env, loop->policy.get(), c);
         return [loop, seed](int e) {
           return learn::LoopEpisode(loop->runner.get(), loop->env, seed + static_cast<uint64_t>(e));
@@ -258,21 +435,13 @@ int RunEval(const Args& args) {
     std::fprintf(stderr, "\n");
     return st;
   };
+  if (sweep_checkpoints) return CheckpointSweep(cmd, spec, choice, actors, evaluate);
   if (!sweep.empty()) return EpsSweep(cmd, spec, policy_name, choice, sweep, evaluate);
 
-  const EvalStats st = evaluate(choice);
+  const EvalStats st = evaluate(choice, policy_name, "");
   const EvalSummary sum = Summarize(st);
   const double plan_med = Median(st.plan_ms);
-  // Which follower tracked the plans (none for a baseline checkpoint: it acts on raw actions).
-  const bool uses_loop = policy_name == "scripted" || policy_name == "random" ||
-                         learn::ReadCheckpointHeader(policy_name).Get("method").AsString() ==
-                             learn::MethodName(learn::Method::kSemdp);
-  std::string follower = "none";
-  if (uses_loop) {
-    const std::string path =
-        learn::ResolveFollowerPath(spec.robot, choice.follower_path, AssetPath("policies"));
-    follower = path.empty() ? "analytic" : std::filesystem::path(path).filename().string();
-  }
+  const std::string follower = FollowerName(spec, policy_name, choice);
   if (cmd.Has("json")) {
     Json out = Json::Object();
     out.Set("env", spec.Name()).Set("policy", policy_name).Set("episodes", episodes);

@@ -1,15 +1,17 @@
 // semdp eval: its JSON against the loop run in-process, flips, a checkpoint's follower, the eps'
-// sweep.
+// sweep, the evaluation of a run's kept actors.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "engine/core/files.h"
 #include "engine/learn/checkpoint.h"
 #include "engine/learn/learned_follower.h"
 #include "engine/learn/rollouts.h"
+#include "engine/learn/trainer.h"
 #include "engine/loop/high_level_step.h"
 #include "engine/loop/semdp_runner.h"
 #include "engine/loop/subgoal_policy.h"
@@ -186,6 +188,127 @@ TEST(EvalCommand, EpsSweepRowsAreTheEvalsAtEachEps) {
   EXPECT_EQ(text.out.rfind("eps' 0.325 m  reward ", 0), 0u) << text.out;
   EXPECT_NE(text.err.find("eval: eps' 0.325, episode 1/1"), std::string::npos) << text.err;
   EXPECT_EQ(testing::RunSemdp("eval MassGoal1 --eps-sweep 0.3,0 --out " + dir).exit_code, 2);
+  std::filesystem::remove_all(dir);
+}
+
+// eval --checkpoints: one row per actor the run kept (or per --every env steps), each the plain
+// eval of that actor on the same episodes, a CSV and a plot beside them; options that conflict
+// or are out of range are bad input.
+TEST(EvalCommand, CheckpointRowsAreTheEvalsOfEachKeptActor) {
+  const std::string dir = TempDir("ckpt_sweep");
+  TrainOptions o = ShortRun(dir, 3000);
+  o.eval_every = 0;
+  Trainer(o).Run([](const TrainProgress&) {});
+  const std::string actors = dir + "/actors";
+  const auto r = testing::RunSemdp("eval PointGoal1 --checkpoints " + actors +
+                                   " --episodes 2 --seed 7 --threads 2 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Json out = Json::Parse(r.out);
+  EXPECT_EQ(out.Get("episodes").AsNumber(), 2);
+  EXPECT_EQ(out.Get("settings").Get("seed").AsNumber(), 7);
+  const std::vector<Json>& rows = out.Get("rows").AsArray();
+  ASSERT_EQ(rows.size(), 3u);
+  std::ifstream csv(actors + "/checkpoint_evals.csv");  // the default --out: DIR
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line,
+            "env_steps,episodes,reward_mean,reward_std,reward_se,cost_mean,cost_std,cost_se,"
+            "success_rate,flipped_episodes,actor");
+  for (int i = 0; i < 3; ++i) {
+    const Json& row = rows[i];
+    EXPECT_EQ(row.Get("env_steps").AsNumber(), 1000 * (i + 1));
+    EXPECT_EQ(row.Get("follower").AsString(), "analytic");
+    const std::string policy = row.Get("policy").AsString();
+    const auto single =
+        testing::RunSemdp("eval PointGoal1 --episodes 2 --seed 7 --json --policy " + policy);
+    ASSERT_EQ(single.exit_code, 0) << single.err;
+    const Json j = Json::Parse(single.out);
+    for (const char* key : {"reward_mean", "reward_se", "cost_mean", "success_rate"})
+      EXPECT_DOUBLE_EQ(row.Get(key).AsNumber(), j.Get(key).AsNumber()) << key << " " << i;
+    ASSERT_TRUE(std::getline(csv, line));
+    EXPECT_EQ(line.substr(0, line.find(',')), std::to_string(1000 * (i + 1)));
+    EXPECT_EQ(line.substr(line.rfind(',') + 1), std::filesystem::path(policy).filename().string());
+    const size_t third = line.find(',', line.find(',') + 1) + 1;
+    EXPECT_EQ(std::stod(line.substr(third)),
+              std::round(j.Get("reward_mean").AsNumber() * 1e6) / 1e6);
+  }
+  EXPECT_FALSE(std::getline(csv, line));
+  EXPECT_GT(std::filesystem::file_size(actors + "/checkpoint_evals.png"), 1000u);
+  // The JSON beside them is what --json printed.
+  EXPECT_EQ(Json::Parse(ReadFile(actors + "/checkpoint_evals.json")).Dump(), out.Dump());
+
+  // The run goes on to 4000 env steps; --resume evaluates only its new actor and keeps the
+  // rows before as they were.
+  TrainOptions more = ShortRun(dir, 4000);
+  more.eval_every = 0;
+  more.resume = true;
+  Trainer(more).Run([](const TrainProgress&) {});
+  const std::string same = " --episodes 2 --seed 7 --threads 2";
+  const auto resumed =
+      testing::RunSemdp("eval PointGoal1 --checkpoints " + actors + same + " --resume");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  std::vector<std::string> lines;
+  std::istringstream text(resumed.out);
+  for (std::string l; std::getline(text, l);) lines.push_back(l);
+  ASSERT_EQ(lines.size(), 5u) << resumed.out;  // 4 rows and "wrote ..."
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_EQ(lines[i].rfind(std::to_string(1000 * (i + 1)) + " env steps  reward ", 0), 0u)
+        << lines[i];
+    const bool kept = lines[i].find("  (kept from before)") == lines[i].size() - 20;
+    EXPECT_EQ(kept, i < 3) << lines[i];
+  }
+  EXPECT_EQ(resumed.err.find("actor 1/4"), std::string::npos) << resumed.err;
+  EXPECT_NE(resumed.err.find("actor 4/4 at 4000 env steps"), std::string::npos) << resumed.err;
+  const Json after = Json::Parse(ReadFile(actors + "/checkpoint_evals.json"));
+  const std::vector<Json>& rows4 = after.Get("rows").AsArray();
+  ASSERT_EQ(rows4.size(), 4u);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(rows4[i].Dump(), rows[i].Dump()) << i;
+  const auto fourth = testing::RunSemdp("eval PointGoal1 --episodes 2 --seed 7 --json --policy " +
+                                        rows4[3].Get("policy").AsString());
+  ASSERT_EQ(fourth.exit_code, 0) << fourth.err;
+  EXPECT_EQ(rows4[3].Get("rewards").Dump(), Json::Parse(fourth.out).Get("rewards").Dump());
+  // Not the same episodes or settings, nothing to resume, or a corrupt file: bad input.
+  for (const std::string& other :
+       {std::string(" --episodes 3 --seed 7"), std::string(" --episodes 2 --seed 8"),
+        std::string(" --episodes 2 --seed 7 --eps 0.4")}) {
+    const auto b =
+        testing::RunSemdp("eval PointGoal1 --checkpoints " + actors + other + " --resume");
+    EXPECT_EQ(b.exit_code, 2) << other << ": " << b.err;
+    EXPECT_NE(b.err.find("was run with other"), std::string::npos) << b.err;
+  }
+  EXPECT_EQ(testing::RunSemdp("eval PointGoal1 --checkpoints " + actors + same +
+                              " --resume --out " + dir + "/fresh")
+                .exit_code,
+            2);
+  WriteFileAtomic(actors + "/checkpoint_evals.json", "{\"env\": ");
+  const auto corrupt =
+      testing::RunSemdp("eval PointGoal1 --checkpoints " + actors + same + " --resume");
+  EXPECT_EQ(corrupt.exit_code, 2) << corrupt.err;
+  EXPECT_EQ(testing::CountLines(corrupt.err), 1) << corrupt.err;
+
+  // --every 3000: the first actor at or past 3000, and the last; the text report, one line each.
+  const auto thin = testing::RunSemdp("eval PointGoal1 --checkpoints " + actors +
+                                      " --every 3000 --episodes 1 --out " + dir + "/thin");
+  ASSERT_EQ(thin.exit_code, 0) << thin.err;
+  EXPECT_EQ(thin.out.rfind("3000 env steps  reward ", 0), 0u) << thin.out;
+  EXPECT_NE(thin.out.find("\n4000 env steps  reward "), std::string::npos) << thin.out;
+  EXPECT_EQ(thin.out.find("000 env steps", 10), thin.out.find("\n4000 env steps") + 2) << thin.out;
+  EXPECT_NE(thin.err.find("eval: actor 2/2 at 4000 env steps, eps' 0.5, episode 1/1"),
+            std::string::npos)
+      << thin.err;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/thin/checkpoint_evals.csv"));
+
+  for (const std::string& bad : std::vector<std::string>{
+           "PointGoal1 --checkpoints " + actors + " --policy scripted",
+           "PointGoal1 --checkpoints " + actors + " --eps-sweep 0.4", "PointGoal1 --every 1000",
+           "PointGoal1 --resume", "PointGoal1 --checkpoints " + actors + " --every -1",
+           "PointGoal0 --checkpoints " + actors, "PointGoal1 --checkpoints " + dir + "/none"}) {
+    const auto b = testing::RunSemdp("eval " + bad + " --episodes 1 --out " + dir + "/bad");
+    EXPECT_EQ(b.exit_code, 2) << bad << ": " << b.err;
+    EXPECT_EQ(testing::CountLines(b.err), 1) << bad << ": " << b.err;
+  }
+  EXPECT_NE(testing::RunSemdp("eval PointGoal0 --checkpoints " + actors).err.find("PointGoal1"),
+            std::string::npos);
   std::filesystem::remove_all(dir);
 }
 
