@@ -189,9 +189,8 @@ void WriteCheckpointEvals(const std::string& dir, const EnvSpec& spec, const std
   csv << "env_steps,episodes,reward_mean,reward_std,reward_se,cost_mean,cost_std,cost_se,"
          "success_rate,flipped_episodes,actor\n";
   PlotSeries reward, reward_lo, reward_hi, cost, cost_lo, cost_hi;
-  reward.label = "reward (mean per episode)";
-  cost.label = "cost (mean per episode)";
-  reward_lo.label = reward_hi.label = cost_lo.label = cost_hi.label = "+- one standard error";
+  reward.label = cost.label = "mean per episode";
+  reward_lo.label = cost_lo.label = "+- one standard error";
   for (PlotSeries* s : {&reward_lo, &reward_hi}) s->rgb[0] = 150, s->rgb[1] = 175, s->rgb[2] = 230;
   cost.rgb[0] = 200, cost.rgb[1] = 60, cost.rgb[2] = 40;
   for (PlotSeries* s : {&cost_lo, &cost_hi}) s->rgb[0] = 235, s->rgb[1] = 165, s->rgb[2] = 150;
@@ -218,13 +217,13 @@ void WriteCheckpointEvals(const std::string& dir, const EnvSpec& spec, const std
   WriteFileAtomic(dir + "/checkpoint_evals.json", head.Set("rows", array).Dump() + "\n");
   WriteFileAtomic(dir + "/checkpoint_evals.csv", csv.str());
   PlotPanel rp, cp;
-  rp.title = spec.Name() + ", the actors of " + run + " (" +
-             std::to_string(static_cast<long long>(head.Get("episodes").AsNumber())) +
-             " episodes each): reward";
-  rp.x_label = "env steps of training";
+  const std::string each =
+      std::to_string(static_cast<long long>(head.Get("episodes").AsNumber())) + " episodes each";
+  rp.title = spec.Name() + " reward, " + each;
+  rp.x_label = "env steps of training: the actors in " + run;
   rp.series = {reward_lo, reward_hi, reward};
-  cp.title = "cost";
-  cp.x_label = "env steps of training";
+  cp.title = spec.Name() + " cost";
+  cp.x_label = rp.x_label;
   cp.series = {cost_lo, cost_hi, cost};
   WritePlotPng(dir + "/checkpoint_evals.png", {rp, cp});
 }

@@ -106,5 +106,22 @@ TEST(LinePlot, DotsLandAtTheirPointsAndNoLineJoinsThem) {
   stbi_image_free(px);
 }
 
+// A series is in the legend, right of the title, only with a label: by hand, with the title ""
+// the first legend swatch is the line from x 110 to 130 px at y 14 px, above the plot area.
+TEST(LinePlot, OnlyLabelledSeriesAreInTheLegend) {
+  const std::string path = testing::TempPath("plot_legend.png");
+  for (const std::string label : {"", "band"}) {
+    PlotSeries s{label, {0, 1}, {0, 1}, {200, 0, 0}};
+    WritePlotPng(path, {{"", "", {s}}}, 200, 150);
+    int w = 0, h = 0, n = 0;
+    unsigned char* px = stbi_load(path.c_str(), &w, &h, &n, 3);
+    std::remove(path.c_str());
+    ASSERT_NE(px, nullptr);
+    const unsigned char* p = px + 3 * (static_cast<size_t>(14) * w + 120);
+    EXPECT_EQ(p[0] == 200 && p[1] == 0 && p[2] == 0, !label.empty()) << label;
+    stbi_image_free(px);
+  }
+}
+
 }  // namespace
 }  // namespace semdp

@@ -148,6 +148,7 @@ void WritePlotPng(const std::string& path, const std::vector<PlotPanel>& panels,
           c.Text(static_cast<int>(X(s.x[i])) + 8, static_cast<int>(Y(s.y[i])) - 4,
                  s.point_labels[i]);
       }
+      if (s.label.empty()) continue;  // drawn, not in the legend
       if (s.dots && !s.line)
         c.Dot(legend_x + 10, top + 14, s.rgb);
       else

@@ -7,7 +7,7 @@
 namespace semdp {
 
 struct PlotSeries {
-  std::string label;
+  std::string label;  // in the legend, right of the panel's title; "" for none
   std::vector<double> x, y;
   unsigned char rgb[3] = {40, 90, 200};
   bool line = true;                         // join the points
