@@ -322,7 +322,7 @@ int RunEval(const Args& args) {
        "and write DIR/eps_sweep.csv and DIR/eps_sweep.png",
        ""},
       {"checkpoints", "DIR",
-       "evaluate each actor a run kept (its DIR/actors/) with the same episodes and write "
+       "evaluate each actor in DIR (a run's actors/ folder) on the same episodes and write "
        "OUT/checkpoint_evals.json, .csv and .png (reward and cost against env steps)",
        ""},
       {"every", "N",
