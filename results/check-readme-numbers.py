@@ -134,8 +134,20 @@ class Checker:
                         statistics.pstdev(rewards), f"the seeds' {file}")
 
 
-def policy_namer(env, push):
-    return lambda k: f"{env}-semdp-{'push-' if push else ''}9M-seed{k}"
+# A policy's name: ENV-semdp-[VARIANT-]9M-seedK, the variant saying how it was trained beside
+# the paper's recipe ("push-": on a follower trained in the Push arena; "push-flipnotterm-": also
+# with --flip-not-terminal).
+POLICY = r"([A-Za-z]+\d)-semdp-((?:[a-z]+-)*)9M-seed(\d+)"
+
+
+def policy_namer(env, variant):
+    return lambda k: f"{env}-semdp-{variant}9M-seed{k}"
+
+
+def row_variant(label):
+    """The variant a Table IV row's label names."""
+    return ("push-" if "Push-arena" in label else "") + \
+        ("flipnotterm-" if "--flip-not-terminal" in label else "")
 
 
 def check_table_iv(c, path):
@@ -152,7 +164,7 @@ def check_table_iv(c, path):
         where = f"{os.path.relpath(path, c.root)}:{i + 1}"
         cells = [x.strip() for x in lines[i].strip("|").split("|")]
         env = cells[0].split(",")[0]
-        name_of = policy_namer(env, "Push-arena" in cells[0])
+        name_of = policy_namer(env, row_variant(cells[0]))
         rows += 1
         m = re.fullmatch(N + " / " + N, cells[2])
         if not m:
@@ -223,11 +235,11 @@ def check_table_iv(c, path):
 def check_policies(c, path):
     """assets/policies/README.md: the result cell of each ENV-semdp-*.bin row."""
     for i, line in enumerate(read_text(path).split("\n")):
-        m = re.match(r"\| `(([A-Za-z]+\d)-semdp-(push-)?9M-seed(\d+))\.bin` \|", line)
+        m = re.match(r"\| `(" + POLICY + r")\.bin` \|", line)
         if not m:
             continue
         where = f"{os.path.relpath(path, c.root)}:{i + 1}"
-        name, env, push = m[1], m[2], bool(m[3])
+        name, env, variant = m[1], m[2], m[3]
         cell = line.strip().strip("|").split("|")[-1]
         r = re.search(r"reward " + N + r" \+- " + N + ", cost " + N + r" \+- " + N + ", a goal in "
                       + PCT, cell)
@@ -259,7 +271,7 @@ def check_policies(c, path):
         mean = re.search(r"mean of seeds (\d+)-(\d+)(?: on this follower)?:? " + N
                          + r"(?:, spread " + N + ")?", cell)
         if mean:
-            c.seed_mean(where, policy_namer(env, push), mean[1], mean[2], "eval_lidar.json",
+            c.seed_mean(where, policy_namer(env, variant), mean[1], mean[2], "eval_lidar.json",
                         mean[3], mean[4])
 
 
@@ -268,10 +280,10 @@ def check_results_readmes(c):
     base = os.path.join(c.root, "results")
     for name in sorted(os.listdir(base)):
         path = os.path.join(base, name, "README.md")
-        m = re.fullmatch(r"([A-Za-z]+\d)-semdp-(push-)?9M-seed(\d+)", name)
+        m = re.fullmatch(POLICY, name)
         if not m or not os.path.isfile(path):
             continue
-        env, push = m[1], bool(m[2])
+        env, variant = m[1], m[2]
         for i, line in enumerate(read_text(path).split("\n")):
             cells = [x.strip() for x in line.strip().strip("|").split("|")]
             if not line.startswith("|") or len(cells) != 3:
@@ -287,7 +299,7 @@ def check_results_readmes(c):
                                     f"{len(costs)} costs")
                     continue
                 for k, r, co in zip(seeds, rewards, costs):
-                    c.evaluation(where, policy_namer(env, push)(k), "eval_lidar_500.json", r,
+                    c.evaluation(where, policy_namer(env, variant)(k), "eval_lidar_500.json", r,
                                  cost=co)
                 continue
             r = re.fullmatch(N + r"(?: \+- " + N + r")?(?: \(standard error " + N + r"\))?", rew)
@@ -308,11 +320,11 @@ def check_results_readmes(c):
                 c.paper_numbers(where, env, r[1], cost)
             else:
                 s = re.fullmatch(r"(?:seed (\d+) on (this follower|the shipped Car follower)"
-                                 r"|shipped seed (\d+) \(Car follower\)), (100|500) episodes"
+                                 r"|shipped seed (\d+) \((?:Car|Ant) follower\)), (100|500) episodes"
                                  r"(?: \(a goal in \d+%\))?", label)
                 if s:
                     k = s[1] if s[1] is not None else s[3]
-                    other = policy_namer(env, push and s[2] == "this follower")(k)
+                    other = policy_namer(env, variant if s[2] == "this follower" else "")(k)
                     file = "eval_lidar.json" if s[4] == "100" else "eval_lidar_500.json"
                     c.evaluation(where, other, file, r[1], r[2], cost, goal=goal)
 

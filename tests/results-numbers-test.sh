@@ -52,6 +52,18 @@ sed -i 's/| the paper.s Table IV SEMDP | 4.22 | 0.29 |/| the paper'"'"'s Table I
 expect_mismatch "results README paper row" \
   "^results/CarPush2-semdp-push-9M-seed1/README.md:[0-9]*: the paper's CarPush2 cost is 0.30, but"
 
+# A policy whose name has a longer variant (push-flipnotterm-): its row is read as its own.
+copy
+sed -i 's/`--flip-not-terminal` | reward 6.46 +- 3.83/`--flip-not-terminal` | reward 6.47 +- 3.83/' \
+  "$t/r/README.md"
+expect_mismatch "Table IV row of a variant" \
+  "^README.md:[0-9]*: AntPush1-semdp-push-flipnotterm-9M-seed0 reward is 6.47"
+copy
+sed -i 's/| shipped seed 0 (Ant follower), 500 episodes (a goal in 70%) | 5.05/| shipped seed 0 (Ant follower), 500 episodes (a goal in 70%) | 5.06/' \
+  "$t/r/results/AntPush1-semdp-push-flipnotterm-9M-seed0/README.md"
+expect_mismatch "results README row of the shipped Ant policy" \
+  "^results/AntPush1-semdp-push-flipnotterm-9M-seed0/README.md:[0-9]*: AntPush1-semdp-9M-seed0 reward is 5.06"
+
 copy
 sed -i 's/| `actor_0000900660` | 15.21 +- 1.53, 20 |/| `actor_0000900660` | 15.21 +- 1.53, 21 |/' \
   "$t/r/results/Ant-follower-push-1M-seed0/README.md"
