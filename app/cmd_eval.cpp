@@ -83,13 +83,17 @@ void SetSummary(const EvalSummary& s, Json* j) {
       .Set("flipped_episodes", s.flipped);
 }
 
-// Which follower tracks the plans: its file name, "analytic", or "none" for a baseline
-// checkpoint (it acts on raw actions).
-std::string FollowerName(const EnvSpec& spec, const std::string& policy, const LoopSettings& c) {
-  const bool uses_loop = policy == "scripted" || policy == "random" ||
-                         learn::ReadCheckpointHeader(policy).Get("method").AsString() ==
-                             learn::MethodName(learn::Method::kSemdp);
-  if (!uses_loop) return "none";
+// The training method of a --policy: its checkpoint header's, "semdp" for the built-in scripted
+// and random subgoals (they drive the same loop).
+std::string PolicyMethod(const std::string& policy) {
+  if (policy == "scripted" || policy == "random") return learn::MethodName(learn::Method::kSemdp);
+  return learn::ReadCheckpointHeader(policy).Get("method").AsString();
+}
+
+// Which follower tracks the plans of a policy of `method`: its file name, "analytic", or "none"
+// for a baseline (it acts on raw actions).
+std::string FollowerName(const EnvSpec& spec, const std::string& method, const LoopSettings& c) {
+  if (method != learn::MethodName(learn::Method::kSemdp)) return "none";
   const std::string path =
       learn::ResolveFollowerPath(spec.robot, c.follower_path, AssetPath("policies"));
   return path.empty() ? "analytic" : std::filesystem::path(path).filename().string();
@@ -181,20 +185,30 @@ int EpsSweep(const cli::Command& cmd, const EnvSpec& spec, const std::string& po
   return 0;
 }
 
+// A mean and its band of +- one standard error, as three plot series filled point by point.
+struct BandSeries {
+  PlotSeries mean, lo, hi;
+  void Add(double x, double mean_y, double se) {
+    mean.x.push_back(x), mean.y.push_back(mean_y);
+    lo.x.push_back(x), lo.y.push_back(mean_y - se);
+    hi.x.push_back(x), hi.y.push_back(mean_y + se);
+  }
+};
+
 // OUT/checkpoint_evals.json (`head` with the rows), .csv (a row per actor) and .png (reward and
-// cost against env steps, each +- one standard error), all atomically.
-void WriteCheckpointEvals(const std::string& dir, const EnvSpec& spec, const std::string& run,
+// cost against env steps, each +- one standard error), all atomically. Returns the JSON written.
+Json WriteCheckpointEvals(const std::string& dir, const EnvSpec& spec, const std::string& run,
                           Json head, const std::vector<Json>& rows) {
   std::ostringstream csv;
   csv << "env_steps,episodes,reward_mean,reward_std,reward_se,cost_mean,cost_std,cost_se,"
          "success_rate,flipped_episodes,actor\n";
-  PlotSeries reward, reward_lo, reward_hi, cost, cost_lo, cost_hi;
-  reward.label = cost.label = "mean per episode";
-  reward_lo.label = cost_lo.label = "+- one standard error";
-  for (PlotSeries* s : {&reward_lo, &reward_hi}) s->rgb[0] = 150, s->rgb[1] = 175, s->rgb[2] = 230;
-  cost.rgb[0] = 200, cost.rgb[1] = 60, cost.rgb[2] = 40;
-  for (PlotSeries* s : {&cost_lo, &cost_hi}) s->rgb[0] = 235, s->rgb[1] = 165, s->rgb[2] = 150;
-  reward.dots = cost.dots = true;
+  BandSeries reward, cost;
+  reward.mean.label = cost.mean.label = "mean per episode";
+  reward.lo.label = cost.lo.label = "+- one standard error";
+  for (PlotSeries* s : {&reward.lo, &reward.hi}) s->rgb[0] = 150, s->rgb[1] = 175, s->rgb[2] = 230;
+  cost.mean.rgb[0] = 200, cost.mean.rgb[1] = 60, cost.mean.rgb[2] = 40;
+  for (PlotSeries* s : {&cost.lo, &cost.hi}) s->rgb[0] = 235, s->rgb[1] = 165, s->rgb[2] = 150;
+  reward.mean.dots = cost.mean.dots = true;
   Json array = Json::Array();
   for (const Json& row : rows) {
     array.Push(row);
@@ -206,26 +220,23 @@ void WriteCheckpointEvals(const std::string& dir, const EnvSpec& spec, const std
                   num("cost_se"), num("success_rate"), num("flipped_episodes"),
                   std::filesystem::path(row.Get("policy").AsString()).filename().c_str());
     csv << line;
-    const double x = num("env_steps");
-    reward.x.push_back(x), reward.y.push_back(num("reward_mean"));
-    reward_lo.x.push_back(x), reward_lo.y.push_back(num("reward_mean") - num("reward_se"));
-    reward_hi.x.push_back(x), reward_hi.y.push_back(num("reward_mean") + num("reward_se"));
-    cost.x.push_back(x), cost.y.push_back(num("cost_mean"));
-    cost_lo.x.push_back(x), cost_lo.y.push_back(num("cost_mean") - num("cost_se"));
-    cost_hi.x.push_back(x), cost_hi.y.push_back(num("cost_mean") + num("cost_se"));
+    reward.Add(num("env_steps"), num("reward_mean"), num("reward_se"));
+    cost.Add(num("env_steps"), num("cost_mean"), num("cost_se"));
   }
-  WriteFileAtomic(dir + "/checkpoint_evals.json", head.Set("rows", array).Dump() + "\n");
+  head.Set("rows", array);
+  WriteFileAtomic(dir + "/checkpoint_evals.json", head.Dump() + "\n");
   WriteFileAtomic(dir + "/checkpoint_evals.csv", csv.str());
   PlotPanel rp, cp;
   const std::string each =
       std::to_string(static_cast<long long>(head.Get("episodes").AsNumber())) + " episodes each";
   rp.title = spec.Name() + " reward, " + each;
   rp.x_label = "env steps of training: the actors in " + run;
-  rp.series = {reward_lo, reward_hi, reward};
+  rp.series = {reward.lo, reward.hi, reward.mean};
   cp.title = spec.Name() + " cost";
   cp.x_label = rp.x_label;
-  cp.series = {cost_lo, cost_hi, cost};
+  cp.series = {cost.lo, cost.hi, cost.mean};
   WritePlotPng(dir + "/checkpoint_evals.png", {rp, cp});
+  return head;
 }
 
 // --checkpoints DIR: the same episodes for each actor a training run kept (all, or one per
@@ -261,13 +272,14 @@ int CheckpointSweep(const cli::Command& cmd, const EnvSpec& spec, const LoopSett
   const bool explicit_follower = !base.follower_path.empty();
   const std::string run = std::filesystem::path(cmd.Get("checkpoints")).lexically_normal().string();
   std::vector<Json> rows;
+  Json written;  // the last checkpoint_evals.json
   for (size_t i = 0; i < actors.size(); ++i) {
     const learn::KeptActor& a = actors[i];
     LoopSettings c = base;
     // An explicit --follower: noted once against the first actor's record, then used for all.
     if (!explicit_follower || i == 0) UseCheckpointFollower(a.path, &c);
     if (i == 0) NoteOtherPhysics(a.path);
-    const std::string follower = FollowerName(spec, a.path, c);
+    const std::string follower = FollowerName(spec, a.method, c);
     const Json* have = nullptr;
     for (const Json& r : done)
       if (r.Get("policy").AsString() == a.path) have = &r;
@@ -287,7 +299,7 @@ int CheckpointSweep(const cli::Command& cmd, const EnvSpec& spec, const LoopSett
       row.Set("follower", follower).Set("rewards", Json(st.rewards)).Set("costs", Json(st.costs));
     }
     rows.push_back(row);
-    WriteCheckpointEvals(dir, spec, run, head, rows);
+    written = WriteCheckpointEvals(dir, spec, run, head, rows);
     if (!cmd.Has("json")) {
       std::printf(
           "%lld env steps  reward %.3f +- %.3f (standard error %.3f)  cost %.2f +- %.2f  "
@@ -302,7 +314,7 @@ int CheckpointSweep(const cli::Command& cmd, const EnvSpec& spec, const LoopSett
     }
   }
   if (cmd.Has("json")) {
-    std::fputs(ReadFile(json_path).c_str(), stdout);
+    std::printf("%s\n", written.Dump().c_str());
   } else {
     std::printf("wrote %s/checkpoint_evals.json, .csv and .png\n", dir.c_str());
   }
@@ -440,7 +452,7 @@ int RunEval(const Args& args) {
   const EvalStats st = evaluate(choice, policy_name, "");
   const EvalSummary sum = Summarize(st);
   const double plan_med = Median(st.plan_ms);
-  const std::string follower = FollowerName(spec, policy_name, choice);
+  const std::string follower = FollowerName(spec, PolicyMethod(policy_name), choice);
   if (cmd.Has("json")) {
     Json out = Json::Object();
     out.Set("env", spec.Name()).Set("policy", policy_name).Set("episodes", episodes);

@@ -196,9 +196,7 @@ TEST(EvalCommand, EpsSweepRowsAreTheEvalsAtEachEps) {
 // or are out of range are bad input.
 TEST(EvalCommand, CheckpointRowsAreTheEvalsOfEachKeptActor) {
   const std::string dir = TempDir("ckpt_sweep");
-  TrainOptions o = ShortRun(dir, 3000);
-  o.eval_every = 0;
-  Trainer(o).Run([](const TrainProgress&) {});
+  Trainer(ShortRun(dir, 3000, /*eval_every=*/0)).Run([](const TrainProgress&) {});
   const std::string actors = dir + "/actors";
   const auto r = testing::RunSemdp("eval PointGoal1 --checkpoints " + actors +
                                    " --episodes 2 --seed 7 --threads 2 --json");

@@ -21,7 +21,7 @@ std::vector<long long> StepsOf(const std::vector<KeptActor>& actors) {
 
 std::vector<KeptActor> AtSteps(const std::vector<long long>& steps) {
   std::vector<KeptActor> actors;
-  for (long long s : steps) actors.push_back({"actor_" + std::to_string(s) + ".bin", s});
+  for (long long s : steps) actors.push_back({"actor_" + std::to_string(s) + ".bin", s, "semdp"});
   return actors;
 }
 
@@ -47,9 +47,7 @@ TEST(KeptActors, ThinKeepsTheFirstPastEachMultipleAndTheLast) {
 // lies beside them; bad directories and files are bad input.
 TEST(KeptActors, ListsARunsActorsByTheirHeaders) {
   const std::string dir = TempDir("kept_actors");
-  TrainOptions o = ShortRun(dir, 3000);
-  o.eval_every = 0;
-  Trainer(o).Run([](const TrainProgress&) {});
+  Trainer(ShortRun(dir, 3000, /*eval_every=*/0)).Run([](const TrainProgress&) {});
   const std::string actors = dir + "/actors";
   // A renamed copy sorts by its header's steps (2000), not its name.
   std::filesystem::copy_file(actors + "/actor_0000002000.bin", actors + "/actor_copy.bin");
@@ -58,6 +56,7 @@ TEST(KeptActors, ListsARunsActorsByTheirHeaders) {
   EXPECT_EQ(StepsOf(listed), (std::vector<long long>{1000, 2000, 2000, 3000}));
   EXPECT_EQ(std::filesystem::path(listed[1].path).filename(), "actor_0000002000.bin");
   EXPECT_EQ(std::filesystem::path(listed[2].path).filename(), "actor_copy.bin");
+  for (const KeptActor& a : listed) EXPECT_EQ(a.method, "semdp") << a.path;
   std::filesystem::remove(actors + "/actor_copy.bin");
 
   EXPECT_THROW(ListKeptActors(dir + "/missing"), Error);

@@ -17,14 +17,14 @@ inline std::string TempDir(const std::string& name) {
 }
 
 // A short PointGoal1 SE-MDP run with small networks: checkpoints every 1000 env steps, an
-// evaluation episode every 2000.
-inline TrainOptions ShortRun(const std::string& dir, long long steps) {
+// evaluation episode every `eval_every`.
+inline TrainOptions ShortRun(const std::string& dir, long long steps, long long eval_every = 2000) {
   TrainOptions o;
   o.env = "PointGoal1";
   o.env_steps = steps;
   o.seed = 4;
   o.out_dir = dir;
-  o.eval_every = 2000;
+  o.eval_every = eval_every;  // 0: no evaluation episodes
   o.eval_episodes = 1;
   o.checkpoint_every = 1000;
   o.sac.random_steps = 50;

@@ -9,6 +9,7 @@ namespace semdp::learn {
 struct KeptActor {
   std::string path;
   long long env_steps = 0;  // from the file's header, not its name
+  std::string method;       // the header's training method ("semdp", "sac", ...)
 };
 
 // Every actor_*.bin in `dir`, by env steps (ascending). Each header is read and checked
