@@ -29,6 +29,10 @@ shot carpush2_trained CarPush2 --seed 1000 --steps 150 --ui \
 # the hazards (an episode of seed 1006 that runs all 1000 steps without a flip).
 shot antpush1_trained AntPush1 --seed 1006 --steps 150 --ui \
   --policy assets/policies/AntPush1-semdp-9M-seed0.bin
+# AntPush1 on the Push-arena Ant follower (Table IV's second AntPush1 row) pushing the box to
+# the goal; its plan at step 150 needed three lambda rounds (seed 1026 runs all 1000 steps).
+shot antpush1_push_trained AntPush1 --seed 1026 --steps 150 --ui \
+  --policy assets/policies/AntPush1-semdp-push-flipnotterm-9M-seed0.bin
 # Each robot with every overlay.
 shot massgoal1_top MassGoal1 --seed 0 --steps 51 --camera top --size 960x720
 shot carpush2_follow CarPush2 --seed 1 --steps 11
