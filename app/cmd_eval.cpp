@@ -277,8 +277,8 @@ int CheckpointSweep(const cli::Command& cmd, const EnvSpec& spec, const LoopSett
     const learn::KeptActor& a = actors[i];
     LoopSettings c = base;
     // An explicit --follower: noted once against the first actor's record, then used for all.
-    if (!explicit_follower || i == 0) UseCheckpointFollower(a.path, &c);
-    if (i == 0) NoteOtherPhysics(a.path);
+    if (!explicit_follower || i == 0) UseCheckpointFollower(a.path, a.header, &c);
+    if (i == 0) NoteOtherPhysics(a.path, a.header);
     const std::string follower = FollowerName(spec, a.method, c);
     const Json* have = nullptr;
     for (const Json& r : done)

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "engine/core/error.h"
+#include "engine/learn/checkpoint.h"
 #include "engine/learn/trainer.h"
 #include "learn_test_util.h"
 
@@ -21,7 +22,8 @@ std::vector<long long> StepsOf(const std::vector<KeptActor>& actors) {
 
 std::vector<KeptActor> AtSteps(const std::vector<long long>& steps) {
   std::vector<KeptActor> actors;
-  for (long long s : steps) actors.push_back({"actor_" + std::to_string(s) + ".bin", s, "semdp"});
+  for (long long s : steps)
+    actors.push_back({"actor_" + std::to_string(s) + ".bin", s, "semdp", Json::Object()});
   return actors;
 }
 
@@ -56,7 +58,11 @@ TEST(KeptActors, ListsARunsActorsByTheirHeaders) {
   EXPECT_EQ(StepsOf(listed), (std::vector<long long>{1000, 2000, 2000, 3000}));
   EXPECT_EQ(std::filesystem::path(listed[1].path).filename(), "actor_0000002000.bin");
   EXPECT_EQ(std::filesystem::path(listed[2].path).filename(), "actor_copy.bin");
-  for (const KeptActor& a : listed) EXPECT_EQ(a.method, "semdp") << a.path;
+  for (const KeptActor& a : listed) {
+    EXPECT_EQ(a.method, "semdp") << a.path;
+    // The header it carries is the file's own, so callers need not read it again.
+    EXPECT_EQ(a.header.Dump(), ReadCheckpointHeader(a.path).Dump()) << a.path;
+  }
   std::filesystem::remove(actors + "/actor_copy.bin");
 
   EXPECT_THROW(ListKeptActors(dir + "/missing"), Error);

@@ -79,21 +79,34 @@ void ParseLoopOptions(const cli::Command& cmd, LoopSettings* choice) {
 
 void NoteOtherPhysics(const std::string& path) {
   if (path.empty() || !std::filesystem::is_regular_file(path)) return;
-  const std::string note = learn::OtherPhysicsNote(path);
+  NoteOtherPhysics(path, learn::ReadCheckpointHeader(path));
+}
+
+void NoteOtherPhysics(const std::string& path, const Json& header) {
+  const std::string note = learn::OtherPhysicsNote(path, header);
   if (!note.empty()) std::fprintf(stderr, "note: %s\n", note.c_str());
 }
 
 std::optional<learn::RecordedFollower> CheckpointFollower(const std::string& policy) {
   if (policy.empty() || !std::filesystem::is_regular_file(policy)) return std::nullopt;
-  const Json h = learn::ReadCheckpointHeader(policy);
-  if (h.Get("method").AsString() != learn::MethodName(learn::Method::kSemdp)) return std::nullopt;
-  learn::RecordedFollower recorded = learn::RecordedFollowerOf(h);
+  return CheckpointFollowerOf(learn::ReadCheckpointHeader(policy));
+}
+
+std::optional<learn::RecordedFollower> CheckpointFollowerOf(const Json& header) {
+  if (header.Get("method").AsString() != learn::MethodName(learn::Method::kSemdp))
+    return std::nullopt;
+  learn::RecordedFollower recorded = learn::RecordedFollowerOf(header);
   if (!recorded.recorded) return std::nullopt;
   return recorded;
 }
 
 void UseCheckpointFollower(const std::string& policy, LoopSettings* choice) {
-  const std::optional<learn::RecordedFollower> has = CheckpointFollower(policy);
+  if (policy.empty() || !std::filesystem::is_regular_file(policy)) return;
+  UseCheckpointFollower(policy, learn::ReadCheckpointHeader(policy), choice);
+}
+
+void UseCheckpointFollower(const std::string& policy, const Json& header, LoopSettings* choice) {
+  const std::optional<learn::RecordedFollower> has = CheckpointFollowerOf(header);
   if (!has) return;
   const learn::RecordedFollower& recorded = *has;
   if (!choice->follower_path.empty()) {

@@ -30,13 +30,19 @@ void ParseLoopOptions(const cli::Command& cmd, LoopSettings* loop);
 // file name in assets/policies); an explicit --follower still wins, with a note when it is not
 // the recorded one. Throws semdp::Error (bad input) when the recorded follower is nowhere.
 void UseCheckpointFollower(const std::string& policy, LoopSettings* loop);
+// The same for a header already read (ReadCheckpointHeader(policy)).
+void UseCheckpointFollower(const std::string& policy, const Json& header, LoopSettings* loop);
 
 // What the SE-MDP checkpoint at `policy` records of its follower; nullopt when `policy` is not a
 // file, not an SE-MDP checkpoint, or from before followers were recorded.
 std::optional<learn::RecordedFollower> CheckpointFollower(const std::string& policy);
+// The same from a checkpoint header (nullopt for other methods and unrecorded followers).
+std::optional<learn::RecordedFollower> CheckpointFollowerOf(const Json& header);
 
 // Prints a note on stderr when the checkpoint at `path` was trained on other dynamics than this
 // build's (see kPhysicsId); nothing for names that are not files (scripted, random, ...).
 void NoteOtherPhysics(const std::string& path);
+// The same for a header already read.
+void NoteOtherPhysics(const std::string& path, const Json& header);
 
 }  // namespace semdp::app

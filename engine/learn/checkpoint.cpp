@@ -310,7 +310,11 @@ std::string CheckpointPhysics(const Json& header) {
 }
 
 std::string OtherPhysicsNote(const std::string& path) {
-  const std::string physics = CheckpointPhysics(ReadCheckpointHeader(path));
+  return OtherPhysicsNote(path, ReadCheckpointHeader(path));
+}
+
+std::string OtherPhysicsNote(const std::string& path, const Json& header) {
+  const std::string physics = CheckpointPhysics(header);
   if (physics == kPhysicsId) return "";
   return path + " was trained on " +
          (physics.empty() ? std::string("the arenas before the faithful Safety Gym models")

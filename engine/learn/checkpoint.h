@@ -52,6 +52,8 @@ Json ReadCheckpointHeader(const std::string& path);
 std::string CheckpointPhysics(const Json& header);
 // "" when the checkpoint was trained on this build's physics, else a one-line note saying so.
 std::string OtherPhysicsNote(const std::string& path);
+// The same for a header already read (ReadCheckpointHeader(path)).
+std::string OtherPhysicsNote(const std::string& path, const Json& header);
 
 // A follower path recorded in a high-level checkpoint (extra.follower) as a file that exists
 // here: as recorded, under the project root, or by its file name in assets/policies; "" if none.

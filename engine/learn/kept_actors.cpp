@@ -24,7 +24,7 @@ std::vector<KeptActor> ListKeptActors(const std::string& dir) {
       ThrowBadInput("--checkpoints: " + name + " is a " + this_env + " actor, the others " + env);
     env = this_env;
     actors.push_back({e.path().string(), static_cast<long long>(h.Get("env_steps").AsNumber()),
-                      h.Get("method").AsString()});
+                      h.Get("method").AsString(), h});
   }
   if (ec) ThrowBadInput("--checkpoints: cannot read '" + dir + "': " + ec.message());
   if (actors.empty()) ThrowBadInput("--checkpoints: no actor_*.bin in '" + dir + "'");

@@ -4,12 +4,15 @@
 #include <string>
 #include <vector>
 
+#include "engine/core/json.h"
+
 namespace semdp::learn {
 
 struct KeptActor {
   std::string path;
   long long env_steps = 0;  // from the file's header, not its name
   std::string method;       // the header's training method ("semdp", "sac", ...)
+  Json header;              // ReadCheckpointHeader(path), read once for all who need it
 };
 
 // Every actor_*.bin in `dir`, by env steps (ascending). Each header is read and checked
