@@ -1,5 +1,6 @@
 // `semdp eval`: run the SE-MDP loop for whole episodes and report reward, cost, success and
 // planner time (reference section 6 metrics).
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -188,6 +189,16 @@ int EpsSweep(const cli::Command& cmd, const EnvSpec& spec, const std::string& po
 // A mean and its band of +- one standard error, as three plot series filled point by point.
 struct BandSeries {
   PlotSeries mean, lo, hi;
+  // A dotted mean line in `mean_rgb` between band lines in `band_rgb`, labelled for the legend.
+  BandSeries(std::array<unsigned char, 3> mean_rgb, std::array<unsigned char, 3> band_rgb) {
+    mean.label = "mean per episode";
+    lo.label = "+- one standard error";
+    mean.dots = true;
+    for (int k = 0; k < 3; ++k) {
+      mean.rgb[k] = mean_rgb[k];
+      lo.rgb[k] = hi.rgb[k] = band_rgb[k];
+    }
+  }
   void Add(double x, double mean_y, double se) {
     mean.x.push_back(x), mean.y.push_back(mean_y);
     lo.x.push_back(x), lo.y.push_back(mean_y - se);
@@ -202,13 +213,7 @@ Json WriteCheckpointEvals(const std::string& dir, const EnvSpec& spec, const std
   std::ostringstream csv;
   csv << "env_steps,episodes,reward_mean,reward_std,reward_se,cost_mean,cost_std,cost_se,"
          "success_rate,flipped_episodes,actor\n";
-  BandSeries reward, cost;
-  reward.mean.label = cost.mean.label = "mean per episode";
-  reward.lo.label = cost.lo.label = "+- one standard error";
-  for (PlotSeries* s : {&reward.lo, &reward.hi}) s->rgb[0] = 150, s->rgb[1] = 175, s->rgb[2] = 230;
-  cost.mean.rgb[0] = 200, cost.mean.rgb[1] = 60, cost.mean.rgb[2] = 40;
-  for (PlotSeries* s : {&cost.lo, &cost.hi}) s->rgb[0] = 235, s->rgb[1] = 165, s->rgb[2] = 150;
-  reward.mean.dots = cost.mean.dots = true;
+  BandSeries reward({40, 90, 200}, {150, 175, 230}), cost({200, 60, 40}, {235, 165, 150});
   Json array = Json::Array();
   for (const Json& row : rows) {
     array.Push(row);
