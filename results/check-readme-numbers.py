@@ -138,20 +138,17 @@ class Checker:
 # the paper's recipe ("push-": on a follower trained in the Push arena; "push-flipnotterm-": also
 # with --flip-not-terminal).
 POLICY = r"([A-Za-z]+\d)-semdp-((?:[a-z]+-)*)9M-seed(\d+)"
+# How a Table IV row's label names its policies: "(`ENV-semdp-[VARIANT-]9M-seedK.bin`)".
+ROW_POLICIES = r"\(`([A-Za-z]+\d)-semdp-((?:[a-z]+-)*)9M-seedK\.bin`\)"
 
 
 def policy_namer(env, variant):
     return lambda k: f"{env}-semdp-{variant}9M-seed{k}"
 
 
-def row_variant(label):
-    """The variant a Table IV row's label names."""
-    return ("push-" if "Push-arena" in label else "") + \
-        ("flipnotterm-" if "--flip-not-terminal" in label else "")
-
-
 def check_table_iv(c, path):
-    """README.md: the Table IV table, one row per environment, seeds separated by '; seed K:'."""
+    """README.md: the Table IV table, one row per environment and variant (its label names the
+    policies), seeds separated by '; seed K:'."""
     lines = read_text(path).split("\n")
     try:
         start = lines.index("| environment | semdp | paper, Table IV SEMDP |")
@@ -163,8 +160,14 @@ def check_table_iv(c, path):
             break
         where = f"{os.path.relpath(path, c.root)}:{i + 1}"
         cells = [x.strip() for x in lines[i].strip("|").split("|")]
-        env = cells[0].split(",")[0]
-        name_of = policy_namer(env, row_variant(cells[0]))
+        env = re.split(r"[ ,]", cells[0])[0]
+        # The row names its policies ENV-semdp-[VARIANT-]9M-seedK.bin: one rule for every variant.
+        named = re.search(ROW_POLICIES, cells[0])
+        if not named or named[1] != env:
+            c.errors.append(f"{where}: the label '{cells[0]}' names no {env} policies "
+                            f"(`{env}-semdp-[VARIANT-]9M-seedK.bin`)")
+            continue
+        name_of = policy_namer(env, named[2])
         rows += 1
         m = re.fullmatch(N + " / " + N, cells[2])
         if not m:

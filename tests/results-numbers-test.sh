@@ -34,7 +34,7 @@ expect_mismatch() {
 }
 
 copy
-sed -i 's/| MassPush1 | reward 4.47 +- 4.40/| MassPush1 | reward 4.48 +- 4.40/' "$t/r/README.md"
+sed -i 's/-seedK.bin`) | reward 4.47 +- 4.40/-seedK.bin`) | reward 4.48 +- 4.40/' "$t/r/README.md"
 expect_mismatch "Table IV seed 0 reward" "^README.md:[0-9]*: MassPush1-semdp-9M-seed0 reward is 4.48"
 
 copy
@@ -54,10 +54,20 @@ expect_mismatch "results README paper row" \
 
 # A policy whose name has a longer variant (push-flipnotterm-): its row is read as its own.
 copy
-sed -i 's/`--flip-not-terminal` | reward 6.46 +- 3.83/`--flip-not-terminal` | reward 6.47 +- 3.83/' \
+sed -i 's/flipnotterm-9M-seedK.bin`) | reward 6.46 +- 3.83/flipnotterm-9M-seedK.bin`) | reward 6.47 +- 3.83/' \
   "$t/r/README.md"
 expect_mismatch "Table IV row of a variant" \
   "^README.md:[0-9]*: AntPush1-semdp-push-flipnotterm-9M-seed0 reward is 6.47"
+# Each row's label names its policies; a wrong or missing name fails.
+copy
+sed -i 's/(`AntPush1-semdp-push-flipnotterm-9M-seedK.bin`)/(`AntPush1-semdp-push-9M-seedK.bin`)/' \
+  "$t/r/README.md"
+expect_mismatch "Table IV row naming other policies" \
+  "^README.md:[0-9]*: numbers of AntPush1-semdp-push-9M-seed0 given, but results/AntPush1-semdp-push-9M-seed0/eval_lidar.json does not exist"
+copy
+sed -i 's/| CarPush1 (`CarPush1-semdp-9M-seedK.bin`) |/| CarPush1 |/' "$t/r/README.md"
+expect_mismatch "Table IV row naming no policies" \
+  "^README.md:[0-9]*: the label 'CarPush1' names no CarPush1 policies"
 copy
 sed -i 's/| shipped seed 0 (Ant follower), 500 episodes (a goal in 70%) | 5.05/| shipped seed 0 (Ant follower), 500 episodes (a goal in 70%) | 5.06/' \
   "$t/r/results/AntPush1-semdp-push-flipnotterm-9M-seed0/README.md"
