@@ -457,10 +457,14 @@ int RunEval(const Args& args) {
   const EvalStats st = evaluate(choice, policy_name, "");
   const EvalSummary sum = Summarize(st);
   const double plan_med = Median(st.plan_ms);
-  const std::string follower = FollowerName(spec, PolicyMethod(policy_name), choice);
+  const std::string method = PolicyMethod(policy_name);
+  const std::string follower = FollowerName(spec, method, choice);
+  // A baseline acts on the env's actions: no planner, no eps', no follower to report.
+  const bool baseline = method != learn::MethodName(learn::Method::kSemdp);
   if (cmd.Has("json")) {
     Json out = Json::Object();
-    out.Set("env", spec.Name()).Set("policy", policy_name).Set("episodes", episodes);
+    out.Set("env", spec.Name()).Set("policy", policy_name).Set("method", method);
+    out.Set("episodes", episodes);
     SetSummary(sum, &out);
     out.Set("plan_ms_median", plan_med)
         .Set("follower", follower)
@@ -470,18 +474,21 @@ int RunEval(const Args& args) {
         .Set("steps", Json(st.steps));
     std::printf("%s\n", out.Dump().c_str());
   } else {
-    std::printf("%s, policy %s, %d episodes (seeds %llu..%llu), solver %s, eps' %g m\n",
-                spec.Name().c_str(), policy_name.c_str(), episodes,
-                static_cast<unsigned long long>(seed),
-                static_cast<unsigned long long>(seed + episodes - 1), SolverName(choice.solver),
-                choice.eps_m);
+    std::printf("%s, policy %s, %d episodes (seeds %llu..%llu), ", spec.Name().c_str(),
+                policy_name.c_str(), episodes, static_cast<unsigned long long>(seed),
+                static_cast<unsigned long long>(seed + episodes - 1));
+    if (baseline)
+      std::printf("%s: raw actions, no safety layer\n", method.c_str());
+    else
+      std::printf("solver %s, eps' %g m\n", SolverName(choice.solver), choice.eps_m);
     std::printf(
         "reward %.3f +- %.3f (standard error %.3f)   cost %.2f +- %.2f (standard error %.2f)   "
         "episodes with a success %.0f%%\n",
         sum.reward_mean, sum.reward_std, sum.reward_se, sum.cost_mean, sum.cost_std, sum.cost_se,
         100 * sum.success_rate);
-    std::printf("planner: %zu plans, median %.3f ms per plan; follower %s, d_min %.2f m\n",
-                st.plan_ms.size(), plan_med, follower.c_str(), choice.tracking_min_dist_m);
+    if (!baseline)
+      std::printf("planner: %zu plans, median %.3f ms per plan; follower %s, d_min %.2f m\n",
+                  st.plan_ms.size(), plan_med, follower.c_str(), choice.tracking_min_dist_m);
     // Only the Ant ends early (a flip); its episodes are then shorter and earn less.
     if (spec.robot == Robot::kAnt)
       std::printf("episodes: %.0f env steps on average, %d of %d ended early by a flip\n",

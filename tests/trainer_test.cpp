@@ -2,7 +2,10 @@
 // short run learns.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <map>
 #include <sstream>
 
 #include "engine/core/files.h"
@@ -146,6 +149,117 @@ std::vector<double> MeanActionOf(const std::string& path, const std::vector<doub
   SacAgent agent(SacConfigFromJson(ReadCheckpointHeader(path).Get("config")), 0);
   LoadCheckpoint(path, &agent);
   return agent.Act(obs, true);
+}
+
+// The fields of a log's episode rows, by column name (its header).
+std::vector<std::map<std::string, double>> EpisodeRows(const std::string& dir) {
+  std::stringstream ss(ReadFile(dir + "/log.csv"));
+  std::string line, name;
+  std::getline(ss, line);
+  std::vector<std::string> names;
+  for (std::stringstream h(line); std::getline(h, name, ',');) names.push_back(name);
+  std::vector<std::map<std::string, double>> rows;
+  while (std::getline(ss, line)) {
+    if (line.rfind("episode,", 0) != 0) continue;
+    std::map<std::string, double> row;
+    std::stringstream f(line.substr(line.find(',') + 1));
+    for (size_t i = 1; i < names.size() && std::getline(f, name, ','); ++i)
+      row[names[i]] = std::stod(name);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// SAC-Lagrangian (the paper's baseline): after each episode the multiplier takes one step of
+// dual ascent, lambda <- max(0, lambda + lr (episode cost - limit)), recomputed here from the
+// log's own costs; the checkpoint keeps it, and a resumed run is the uninterrupted one. Its
+// policy acts on the raw actions: `eval` gives its mean action's episodes, run here by hand.
+TEST(Trainer, SacLagrangianStepsItsMultiplierByEachEpisodesCostAndKeepsItOnResume) {
+  const std::string dir = TempDir("saclag"), dir2 = TempDir("saclag2");
+  auto run = [](const std::string& out, long long steps, bool resume) {
+    TrainOptions o = ShortRun(out, steps, /*eval_every=*/0);
+    o.env = "PointGoal2";  // more hazards than PointGoal1: cost in most of these episodes
+    o.seed = 3;
+    o.method = Method::kSacLagrangian;
+    o.cost_limit = 2;
+    o.lagrange_lr = 0.05;
+    o.resume = resume;
+    Trainer(o).Run([](const TrainProgress&) {});
+  };
+  run(dir, 5000, false);
+  const auto rows = EpisodeRows(dir);
+  ASSERT_EQ(rows.size(), 5u);  // PointGoal2 episodes of 1000 steps
+  double lambda = 0, cost = 0;
+  for (const auto& row : rows) {
+    lambda = std::max(0.0, lambda + 0.05 * (row.at("cost") - 2));
+    EXPECT_NEAR(row.at("lagrange_multiplier"), lambda, 1e-9) << row.at("env_steps");
+    cost += row.at("cost");
+  }
+  // The checks here can fail only if the multiplier moves before the resume point (4000):
+  // episodes 2-5 run through hazards (cost 121, 62, 168 and 98 when written).
+  ASSERT_GT(rows[3].at("lagrange_multiplier"), 0) << "total cost " << cost;
+  const Json header = ReadCheckpointHeader(dir + "/checkpoint.bin");
+  EXPECT_EQ(header.Get("method").AsString(), "sac-lagrangian");
+  EXPECT_NEAR(header.Get("extra").Get("lagrange").AsNumber(), lambda, 1e-9);
+  // The critics learn the shaped reward r - lambda c, lambda as it stood during the step: over
+  // the fifth episode (the replay's last 1000 transitions) the stored rewards sum to its
+  // reward less the fourth episode's lambda times its cost (float32 storage: a loose bound).
+  ASSERT_GT(rows[4].at("cost"), 0);
+  ReplayBuffer replay(header.Get("config").Get("obs_dim").AsNumber(),
+                      header.Get("config").Get("act_dim").AsNumber(), 10000);
+  EXPECT_EQ(replay.Load(dir + "/replay.bin"), 5000);
+  ASSERT_EQ(replay.size(), 5000);
+  double stored = 0;
+  for (int i = 4000; i < 5000; ++i) stored += replay.reward(i);
+  const double shaped =
+      rows[4].at("reward") - rows[3].at("lagrange_multiplier") * rows[4].at("cost");
+  EXPECT_NEAR(stored, shaped, 1e-3 * (1 + std::fabs(shaped)));
+
+  // Four episodes, then one more from the checkpoint: the same log and weights.
+  run(dir2, 4000, false);
+  run(dir2, 5000, true);
+  EXPECT_EQ(LogRows(dir2), LogRows(dir));
+  EXPECT_EQ(RunWeights(dir2), RunWeights(dir));
+
+  // eval: raw actions (no planner, no follower), the actor's mean action from each reset.
+  const auto r = testing::RunSemdp("eval PointGoal2 --policy " + dir + "/checkpoint.bin" +
+                                   " --episodes 2 --seed 11 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Json j = Json::Parse(r.out);
+  EXPECT_EQ(j.Get("method").AsString(), "sac-lagrangian");
+  EXPECT_EQ(j.Get("follower").AsString(), "none");
+  EXPECT_EQ(j.Get("plan_ms_median").AsNumber(), 0);
+  SacAgent agent(SacConfigFromJson(header.Get("config")), 0);
+  LoadCheckpoint(dir + "/checkpoint.bin", &agent);
+  Env env(ParseEnvName("PointGoal2"));
+  for (int e = 0; e < 2; ++e) {
+    env.reset(11 + e);
+    double reward = 0, ep_cost = 0;
+    while (!env.done()) {
+      const StepResult s = env.step(agent.Act(env.observation(), true));
+      reward += s.reward;
+      ep_cost += s.cost;
+    }
+    EXPECT_DOUBLE_EQ(j.Get("rewards").AsArray()[e].AsNumber(), reward) << e;
+    EXPECT_DOUBLE_EQ(j.Get("costs").AsArray()[e].AsNumber(), ep_cost) << e;
+  }
+  const auto text = testing::RunSemdp("eval PointGoal2 --policy " + dir + "/checkpoint.bin" +
+                                      " --episodes 1 --seed 11");
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("sac-lagrangian: raw actions, no safety layer"), std::string::npos)
+      << text.out;
+  EXPECT_EQ(text.out.find("planner:"), std::string::npos) << text.out;
+
+  // A limit below zero (the multiplier could only grow) or NaN is bad input.
+  for (const char* limit : {"-1", "nan"}) {
+    const auto bad = testing::RunSemdp(std::string("train PointGoal1 --method sac-lagrangian ") +
+                                       "--steps 10 --out /tmp/semdp_never --cost-limit " + limit);
+    EXPECT_EQ(bad.exit_code, 2) << limit;
+    EXPECT_NE(bad.err.find("--cost-limit"), std::string::npos) << bad.err;
+  }
+  EXPECT_FALSE(std::filesystem::exists("/tmp/semdp_never"));
+  std::filesystem::remove_all(dir);
+  std::filesystem::remove_all(dir2);
 }
 
 TEST(Trainer, KeepsEachCheckpointsActorUnlessAskedNot) {

@@ -81,6 +81,9 @@ struct Trainer::Impl {
     if (o.env_steps < 1) ThrowBadInput("--steps must be positive");
     if (o.eval_episodes < 1) ThrowBadInput("--eval-episodes must be positive");
     if (o.threads != 1 && o.threads != 2) ThrowBadInput("--threads must be 1 or 2");
+    // The multiplier's dual ascent needs a reachable limit and a positive step.
+    if (!(o.cost_limit >= 0)) ThrowBadInput("--cost-limit must be a cost per episode >= 0");
+    if (!(o.lagrange_lr > 0)) ThrowBadInput("the Lagrange multiplier's step must be positive");
     if (o.method == Method::kFollower) {
       if (spec.robot == Robot::kMass)
         ThrowBadInput("the Mass robot's follower is analytic: nothing to train");
