@@ -400,6 +400,10 @@ int RunEval(const Args& args) {
     sweep = cmd.GetDoubles("eps-sweep");
     for (double e : sweep)
       if (!(e > 0) || e > 5) ThrowBadInput("--eps-sweep: every eps' must be in (0, 5] m");
+    // A baseline has no planner: every eps' would give the same episodes.
+    if (checkpoint && PolicyMethod(policy_name) != learn::MethodName(learn::Method::kSemdp))
+      ThrowBadInput("--eps-sweep: " + policy_name + " is a " + PolicyMethod(policy_name) +
+                    " policy on raw actions, with no eps' to sweep");
   }
 
   // Episodes seed .. seed+episodes-1 of the loop with `policy` (scripted, random or a

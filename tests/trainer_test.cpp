@@ -249,6 +249,11 @@ TEST(Trainer, SacLagrangianStepsItsMultiplierByEachEpisodesCostAndKeepsItOnResum
   EXPECT_NE(text.out.find("sac-lagrangian: raw actions, no safety layer"), std::string::npos)
       << text.out;
   EXPECT_EQ(text.out.find("planner:"), std::string::npos) << text.out;
+  // It has no planner, so no eps' to sweep.
+  const auto sweep = testing::RunSemdp("eval PointGoal2 --policy " + dir + "/checkpoint.bin" +
+                                       " --episodes 1 --eps-sweep 0.3,0.5 --out " + dir2);
+  EXPECT_EQ(sweep.exit_code, 2);
+  EXPECT_NE(sweep.err.find("no eps' to sweep"), std::string::npos) << sweep.err;
 
   // A limit below zero (the multiplier could only grow) or NaN is bad input.
   for (const char* limit : {"-1", "nan"}) {
