@@ -382,7 +382,7 @@ int RunEval(const Args& args) {
     if (cmd.Has("eps-sweep")) ThrowBadInput("--checkpoints and --eps-sweep: give one of them");
     const long long every = cmd.GetInt64("every", 0);
     actors = learn::ThinKeptActors(learn::ListKeptActors(cmd.Get("checkpoints")), every);
-    const std::string env = learn::ReadCheckpointHeader(actors[0].path).Get("env").AsString();
+    const std::string env = actors[0].header.Get("env").AsString();
     if (env != spec.Name())
       ThrowBadInput("--checkpoints: the actors in '" + cmd.Get("checkpoints") + "' are " + env +
                     "'s, not " + spec.Name() + "'s");
@@ -401,8 +401,9 @@ int RunEval(const Args& args) {
     for (double e : sweep)
       if (!(e > 0) || e > 5) ThrowBadInput("--eps-sweep: every eps' must be in (0, 5] m");
     // A baseline has no planner: every eps' would give the same episodes.
-    if (checkpoint && PolicyMethod(policy_name) != learn::MethodName(learn::Method::kSemdp))
-      ThrowBadInput("--eps-sweep: " + policy_name + " is a " + PolicyMethod(policy_name) +
+    const std::string method = checkpoint ? PolicyMethod(policy_name) : "";
+    if (checkpoint && method != learn::MethodName(learn::Method::kSemdp))
+      ThrowBadInput("--eps-sweep: " + policy_name + " is a " + method +
                     " policy on raw actions, with no eps' to sweep");
   }
 
