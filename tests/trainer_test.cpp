@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <map>
+#include <limits>
 #include <sstream>
 
 #include "engine/core/files.h"
@@ -15,6 +15,7 @@
 #include "engine/learn/resume_state.h"
 #include "engine/learn/rollouts.h"
 #include "engine/learn/trainer.h"
+#include "engine/learn/training_log.h"
 #include "engine/loop/semdp_runner.h"
 #include "engine/loop/subgoal_policy.h"
 #include "learn_test_util.h"
@@ -151,22 +152,13 @@ std::vector<double> MeanActionOf(const std::string& path, const std::vector<doub
   return agent.Act(obs, true);
 }
 
-// The fields of a log's episode rows, by column name (its header).
-std::vector<std::map<std::string, double>> EpisodeRows(const std::string& dir) {
-  std::stringstream ss(ReadFile(dir + "/log.csv"));
-  std::string line, name;
-  std::getline(ss, line);
-  std::vector<std::string> names;
-  for (std::stringstream h(line); std::getline(h, name, ',');) names.push_back(name);
-  std::vector<std::map<std::string, double>> rows;
-  while (std::getline(ss, line)) {
-    if (line.rfind("episode,", 0) != 0) continue;
-    std::map<std::string, double> row;
-    std::stringstream f(line.substr(line.find(',') + 1));
-    for (size_t i = 1; i < names.size() && std::getline(f, name, ','); ++i)
-      row[names[i]] = std::stod(name);
-    rows.push_back(row);
-  }
+// The episode rows of a run's log.csv (its evaluation rows left out).
+std::vector<TrainingLogRow> EpisodeRows(const std::string& dir) {
+  TrainingLog log;
+  log.LoadUpTo(dir + "/log.csv", std::numeric_limits<long long>::max());
+  std::vector<TrainingLogRow> rows;
+  for (const auto& row : log.rows())
+    if (row.kind == "episode") rows.push_back(row);
   return rows;
 }
 
@@ -191,28 +183,27 @@ TEST(Trainer, SacLagrangianStepsItsMultiplierByEachEpisodesCostAndKeepsItOnResum
   ASSERT_EQ(rows.size(), 5u);  // PointGoal2 episodes of 1000 steps
   double lambda = 0, cost = 0;
   for (const auto& row : rows) {
-    lambda = std::max(0.0, lambda + 0.05 * (row.at("cost") - 2));
-    EXPECT_NEAR(row.at("lagrange_multiplier"), lambda, 1e-9) << row.at("env_steps");
-    cost += row.at("cost");
+    lambda = std::max(0.0, lambda + 0.05 * (row.cost - 2));
+    EXPECT_NEAR(row.lagrange, lambda, 1e-9) << row.env_steps;
+    cost += row.cost;
   }
   // The checks here can fail only if the multiplier moves before the resume point (4000):
   // episodes 2-5 run through hazards (cost 121, 62, 168 and 98 when written).
-  ASSERT_GT(rows[3].at("lagrange_multiplier"), 0) << "total cost " << cost;
+  ASSERT_GT(rows[3].lagrange, 0) << "total cost " << cost;
   const Json header = ReadCheckpointHeader(dir + "/checkpoint.bin");
   EXPECT_EQ(header.Get("method").AsString(), "sac-lagrangian");
   EXPECT_NEAR(header.Get("extra").Get("lagrange").AsNumber(), lambda, 1e-9);
   // The critics learn the shaped reward r - lambda c, lambda as it stood during the step: over
   // the fifth episode (the replay's last 1000 transitions) the stored rewards sum to its
   // reward less the fourth episode's lambda times its cost (float32 storage: a loose bound).
-  ASSERT_GT(rows[4].at("cost"), 0);
+  ASSERT_GT(rows[4].cost, 0);
   ReplayBuffer replay(header.Get("config").Get("obs_dim").AsNumber(),
                       header.Get("config").Get("act_dim").AsNumber(), 10000);
   EXPECT_EQ(replay.Load(dir + "/replay.bin"), 5000);
   ASSERT_EQ(replay.size(), 5000);
   double stored = 0;
   for (int i = 4000; i < 5000; ++i) stored += replay.reward(i);
-  const double shaped =
-      rows[4].at("reward") - rows[3].at("lagrange_multiplier") * rows[4].at("cost");
+  const double shaped = rows[4].reward - rows[3].lagrange * rows[4].cost;
   EXPECT_NEAR(stored, shaped, 1e-3 * (1 + std::fabs(shaped)));
 
   // Four episodes, then one more from the checkpoint: the same log and weights.
