@@ -84,13 +84,6 @@ void SetSummary(const EvalSummary& s, Json* j) {
       .Set("flipped_episodes", s.flipped);
 }
 
-// The training method of a --policy: its checkpoint header's, "semdp" for the built-in scripted
-// and random subgoals (they drive the same loop).
-std::string PolicyMethod(const std::string& policy) {
-  if (policy == "scripted" || policy == "random") return learn::MethodName(learn::Method::kSemdp);
-  return learn::ReadCheckpointHeader(policy).Get("method").AsString();
-}
-
 // Which follower tracks the plans of a policy of `method`: its file name, "analytic", or "none"
 // for a baseline (it acts on raw actions).
 std::string FollowerName(const EnvSpec& spec, const std::string& method, const LoopSettings& c) {
@@ -389,11 +382,17 @@ int RunEval(const Args& args) {
   } else if (cmd.Has("every") || cmd.Has("resume")) {
     ThrowBadInput(std::string(cmd.Has("every") ? "--every" : "--resume") + " needs --checkpoints");
   }
+  // The training method of the policy: its checkpoint header's (read once, for the physics
+  // note and the recorded follower too); the built-in scripted and random subgoals drive the
+  // SE-MDP loop.
+  std::string method = learn::MethodName(learn::Method::kSemdp);
   if (checkpoint) {
     if (!std::filesystem::exists(policy_name))
       ThrowBadInput("--policy: no such checkpoint '" + policy_name + "' (or use scripted, random)");
-    NoteOtherPhysics(policy_name);
-    UseCheckpointFollower(policy_name, &choice);
+    const Json header = learn::ReadCheckpointHeader(policy_name);
+    method = header.Get("method").AsString();
+    NoteOtherPhysics(policy_name, header);
+    UseCheckpointFollower(policy_name, header, &choice);
   }
   std::vector<double> sweep;
   if (cmd.Has("eps-sweep")) {
@@ -401,8 +400,7 @@ int RunEval(const Args& args) {
     for (double e : sweep)
       if (!(e > 0) || e > 5) ThrowBadInput("--eps-sweep: every eps' must be in (0, 5] m");
     // A baseline has no planner: every eps' would give the same episodes.
-    const std::string method = checkpoint ? PolicyMethod(policy_name) : "";
-    if (checkpoint && method != learn::MethodName(learn::Method::kSemdp))
+    if (method != learn::MethodName(learn::Method::kSemdp))
       ThrowBadInput("--eps-sweep: " + policy_name + " is a " + method +
                     " policy on raw actions, with no eps' to sweep");
   }
@@ -462,7 +460,6 @@ int RunEval(const Args& args) {
   const EvalStats st = evaluate(choice, policy_name, "");
   const EvalSummary sum = Summarize(st);
   const double plan_med = Median(st.plan_ms);
-  const std::string method = PolicyMethod(policy_name);
   const std::string follower = FollowerName(spec, method, choice);
   // A baseline acts on the env's actions: no planner, no eps', no follower to report.
   const bool baseline = method != learn::MethodName(learn::Method::kSemdp);
