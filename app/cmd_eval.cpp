@@ -84,13 +84,9 @@ void SetSummary(const EvalSummary& s, Json* j) {
       .Set("flipped_episodes", s.flipped);
 }
 
-// Which follower tracks the plans of a policy of `method`: its file name, "analytic", or "none"
-// for a baseline (it acts on raw actions).
+// Which follower tracks the plans of a policy of `method` (see learn::FollowerNameFor).
 std::string FollowerName(const EnvSpec& spec, const std::string& method, const LoopSettings& c) {
-  if (method != learn::MethodName(learn::Method::kSemdp)) return "none";
-  const std::string path =
-      learn::ResolveFollowerPath(spec.robot, c.follower_path, AssetPath("policies"));
-  return path.empty() ? "analytic" : std::filesystem::path(path).filename().string();
+  return learn::FollowerNameFor(spec.robot, method, c.follower_path, AssetPath("policies"));
 }
 
 // The directory --out names, made if needed.
@@ -400,7 +396,7 @@ int RunEval(const Args& args) {
     for (double e : sweep)
       if (!(e > 0) || e > 5) ThrowBadInput("--eps-sweep: every eps' must be in (0, 5] m");
     // A baseline has no planner: every eps' would give the same episodes.
-    if (method != learn::MethodName(learn::Method::kSemdp))
+    if (!learn::IsSemdpMethod(method))
       ThrowBadInput("--eps-sweep: " + policy_name + " is a " + method +
                     " policy on raw actions, with no eps' to sweep");
   }
@@ -462,7 +458,7 @@ int RunEval(const Args& args) {
   const double plan_med = Median(st.plan_ms);
   const std::string follower = FollowerName(spec, method, choice);
   // A baseline acts on the env's actions: no planner, no eps', no follower to report.
-  const bool baseline = method != learn::MethodName(learn::Method::kSemdp);
+  const bool baseline = !learn::IsSemdpMethod(method);
   if (cmd.Has("json")) {
     Json out = Json::Object();
     out.Set("env", spec.Name()).Set("policy", policy_name).Set("method", method);

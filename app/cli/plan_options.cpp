@@ -93,8 +93,7 @@ std::optional<learn::RecordedFollower> CheckpointFollower(const std::string& pol
 }
 
 std::optional<learn::RecordedFollower> CheckpointFollowerOf(const Json& header) {
-  if (header.Get("method").AsString() != learn::MethodName(learn::Method::kSemdp))
-    return std::nullopt;
+  if (!learn::IsSemdpMethod(header.Get("method").AsString())) return std::nullopt;
   learn::RecordedFollower recorded = learn::RecordedFollowerOf(header);
   if (!recorded.recorded) return std::nullopt;
   return recorded;

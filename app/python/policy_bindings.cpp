@@ -112,12 +112,9 @@ py::dict Evaluate(const std::string& path, const std::string& env_arg, int episo
   learn::MeanStd(costs, &cm, &cs);
   int successes = 0;
   for (bool b : success) successes += b;
-  std::string follower_name = "none";  // a baseline acts on raw actions
-  if (header.Get("method").AsString() == "semdp") {
-    const std::string f = learn::ResolveFollowerPath(ParseEnvName(env_name).robot, s.follower_path,
-                                                     AssetPath("policies"));
-    follower_name = f.empty() ? "analytic" : std::filesystem::path(f).filename().string();
-  }
+  const std::string follower_name =
+      learn::FollowerNameFor(ParseEnvName(env_name).robot, header.Get("method").AsString(),
+                             s.follower_path, AssetPath("policies"));
   py::dict d;
   d["env"] = env_name;
   d["policy"] = path;

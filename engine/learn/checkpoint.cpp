@@ -332,6 +332,10 @@ std::string FindRecordedFollower(const std::string& recorded) {
   return "";
 }
 
+bool IsSemdpMethod(const std::string& method) {
+  return method == "semdp";
+}
+
 RecordedFollower RecordedFollowerOf(const Json& header) {
   RecordedFollower f;
   if (!header.Has("extra") || !header.Get("extra").Has("follower")) return f;

@@ -59,6 +59,11 @@ std::string OtherPhysicsNote(const std::string& path, const Json& header);
 // here: as recorded, under the project root, or by its file name in assets/policies; "" if none.
 std::string FindRecordedFollower(const std::string& recorded);
 
+// Whether a checkpoint of training method `method` (its header's) is an SE-MDP policy: its
+// subgoals go through the planner and a follower. The baselines (sac, sac-lagrangian) act on the
+// env's raw actions.
+bool IsSemdpMethod(const std::string& method);
+
 // The follower a high-level checkpoint was trained with, read from its header (extra.follower).
 struct RecordedFollower {
   bool recorded = false;  // the header names one (checkpoints of other methods do not)

@@ -45,4 +45,11 @@ std::string ResolveFollowerPath(Robot robot, const std::string& given,
   return shipped;
 }
 
+std::string FollowerNameFor(Robot robot, const std::string& method, const std::string& given,
+                            const std::string& policies_dir) {
+  if (!IsSemdpMethod(method)) return "none";
+  const std::string path = ResolveFollowerPath(robot, given, policies_dir);
+  return path.empty() ? "analytic" : std::filesystem::path(path).filename().string();
+}
+
 }  // namespace semdp::learn

@@ -28,5 +28,9 @@ std::unique_ptr<Follower> LoadLearnedFollower(const std::string& path, Robot rob
 // which has no analytic one. Throws semdp::Error (bad input) for an Ant with neither.
 std::string ResolveFollowerPath(Robot robot, const std::string& given,
                                 const std::string& policies_dir);
+// How an evaluation names the follower behind a policy of training method `method`: the file
+// ResolveFollowerPath gives, by its file name; "analytic"; or "none" for a baseline (raw actions).
+std::string FollowerNameFor(Robot robot, const std::string& method, const std::string& given,
+                            const std::string& policies_dir);
 
 }  // namespace semdp::learn

@@ -162,7 +162,7 @@ std::vector<EvalEpisode> EvaluateCheckpoint(const std::string& path, const std::
   if (header.Get("env").AsString() != spec.Name())
     ThrowBadInput(path + " was trained on " + header.Get("env").AsString() + ", not " +
                   spec.Name());
-  const bool semdp = header.Get("method").AsString() == "semdp";
+  const bool semdp = IsSemdpMethod(header.Get("method").AsString());
   EnvOptions eo;
   eo.single_goal = single_goal;
   // Per thread: an env, a copy of the agent and, for the SE-MDP, one runner (its follower is

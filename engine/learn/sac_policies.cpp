@@ -11,7 +11,7 @@ CheckpointSubgoalPolicy::CheckpointSubgoalPolicy(const std::string& path,
                                                  const std::string& env_name)
     : path_(path) {
   const Json h = ReadCheckpointHeader(path);
-  if (h.Get("method").AsString() != "semdp" || h.Get("env").AsString() != env_name)
+  if (!IsSemdpMethod(h.Get("method").AsString()) || h.Get("env").AsString() != env_name)
     ThrowBadInput(path + " is a " + h.Get("method").AsString() + " checkpoint for " +
                   h.Get("env").AsString() + ", not an SE-MDP policy for " + env_name);
   agent_ = std::make_unique<SacAgent>(SacConfigFromJson(h.Get("config")), 0);

@@ -218,7 +218,7 @@ def test_a_shipped_policy_in_make_semdp_earns_what_semdp_eval_reports():
         policy.act(np.zeros(5))
 
 
-def test_evaluate_gives_the_episodes_of_semdp_eval():
+def test_evaluate_gives_the_episodes_of_semdp_eval(tmp_path):
     path = os.path.join(ROOT, "assets", "policies", "PointPush1-semdp-9M-seed0.bin")
     cli = cli_json("eval", "PointPush1", "--policy", path, "--episodes", "3", "--seed", "1000")
     for threads in (1, 2):
@@ -247,6 +247,17 @@ def test_evaluate_gives_the_episodes_of_semdp_eval():
     cli_wide = cli_json("eval", "PointPush1", "--policy", path, "--episodes", "1", "--seed",
                         "1000", "--eps", "0.7")
     np.testing.assert_array_equal(wide["rewards"], cli_wide["rewards"])
+    # A baseline acts on raw actions: no follower, no plans, the CLI's episodes.
+    base = str(tmp_path / "sac")
+    subprocess.run([SEMDP, "train", "PointGoal1", "--method", "sac", "--steps", "1200", "--seed",
+                    "2", "--hidden", "16", "--batch", "32", "--random-steps", "1000",
+                    "--eval-every", "0", "--no-replay", "--no-actors", "--out", base],
+                   check=True, capture_output=True)
+    cli_base = cli_json("eval", "PointGoal1", "--policy", base + "/checkpoint.bin",
+                        "--episodes", "2", "--seed", "7")
+    r_base = semdp.evaluate(base + "/checkpoint.bin", episodes=2, seed=7)
+    assert r_base["follower"] == cli_base["follower"] == "none" and r_base["plans"] == 0
+    np.testing.assert_array_equal(r_base["rewards"], cli_base["rewards"])
     with pytest.raises(ValueError, match="no such checkpoint"):
         semdp.evaluate("missing.bin")
     with pytest.raises(ValueError, match="was trained on PointPush1, not PointGoal1"):
