@@ -50,7 +50,7 @@ std::string ResumeNotices(const CheckpointInfo& info, const std::string& path) {
         "; it continues on '" + kPhysicsId + "'");
   // semdp before session 10 stored a high-level step's transition before that step's update.
   const std::string order = extra.Has("update_order") ? extra.Get("update_order").AsString() : "";
-  if (info.method == "semdp" && order != kSemdpUpdateOrder)
+  if (IsSemdpMethod(info.method) && order != kSemdpUpdateOrder)
     add("the run so far stored each high-level transition before that step's update (an older "
         "semdp); it continues with the update first (" +
         std::string(kSemdpUpdateOrder) + "), so not bit for bit as it would have");
