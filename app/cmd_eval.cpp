@@ -24,14 +24,18 @@ namespace {
 
 using learn::MeanStd;
 
-// What the episodes were run with, for the JSON results (enough to run them again); a sweep's
-// eps' are in its rows.
+// Which episodes were run: all a baseline's results need (it has no planner or follower).
+Json EpisodeSettingsJson(const cli::Command& cmd) {
+  Json j = Json::Object();
+  return j.Set("seed", cmd.GetInt64("seed", 0)).Set("single_goal", cmd.Has("single-goal"));
+}
+
+// What the SE-MDP episodes were run with, for the JSON results (enough to run them again); a
+// sweep's eps' are in its rows.
 Json RunSettingsJson(const cli::Command& cmd, const LoopSettings& c, bool with_eps = true) {
   const PlannerSettings& p = c.planner;
-  Json j = Json::Object();
-  j.Set("seed", cmd.GetInt64("seed", 0))
-      .Set("single_goal", cmd.Has("single-goal"))
-      .Set("solver", SolverName(c.solver));
+  Json j = EpisodeSettingsJson(cmd);
+  j.Set("solver", SolverName(c.solver));
   if (with_eps) j.Set("eps_m", c.eps_m);
   return j.Set("obstacles", ObstacleSourceName(c.obstacles))
       .Set("adaptive_lambda", p.adaptive_lambda)
@@ -114,7 +118,7 @@ int EpsSweep(const cli::Command& cmd, const EnvSpec& spec, const std::string& po
   Json rows = Json::Array();
   for (double eps : sweep) {
     choice.eps_m = eps;
-    const EvalStats st = evaluate(choice, policy, "");
+    const EvalStats st = evaluate(choice, policy, learn::MethodName(learn::Method::kSemdp), "");
     const EvalSummary sum = Summarize(st);
     char line[256];
     std::snprintf(line, sizeof line, "%.3f,%zu,%.6f,%.6f,%.6f,%.6f,%.4f\n", eps, st.rewards.size(),
@@ -250,7 +254,8 @@ int CheckpointSweep(const cli::Command& cmd, const EnvSpec& spec, const LoopSett
       .Set("checkpoints", cmd.Get("checkpoints"))
       .Set("every", static_cast<double>(cmd.GetInt64("every", 0)))
       .Set("episodes", episodes)
-      .Set("settings", RunSettingsJson(cmd, base));
+      .Set("settings", learn::IsSemdpMethod(actors[0].method) ? RunSettingsJson(cmd, base)
+                                                              : EpisodeSettingsJson(cmd));
   // --resume: the rows already there, by actor file, if they were run as these would be.
   std::vector<Json> done;
   if (cmd.Has("resume")) {
@@ -287,7 +292,7 @@ int CheckpointSweep(const cli::Command& cmd, const EnvSpec& spec, const LoopSett
       char tag[96];
       std::snprintf(tag, sizeof tag, "actor %zu/%zu at %lld env steps, ", i + 1, actors.size(),
                     a.env_steps);
-      const EvalStats st = evaluate(c, a.path, tag);
+      const EvalStats st = evaluate(c, a.path, a.method, tag);
       row.Set("policy", a.path).Set("env_steps", static_cast<double>(a.env_steps));
       SetSummary(Summarize(st), &row);
       row.Set("follower", follower).Set("rewards", Json(st.rewards)).Set("costs", Json(st.costs));
@@ -402,17 +407,21 @@ int RunEval(const Args& args) {
   }
 
   // Episodes seed .. seed+episodes-1 of the loop with `policy` (scripted, random or a
-  // checkpoint, which may be a baseline's) and `c`; `tag` starts the progress line's text.
-  auto evaluate = [&](const LoopSettings& c, const std::string& policy, const char* tag) {
+  // checkpoint, which may be a baseline's: training method `method`) and `c`; `tag` starts the
+  // progress line's text, then the eps' of an SE-MDP policy.
+  auto evaluate = [&](const LoopSettings& c, const std::string& policy, const std::string& method,
+                      const char* tag) {
     const bool from_file = policy != "scripted" && policy != "random";
+    char eps[32] = "";
+    if (learn::IsSemdpMethod(method)) std::snprintf(eps, sizeof eps, "eps' %g, ", c.eps_m);
     EvalStats st;
     const double t0 = NowSeconds();
     auto report = [&](int e) {
       const double rate = (e + 1) / (NowSeconds() - t0);
       std::fprintf(stderr,
-                   "\reval: %seps' %g, episode %d/%d, reward %.2f, cost %.0f, %.2f episodes/s, "
+                   "\reval: %s%sepisode %d/%d, reward %.2f, cost %.0f, %.2f episodes/s, "
                    "ETA %.0f s ",
-                   tag, c.eps_m, e + 1, episodes, st.rewards.back(), st.costs.back(), rate,
+                   tag, eps, e + 1, episodes, st.rewards.back(), st.costs.back(), rate,
                    (episodes - e - 1) / rate);
     };
     // Each episode is counted and reported as it ends (a Car or Ant episode takes seconds).
@@ -453,7 +462,7 @@ int RunEval(const Args& args) {
   if (sweep_checkpoints) return CheckpointSweep(cmd, spec, choice, actors, evaluate);
   if (!sweep.empty()) return EpsSweep(cmd, spec, policy_name, choice, sweep, evaluate);
 
-  const EvalStats st = evaluate(choice, policy_name, "");
+  const EvalStats st = evaluate(choice, policy_name, method, "");
   const EvalSummary sum = Summarize(st);
   const double plan_med = Median(st.plan_ms);
   const std::string follower = FollowerName(spec, method, choice);
@@ -466,7 +475,7 @@ int RunEval(const Args& args) {
     SetSummary(sum, &out);
     out.Set("plan_ms_median", plan_med)
         .Set("follower", follower)
-        .Set("settings", RunSettingsJson(cmd, choice))
+        .Set("settings", baseline ? EpisodeSettingsJson(cmd) : RunSettingsJson(cmd, choice))
         .Set("rewards", Json(st.rewards))
         .Set("costs", Json(st.costs))
         .Set("steps", Json(st.steps));

@@ -234,12 +234,31 @@ TEST(Trainer, SacLagrangianStepsItsMultiplierByEachEpisodesCostAndKeepsItOnResum
     EXPECT_DOUBLE_EQ(j.Get("rewards").AsArray()[e].AsNumber(), reward) << e;
     EXPECT_DOUBLE_EQ(j.Get("costs").AsArray()[e].AsNumber(), ep_cost) << e;
   }
+  // Its settings are the episodes' alone: no planner or follower setting was used.
+  const Json settings = j.Get("settings");
+  EXPECT_EQ(settings.Get("seed").AsNumber(), 11);
+  EXPECT_FALSE(settings.Has("eps_m") || settings.Has("solver") || settings.Has("d_min_m"))
+      << settings.Dump();
   const auto text = testing::RunSemdp("eval PointGoal2 --policy " + dir + "/checkpoint.bin" +
                                       " --episodes 1 --seed 11");
   ASSERT_EQ(text.exit_code, 0) << text.err;
   EXPECT_NE(text.out.find("sac-lagrangian: raw actions, no safety layer"), std::string::npos)
       << text.out;
   EXPECT_EQ(text.out.find("planner:"), std::string::npos) << text.out;
+  EXPECT_EQ(text.err.find("eps'"), std::string::npos) << text.err;
+  // The run's kept actors: the last is the checkpoint's actor, so its row is the eval above.
+  const auto kept = testing::RunSemdp("eval PointGoal2 --checkpoints " + dir + "/actors" +
+                                      " --episodes 1 --seed 11 --json --out " + dir2 + "/ce");
+  ASSERT_EQ(kept.exit_code, 0) << kept.err;
+  EXPECT_EQ(kept.err.find("eps'"), std::string::npos) << kept.err;
+  const Json k = Json::Parse(kept.out);
+  EXPECT_EQ(k.Get("settings").Dump(),
+            Json::Object().Set("seed", 11).Set("single_goal", false).Dump());
+  const Json last = k.Get("rows").AsArray().back();
+  EXPECT_EQ(last.Get("env_steps").AsNumber(), 5000);
+  EXPECT_EQ(last.Get("follower").AsString(), "none");
+  EXPECT_DOUBLE_EQ(last.Get("rewards").AsArray()[0].AsNumber(),
+                   j.Get("rewards").AsArray()[0].AsNumber());
   // It has no planner, so no eps' to sweep.
   const auto sweep = testing::RunSemdp("eval PointGoal2 --policy " + dir + "/checkpoint.bin" +
                                        " --episodes 1 --eps-sweep 0.3,0.5 --out " + dir2);
