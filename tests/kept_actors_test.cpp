@@ -85,6 +85,19 @@ TEST(KeptActors, ListsARunsActorsByTheirHeaders) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("PointGoal0"), std::string::npos) << e.what();
   }
+  std::filesystem::remove(actors + "/actor_0000001001.bin");
+  // A baseline's actor of the same environment among them: its evaluation has other settings.
+  TrainOptions sac = ShortRun(dir + "/sac", 1000, /*eval_every=*/0);
+  sac.method = Method::kSac;
+  Trainer(sac).Run([](const TrainProgress&) {});
+  std::filesystem::copy_file(dir + "/sac/actors/actor_0000001000.bin",
+                             actors + "/actor_0000001002.bin");
+  try {
+    ListKeptActors(actors);
+    ADD_FAILURE() << "no error for two methods";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("sac actor"), std::string::npos) << e.what();
+  }
   std::filesystem::remove_all(dir);
 }
 

@@ -13,7 +13,7 @@ std::vector<KeptActor> ListKeptActors(const std::string& dir) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) ThrowBadInput("--checkpoints: no such directory '" + dir + "'");
   std::vector<KeptActor> actors;
-  std::string env;
+  std::string env, method;
   for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
     const std::string name = e.path().filename().string();
     if (name.rfind("actor_", 0) != 0 || e.path().extension() != ".bin") continue;
@@ -23,8 +23,14 @@ std::vector<KeptActor> ListKeptActors(const std::string& dir) {
     if (!env.empty() && this_env != env)
       ThrowBadInput("--checkpoints: " + name + " is a " + this_env + " actor, the others " + env);
     env = this_env;
-    actors.push_back({e.path().string(), static_cast<long long>(h.Get("env_steps").AsNumber()),
-                      h.Get("method").AsString(), h});
+    // The evaluation's settings and follower follow the method, so one folder is one method's.
+    const std::string this_method = h.Get("method").AsString();
+    if (!method.empty() && this_method != method)
+      ThrowBadInput("--checkpoints: " + name + " is a " + this_method + " actor, the others " +
+                    method);
+    method = this_method;
+    actors.push_back(
+        {e.path().string(), static_cast<long long>(h.Get("env_steps").AsNumber()), this_method, h});
   }
   if (ec) ThrowBadInput("--checkpoints: cannot read '" + dir + "': " + ec.message());
   if (actors.empty()) ThrowBadInput("--checkpoints: no actor_*.bin in '" + dir + "'");

@@ -17,7 +17,7 @@ struct KeptActor {
 
 // Every actor_*.bin in `dir`, by env steps (ascending). Each header is read and checked
 // (ReadCheckpointHeader). Throws semdp::Error (bad input) for a missing directory, one without
-// actors, a file that is not a checkpoint, or two actors of different environments.
+// actors, a file that is not a checkpoint, or two actors of different environments or methods.
 std::vector<KeptActor> ListKeptActors(const std::string& dir);
 
 // `every` <= 0: all of them. Else, for each multiple k * every (k >= 1), the first actor at or
