@@ -96,7 +96,8 @@ TEST(KeptActors, ListsARunsActorsByTheirHeaders) {
     ListKeptActors(actors);
     ADD_FAILURE() << "no error for two methods";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("sac actor"), std::string::npos) << e.what();
+    // Either file may be listed first: "X is a sac actor, the others semdp" or the reverse.
+    EXPECT_NE(std::string(e.what()).find(" sac"), std::string::npos) << e.what();
   }
   std::filesystem::remove_all(dir);
 }
