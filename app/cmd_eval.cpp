@@ -380,6 +380,9 @@ int RunEval(const Args& args) {
     if (env != spec.Name())
       ThrowBadInput("--checkpoints: the actors in '" + cmd.Get("checkpoints") + "' are " + env +
                     "'s, not " + spec.Name() + "'s");
+    // One method for all of them (ListKeptActors).
+    if (!learn::IsSemdpMethod(actors[0].method))
+      RefusePlannerOptions(cmd, "a " + actors[0].method + " actor");
   } else if (cmd.Has("every") || cmd.Has("resume")) {
     ThrowBadInput(std::string(cmd.Has("every") ? "--every" : "--resume") + " needs --checkpoints");
   }
@@ -392,6 +395,7 @@ int RunEval(const Args& args) {
       ThrowBadInput("--policy: no such checkpoint '" + policy_name + "' (or use scripted, random)");
     const Json header = learn::ReadCheckpointHeader(policy_name);
     method = header.Get("method").AsString();
+    if (!learn::IsSemdpMethod(method)) RefusePlannerOptions(cmd, "a " + method + " policy");
     NoteOtherPhysics(policy_name, header);
     UseCheckpointFollower(policy_name, header, &choice);
   }

@@ -172,6 +172,18 @@ int RunTrain(const Args& args) {
                                    std::to_string(o.seed);
   o.sac.batch = cmd.GetInt("batch", 1, static_cast<int>(learn::kMaxBatch));
   o.sac.replay_capacity = cmd.GetInt("replay", 1, static_cast<int>(learn::kMaxReplay));
+  // Options another method would use are bad input, not silently dropped.
+  const bool baseline =
+      o.method == learn::Method::kSac || o.method == learn::Method::kSacLagrangian;
+  if (baseline) {
+    RefusePlannerOptions(cmd, std::string("--method ") + learn::MethodName(o.method));
+    if (cmd.Has("adaptive-lambda"))
+      ThrowBadInput(std::string("--adaptive-lambda: --method ") + learn::MethodName(o.method) +
+                    " has no planner lambda");
+  }
+  if (cmd.Has("cost-limit") && o.method != learn::Method::kSacLagrangian)
+    ThrowBadInput(std::string("--cost-limit: only --method sac-lagrangian has a cost limit, not ") +
+                  learn::MethodName(o.method));
   o.adaptive_lambda_in_training = cmd.Has("adaptive-lambda");
   o.cost_limit = cmd.GetDouble("cost-limit");
   LoopSettings planner = ParsePlannerOptions(cmd);

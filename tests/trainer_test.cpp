@@ -264,6 +264,20 @@ TEST(Trainer, SacLagrangianStepsItsMultiplierByEachEpisodesCostAndKeepsItOnResum
                                        " --episodes 1 --eps-sweep 0.3,0.5 --out " + dir2);
   EXPECT_EQ(sweep.exit_code, 2);
   EXPECT_NE(sweep.err.find("no eps' to sweep"), std::string::npos) << sweep.err;
+  // Nor any other planner or loop setting: one given is refused, not ignored.
+  for (const std::string& option : std::vector<std::string>{
+           "--eps 0.3", "--solver ipopt", "--d-min 0.3", "--follower " + dir + "/checkpoint.bin"}) {
+    for (const std::string& what :
+         std::vector<std::string>{"--policy " + dir + "/checkpoint.bin",
+                                  "--checkpoints " + dir + "/actors --out " + dir2 + "/ce2"}) {
+      const auto bad = testing::RunSemdp("eval PointGoal2 " + what + " --episodes 1 " + option);
+      EXPECT_EQ(bad.exit_code, 2) << what << " " << option;
+      EXPECT_NE(bad.err.find(option.substr(0, option.find(' ')) + ": a sac-lagrangian"),
+                std::string::npos)
+          << bad.err;
+    }
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir2 + "/ce2"));
 
   // A limit below zero (the multiplier could only grow) or NaN is bad input.
   for (const char* limit : {"-1", "nan"}) {
@@ -271,6 +285,18 @@ TEST(Trainer, SacLagrangianStepsItsMultiplierByEachEpisodesCostAndKeepsItOnResum
                                        "--steps 10 --out /tmp/semdp_never --cost-limit " + limit);
     EXPECT_EQ(bad.exit_code, 2) << limit;
     EXPECT_NE(bad.err.find("--cost-limit"), std::string::npos) << bad.err;
+  }
+  // Options of the other methods are refused, not dropped: the planner's and lambda's for a
+  // baseline, the cost limit for all but SAC-Lagrangian.
+  for (const char* args : {"--method sac-lagrangian --eps 0.3", "--method sac --obstacles truth",
+                           "--method sac --adaptive-lambda", "--method semdp --cost-limit 5",
+                           "--method sac --cost-limit 5"}) {
+    const auto bad = testing::RunSemdp(std::string("train PointGoal1 --steps 10 ") +
+                                       "--out /tmp/semdp_never " + args);
+    EXPECT_EQ(bad.exit_code, 2) << args;
+    const std::string option = std::string(args).substr(std::string(args).rfind("--"));
+    EXPECT_NE(bad.err.find(option.substr(0, option.find(' ')) + ":"), std::string::npos)
+        << args << ": " << bad.err;
   }
   EXPECT_FALSE(std::filesystem::exists("/tmp/semdp_never"));
   std::filesystem::remove_all(dir);

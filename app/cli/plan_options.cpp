@@ -77,6 +77,15 @@ void ParseLoopOptions(const cli::Command& cmd, LoopSettings* choice) {
   if (!(choice->tracking_min_dist_m > 0)) ThrowBadInput("--d-min must be a positive distance in m");
 }
 
+void RefusePlannerOptions(const cli::Command& cmd, const std::string& what) {
+  std::vector<cli::Option> options = PlannerOptions();
+  for (const cli::Option& o : LoopOptions()) options.push_back(o);
+  for (const cli::Option& o : options)
+    if (cmd.Has(o.name))
+      ThrowBadInput("--" + o.name + ": " + what +
+                    " acts on raw actions, with no planner or follower to set");
+}
+
 void NoteOtherPhysics(const std::string& path) {
   if (path.empty() || !std::filesystem::is_regular_file(path)) return;
   NoteOtherPhysics(path, learn::ReadCheckpointHeader(path));

@@ -25,6 +25,11 @@ LoopSettings ParsePlannerOptions(const cli::Command& cmd);
 std::vector<cli::Option> LoopOptions();
 void ParseLoopOptions(const cli::Command& cmd, LoopSettings* loop);
 
+// A baseline (sac, sac-lagrangian) acts on raw actions, so a planner or loop option would
+// change nothing: throws semdp::Error (bad input) naming the first one given, "--eps: `what`
+// acts on raw actions, with no planner or follower to set".
+void RefusePlannerOptions(const cli::Command& cmd, const std::string& what);
+
 // A high-level checkpoint trained with a learned follower records it (extra.follower): with no
 // --follower the loop then uses that one (found as recorded, under the project root, or by its
 // file name in assets/policies); an explicit --follower still wins, with a note when it is not

@@ -78,6 +78,11 @@ py::dict Evaluate(const std::string& path, const std::string& env_arg, int episo
   const Json header = learn::ReadCheckpointHeader(path);
   const std::string env_name =
       env_arg.empty() ? header.Get("env").AsString() : ParseEnvName(env_arg).Name();
+  const std::string method = header.Get("method").AsString();
+  // A baseline acts on raw actions: a planner or follower given to it would change nothing.
+  if (!learn::IsSemdpMethod(method) && !(planner.is_none() && follower.is_none()))
+    ThrowBadInput(std::string(planner.is_none() ? "follower" : "planner") + ": a " + method +
+                  " policy acts on raw actions, with no planner or follower to set");
   LoopSettings s = SettingsOfPlanner(planner);
   s.tracking_min_dist_m = d_min;
   s.load_follower = learn::LoadLearnedFollower;
@@ -112,9 +117,8 @@ py::dict Evaluate(const std::string& path, const std::string& env_arg, int episo
   learn::MeanStd(costs, &cm, &cs);
   int successes = 0;
   for (bool b : success) successes += b;
-  const std::string follower_name =
-      learn::FollowerNameFor(ParseEnvName(env_name).robot, header.Get("method").AsString(),
-                             s.follower_path, AssetPath("policies"));
+  const std::string follower_name = learn::FollowerNameFor(ParseEnvName(env_name).robot, method,
+                                                           s.follower_path, AssetPath("policies"));
   py::dict d;
   d["env"] = env_name;
   d["policy"] = path;
@@ -172,7 +176,8 @@ void BindPolicy(py::module_& m) {
         py::arg("threads") = 1,
         "evaluate(policy_path, env='' (the checkpoint's), episodes=100, seed=1000, "
         "planner=semdp.Planner() (eps' 0.5, adaptive lambda), follower=None (the one it was "
-        "trained with; '' analytic; or a path), d_min=0.2, single_goal=False, threads=1) -> dict: "
+        "trained with; '' analytic; or a path; neither for a baseline), d_min=0.2, "
+        "single_goal=False, threads=1) -> dict: "
         "the episodes of `semdp eval` (the paper's protocol by default; the same episodes on any "
         "number of threads) with rewards, costs, success, goals and their summary");
 }

@@ -258,6 +258,9 @@ def test_evaluate_gives_the_episodes_of_semdp_eval(tmp_path):
     r_base = semdp.evaluate(base + "/checkpoint.bin", episodes=2, seed=7)
     assert r_base["follower"] == cli_base["follower"] == "none" and r_base["plans"] == 0
     np.testing.assert_array_equal(r_base["rewards"], cli_base["rewards"])
+    for given in ({"planner": semdp.Planner(eps=0.3)}, {"follower": ""}):
+        with pytest.raises(ValueError, match=f"{next(iter(given))}: a sac policy acts on raw"):
+            semdp.evaluate(base + "/checkpoint.bin", episodes=1, **given)
     with pytest.raises(ValueError, match="no such checkpoint"):
         semdp.evaluate("missing.bin")
     with pytest.raises(ValueError, match="was trained on PointPush1, not PointGoal1"):
