@@ -88,11 +88,6 @@ void SetSummary(const EvalSummary& s, Json* j) {
       .Set("flipped_episodes", s.flipped);
 }
 
-// Which follower tracks the plans of a policy of `method` (see learn::FollowerNameFor).
-std::string FollowerName(const EnvSpec& spec, const std::string& method, const LoopSettings& c) {
-  return learn::FollowerNameFor(spec.robot, method, c.follower_path, AssetPath("policies"));
-}
-
 // The directory --out names, made if needed.
 std::string OutDir(const std::string& dir) {
   std::error_code ec;
@@ -278,7 +273,8 @@ int CheckpointSweep(const cli::Command& cmd, const EnvSpec& spec, const LoopSett
     // An explicit --follower: noted once against the first actor's record, then used for all.
     if (!explicit_follower || i == 0) UseCheckpointFollower(a.path, a.header, &c);
     if (i == 0) NoteOtherPhysics(a.path, a.header);
-    const std::string follower = FollowerName(spec, a.method, c);
+    const std::string follower =
+        learn::FollowerNameFor(spec.robot, a.method, c.follower_path, AssetPath("policies"));
     const Json* have = nullptr;
     for (const Json& r : done)
       if (r.Get("policy").AsString() == a.path) have = &r;
@@ -469,7 +465,8 @@ int RunEval(const Args& args) {
   const EvalStats st = evaluate(choice, policy_name, method, "");
   const EvalSummary sum = Summarize(st);
   const double plan_med = Median(st.plan_ms);
-  const std::string follower = FollowerName(spec, method, choice);
+  const std::string follower =
+      learn::FollowerNameFor(spec.robot, method, choice.follower_path, AssetPath("policies"));
   // A baseline acts on the env's actions: no planner, no eps', no follower to report.
   const bool baseline = !learn::IsSemdpMethod(method);
   if (cmd.Has("json")) {
