@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 #include "app/cli/cli.h"
@@ -102,7 +103,8 @@ std::string OutDir(const std::string& dir) {
 // labels, then reward and cost against eps').
 template <typename Evaluate>
 int EpsSweep(const cli::Command& cmd, const EnvSpec& spec, const std::string& policy,
-             LoopSettings choice, const std::vector<double>& sweep, Evaluate evaluate) {
+             const Json* header, LoopSettings choice, const std::vector<double>& sweep,
+             Evaluate evaluate) {
   const std::string dir = OutDir(cmd.Get("out"));
   std::ostringstream csv;
   csv << "eps_m,episodes,reward_mean,reward_std,cost_mean,cost_std,success_rate\n";
@@ -113,7 +115,7 @@ int EpsSweep(const cli::Command& cmd, const EnvSpec& spec, const std::string& po
   Json rows = Json::Array();
   for (double eps : sweep) {
     choice.eps_m = eps;
-    const EvalStats st = evaluate(choice, policy, learn::MethodName(learn::Method::kSemdp), "");
+    const EvalStats st = evaluate(choice, policy, header, "");
     const EvalSummary sum = Summarize(st);
     char line[256];
     std::snprintf(line, sizeof line, "%.3f,%zu,%.6f,%.6f,%.6f,%.6f,%.4f\n", eps, st.rewards.size(),
@@ -288,7 +290,7 @@ int CheckpointSweep(const cli::Command& cmd, const EnvSpec& spec, const LoopSett
       char tag[96];
       std::snprintf(tag, sizeof tag, "actor %zu/%zu at %lld env steps, ", i + 1, actors.size(),
                     a.env_steps);
-      const EvalStats st = evaluate(c, a.path, a.method, tag);
+      const EvalStats st = evaluate(c, a.path, &a.header, tag);
       row.Set("policy", a.path).Set("env_steps", static_cast<double>(a.env_steps));
       SetSummary(Summarize(st), &row);
       row.Set("follower", follower).Set("rewards", Json(st.rewards)).Set("costs", Json(st.costs));
@@ -386,14 +388,15 @@ int RunEval(const Args& args) {
   // note and the recorded follower too); the built-in scripted and random subgoals drive the
   // SE-MDP loop.
   std::string method = learn::MethodName(learn::Method::kSemdp);
+  std::optional<Json> header;  // none for scripted and random
   if (checkpoint) {
     if (!std::filesystem::exists(policy_name))
       ThrowBadInput("--policy: no such checkpoint '" + policy_name + "' (or use scripted, random)");
-    const Json header = learn::ReadCheckpointHeader(policy_name);
-    method = header.Get("method").AsString();
+    header = learn::ReadCheckpointHeader(policy_name);
+    method = header->Get("method").AsString();
     if (!learn::IsSemdpMethod(method)) RefusePlannerOptions(cmd, "a " + method + " policy");
-    NoteOtherPhysics(policy_name, header);
-    UseCheckpointFollower(policy_name, header, &choice);
+    NoteOtherPhysics(policy_name, *header);
+    UseCheckpointFollower(policy_name, *header, &choice);
   }
   std::vector<double> sweep;
   if (cmd.Has("eps-sweep")) {
@@ -406,12 +409,13 @@ int RunEval(const Args& args) {
                     " policy on raw actions, with no eps' to sweep");
   }
 
-  // Episodes seed .. seed+episodes-1 of the loop with `policy` (scripted, random or a
-  // checkpoint, which may be a baseline's: training method `method`) and `c`; `tag` starts the
-  // progress line's text, then the eps' of an SE-MDP policy.
-  auto evaluate = [&](const LoopSettings& c, const std::string& policy, const std::string& method,
+  // Episodes seed .. seed+episodes-1 of the loop with `policy` and `c`: a checkpoint with its
+  // `header` (it may be a baseline's), or scripted or random (header null), which drive the
+  // SE-MDP loop; `tag` starts the progress line's text, then the eps' of an SE-MDP policy.
+  auto evaluate = [&](const LoopSettings& c, const std::string& policy, const Json* header,
                       const char* tag) {
-    const bool from_file = policy != "scripted" && policy != "random";
+    const std::string method = header != nullptr ? header->Get("method").AsString()
+                                                 : learn::MethodName(learn::Method::kSemdp);
     char eps[32] = "";
     if (learn::IsSemdpMethod(method)) std::snprintf(eps, sizeof eps, "eps' %g, ", c.eps_m);
     EvalStats st;
@@ -434,10 +438,10 @@ int RunEval(const Args& args) {
       st.plan_ms.insert(st.plan_ms.end(), ep.plan_ms.begin(), ep.plan_ms.end());
       report(e);
     };
-    if (from_file) {
+    if (header != nullptr) {
       // A checkpoint: the mean action; the SE-MDP with adaptive lambda, or raw actions.
-      learn::EvaluateCheckpoint(policy, spec.Name(), episodes, seed, env_options.single_goal, c,
-                                add, threads);
+      learn::EvaluateCheckpoint(policy, *header, spec.Name(), episodes, seed,
+                                env_options.single_goal, c, add, threads);
     } else {
       // The scripted or random policy: each thread its own env, policy and runner.
       struct Loop {
@@ -460,9 +464,11 @@ int RunEval(const Args& args) {
     return st;
   };
   if (sweep_checkpoints) return CheckpointSweep(cmd, spec, choice, actors, evaluate);
-  if (!sweep.empty()) return EpsSweep(cmd, spec, policy_name, choice, sweep, evaluate);
+  const Json* policy_header = header ? &*header : nullptr;
+  if (!sweep.empty())
+    return EpsSweep(cmd, spec, policy_name, policy_header, choice, sweep, evaluate);
 
-  const EvalStats st = evaluate(choice, policy_name, method, "");
+  const EvalStats st = evaluate(choice, policy_name, policy_header, "");
   const EvalSummary sum = Summarize(st);
   const double plan_med = Median(st.plan_ms);
   const std::string follower =

@@ -97,7 +97,8 @@ py::dict Evaluate(const std::string& path, const std::string& env_arg, int episo
   std::vector<learn::EvalEpisode> eps;
   {
     py::gil_scoped_release release;
-    eps = learn::EvaluateCheckpoint(path, env_name, episodes, seed, single_goal, s, {}, threads);
+    eps = learn::EvaluateCheckpoint(path, header, env_name, episodes, seed, single_goal, s, {},
+                                    threads);
   }
   std::vector<double> rewards, costs, plan_ms;
   std::vector<bool> success;

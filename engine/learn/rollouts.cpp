@@ -156,7 +156,15 @@ std::vector<EvalEpisode> EvaluateCheckpoint(const std::string& path, const std::
                                             int episodes, uint64_t seed, bool single_goal,
                                             const LoopSettings& loop, const EpisodeDone& on_episode,
                                             int threads) {
-  const Json header = ReadCheckpointHeader(path);
+  return EvaluateCheckpoint(path, ReadCheckpointHeader(path), env_name, episodes, seed, single_goal,
+                            loop, on_episode, threads);
+}
+
+std::vector<EvalEpisode> EvaluateCheckpoint(const std::string& path, const Json& header,
+                                            const std::string& env_name, int episodes,
+                                            uint64_t seed, bool single_goal,
+                                            const LoopSettings& loop, const EpisodeDone& on_episode,
+                                            int threads) {
   const SacConfig cfg = SacConfigFromJson(header.Get("config"));
   const EnvSpec spec = ParseEnvName(env_name);
   if (header.Get("env").AsString() != spec.Name())

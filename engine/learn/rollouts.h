@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/core/json.h"
 #include "engine/env/env.h"
 #include "engine/learn/follower_task.h"
 #include "engine/learn/sac.h"
@@ -61,6 +62,11 @@ std::vector<EvalEpisode> FollowerEpisodes(Robot robot, SacAgent* agent, int n, u
 std::vector<EvalEpisode> EvaluateCheckpoint(const std::string& path, const std::string& env,
                                             int episodes, uint64_t seed, bool single_goal,
                                             const LoopSettings& loop,
+                                            const EpisodeDone& on_episode = {}, int threads = 1);
+// The same with the checkpoint's header already read (ReadCheckpointHeader(path)).
+std::vector<EvalEpisode> EvaluateCheckpoint(const std::string& path, const Json& header,
+                                            const std::string& env, int episodes, uint64_t seed,
+                                            bool single_goal, const LoopSettings& loop,
                                             const EpisodeDone& on_episode = {}, int threads = 1);
 
 }  // namespace semdp::learn
