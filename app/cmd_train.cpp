@@ -173,9 +173,7 @@ int RunTrain(const Args& args) {
   o.sac.batch = cmd.GetInt("batch", 1, static_cast<int>(learn::kMaxBatch));
   o.sac.replay_capacity = cmd.GetInt("replay", 1, static_cast<int>(learn::kMaxReplay));
   // Options another method would use are bad input, not silently dropped.
-  const bool baseline =
-      o.method == learn::Method::kSac || o.method == learn::Method::kSacLagrangian;
-  if (baseline) {
+  if (learn::IsBaselineMethod(learn::MethodName(o.method))) {
     RefusePlannerOptions(cmd, std::string("--method ") + learn::MethodName(o.method));
     if (cmd.Has("adaptive-lambda"))
       ThrowBadInput(std::string("--adaptive-lambda: --method ") + learn::MethodName(o.method) +

@@ -336,6 +336,10 @@ bool IsSemdpMethod(const std::string& method) {
   return method == "semdp";
 }
 
+bool IsBaselineMethod(const std::string& method) {
+  return method == "sac" || method == "sac-lagrangian";
+}
+
 RecordedFollower RecordedFollowerOf(const Json& header) {
   RecordedFollower f;
   if (!header.Has("extra") || !header.Get("extra").Has("follower")) return f;

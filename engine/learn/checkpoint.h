@@ -63,6 +63,9 @@ std::string FindRecordedFollower(const std::string& recorded);
 // subgoals go through the planner and a follower. The baselines (sac, sac-lagrangian) act on the
 // env's raw actions.
 bool IsSemdpMethod(const std::string& method);
+// Whether it is a baseline's (sac, sac-lagrangian): an actor on the env's raw actions. A
+// follower's checkpoint is neither.
+bool IsBaselineMethod(const std::string& method);
 
 // The follower a high-level checkpoint was trained with, read from its header (extra.follower).
 struct RecordedFollower {

@@ -14,6 +14,7 @@
 #include "engine/learn/checkpoint.h"
 #include "engine/learn/follower_task.h"
 #include "engine/learn/learned_follower.h"
+#include "engine/learn/raw_action_runner.h"
 #include "engine/learn/sac_policies.h"
 
 namespace semdp::learn {
@@ -53,15 +54,16 @@ std::vector<EvalEpisode> PolicyEpisodes(Env* env, SacAgent* agent, bool semdp,
     for (int e = 0; e < n; ++e) out.push_back(LoopEpisode(&r, *env, seed + e));
     return out;
   }
+  RawActionRunner r(env, agent);  // as `record` steps it
   for (int e = 0; e < n; ++e) {
-    env->reset(seed + e);
+    r.Reset(seed + e);
     EvalEpisode ep;
     while (!env->done()) {
-      const StepResult s = env->step(agent->Act(env->observation(), true));
-      ep.reward += s.reward;
-      ep.cost += s.cost;
-      ep.flipped = s.info.flipped;
+      r.Step();
+      ep.flipped = r.last_step().info.flipped;
     }
+    ep.reward = r.episode_reward();
+    ep.cost = r.episode_cost();
     ep.success = env->goals_reached() > 0;
     ep.goals = env->goals_reached();
     ep.steps = env->step_count();

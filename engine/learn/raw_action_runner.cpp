@@ -1,0 +1,53 @@
+#include "engine/learn/raw_action_runner.h"
+
+#include <filesystem>
+
+#include "engine/core/error.h"
+#include "engine/learn/checkpoint.h"
+#include "engine/loop/frame_record.h"
+#include "engine/loop/semdp_runner.h"
+
+namespace semdp::learn {
+
+RawActionRunner::RawActionRunner(Env* env, SacAgent* agent) : env_(env), agent_(agent) {}
+
+RawActionRunner::RawActionRunner(Env* env, const std::string& path) : env_(env) {
+  const Json h = ReadCheckpointHeader(path);
+  const std::string method = h.Get("method").AsString();
+  if (!IsBaselineMethod(method))
+    ThrowBadInput(path + " is a " + method + " checkpoint, not a baseline's (sac, sac-lagrangian)");
+  if (h.Get("env").AsString() != env->name())
+    ThrowBadInput(path + " was trained on " + h.Get("env").AsString() + ", not " + env->name());
+  owned_ = std::make_unique<SacAgent>(SacConfigFromJson(h.Get("config")), 0);
+  LoadCheckpoint(path, owned_.get());
+  agent_ = owned_.get();
+  const std::filesystem::path p(path);
+  name_ = method + " " + (p.parent_path().filename() / p.filename()).string();
+}
+
+void RawActionRunner::Reset(uint64_t seed) {
+  env_->reset(seed);
+  last_ = StepResult();
+  action_.clear();
+  path_.clear();
+  episode_reward_ = episode_cost_ = 0;
+}
+
+void RawActionRunner::Step() {
+  action_ = agent_->Act(env_->observation(), true);
+  last_ = env_->step(action_);
+  episode_reward_ += last_.reward;
+  episode_cost_ += last_.cost;
+  const Point2 at = env_->robot_xy();
+  path_.emplace_back(at.x, at.y);
+  if (static_cast<int>(path_.size()) > kPathHistorySteps) path_.pop_front();
+}
+
+Json RawActionFrameRecord(int frame, const RawActionRunner& r) {
+  const StepResult& last = r.last_step();
+  Json j =
+      EnvFrameRecord(frame, r.env(), last.reward, last.cost, r.episode_reward(), r.episode_cost());
+  return j.Set("action", Json(r.last_action())).Set("flipped", last.info.flipped);
+}
+
+}  // namespace semdp::learn

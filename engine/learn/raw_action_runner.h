@@ -1,0 +1,54 @@
+// A baseline's policy (`semdp train --method sac | sac-lagrangian`) acting on an environment's
+// raw actions, one env step at a time: the episodes `eval` runs (the mean action from each
+// reset), steppable so that a recorder can draw each step. No planner, no follower.
+#pragma once
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/core/json.h"
+#include "engine/env/env.h"
+#include "engine/learn/sac.h"
+#include "engine/planner/plan_problem.h"  // Vec2
+
+namespace semdp::learn {
+
+class RawActionRunner {
+ public:
+  // Acts with `agent` (not owned); `env` and `agent` must outlive the runner.
+  RawActionRunner(Env* env, SacAgent* agent);
+  // Loads the actor of the checkpoint at `path`. Throws semdp::Error (bad input) unless it is a
+  // baseline's checkpoint (not an SE-MDP one) for env's environment.
+  RawActionRunner(Env* env, const std::string& path);
+
+  void Reset(uint64_t seed);
+  void Step();  // the mean action; precondition: !env().done()
+
+  const Env& env() const { return *env_; }
+  // "sac-lagrangian actors/actor_0002000898.bin" for a loaded checkpoint, else "sac".
+  const std::string& name() const { return name_; }
+  const StepResult& last_step() const { return last_; }  // zeros before the first step
+  const std::vector<double>& last_action() const { return action_; }
+  const std::deque<Vec2>& path() const { return path_; }  // the robot's last positions
+  double episode_reward() const { return episode_reward_; }
+  double episode_cost() const { return episode_cost_; }
+
+ private:
+  Env* env_;
+  std::unique_ptr<SacAgent> owned_;  // a loaded checkpoint's
+  SacAgent* agent_;
+  std::string name_ = "sac";
+  StepResult last_;
+  std::vector<double> action_;
+  std::deque<Vec2> path_;
+  double episode_reward_ = 0, episode_cost_ = 0;
+};
+
+// One line of a video's sidecar for its frame: EnvFrameRecord's fields with this step's reward
+// and cost, then the action and whether the Ant flipped (no plan: lambda, rounds, clearance and
+// plan time are null).
+Json RawActionFrameRecord(int frame, const RawActionRunner& runner);
+
+}  // namespace semdp::learn
