@@ -28,6 +28,7 @@ OverlayData OverlayDataFromEnv(const Env& env, const std::string& policy_name) {
   for (ObjectType t : env.config().lidar_types) d.lidar.push_back({t, env.lidar(t)});
   d.env_name = env.name();
   d.policy_name = policy_name;
+  d.has_loop = false;
   d.solver_name = "none";
   d.follower_name = "none";
   d.step = env.step_count();
@@ -37,6 +38,7 @@ OverlayData OverlayDataFromEnv(const Env& env, const std::string& policy_name) {
 OverlayData OverlayDataFrom(const SemdpRunner& runner, const std::string& policy_name) {
   const Env& env = runner.env();
   OverlayData d = OverlayDataFromEnv(env, policy_name);
+  d.has_loop = true;
   d.eps_m = runner.settings().eps_m;
   d.solver_name = SolverName(runner.settings().solver);
   d.follower_name = runner.follower_name();

@@ -41,7 +41,8 @@ struct OverlayData {
   bool has_target = false;
   Vec2 target_world = Vec2::Zero();
   std::vector<Vec2> path_world;
-  // Heads-up text.
+  // Heads-up text. Without the loop (a baseline, an env stepped by hand) it has no plan lines.
+  bool has_loop = true;
   std::string env_name, policy_name, solver_name, follower_name;
   int step = 0;
   double episode_reward = 0, episode_cost = 0;

@@ -141,19 +141,24 @@ void SceneRenderer::DrawHud(const OverlayData& d) {
     return;
   }
   char values[512];
-  std::snprintf(values, sizeof(values), "%s\n%s / %s\n%s\n%d\n%.3f\n%.0f\n%s\n%d\n%.2f ms\n%s",
-                d.env_name.c_str(), d.policy_name.c_str(), d.solver_name.c_str(),
-                d.follower_name.c_str(), d.step, d.episode_reward, d.episode_cost,
-                d.has_plan ? std::to_string(static_cast<long long>(d.plan_lambda)).c_str() : "-",
-                d.plan_rounds, d.plan_ms,
-                d.has_plan ? (std::to_string(d.min_clearance_m).substr(0, 5) + " m" +
-                              (d.plan_feasible ? "" : " (!)"))
-                                 .c_str()
-                           : "-");
-  // While a newer plan is being made the numbers are the last finished plan's: say so.
-  std::string labels =
-      "env\npolicy / solver\nfollower\nstep\nreward\ncost\nlambda\nrounds\nsolve\nmin clearance";
+  std::snprintf(values, sizeof(values), "%s\n%s / %s\n%s\n%d\n%.3f\n%.0f", d.env_name.c_str(),
+                d.policy_name.c_str(), d.solver_name.c_str(), d.follower_name.c_str(), d.step,
+                d.episode_reward, d.episode_cost);
+  std::string labels = "env\npolicy / solver\nfollower\nstep\nreward\ncost";
   std::string text = values;
+  // The plan's lines only where there is a loop (a baseline or a bare env has no plan).
+  if (d.has_loop) {
+    std::snprintf(values, sizeof(values), "\n%s\n%d\n%.2f ms\n%s",
+                  d.has_plan ? std::to_string(static_cast<long long>(d.plan_lambda)).c_str() : "-",
+                  d.plan_rounds, d.plan_ms,
+                  d.has_plan ? (std::to_string(d.min_clearance_m).substr(0, 5) + " m" +
+                                (d.plan_feasible ? "" : " (!)"))
+                                   .c_str()
+                             : "-");
+    labels += "\nlambda\nrounds\nsolve\nmin clearance";
+    text += values;
+  }
+  // While a newer plan is being made the numbers are the last finished plan's: say so.
   if (d.planning) {
     char line[64];
     std::snprintf(line, sizeof(line), "\n%.0f ms, showing the last plan", d.planning_ms);
