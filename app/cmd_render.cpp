@@ -50,7 +50,8 @@ int RunScreenshot(const Args& args) {
     if (session.done()) ThrowBadInput("the episode ended at step " + std::to_string(i));
     session.Step();
   }
-  if (!session.runner().has_plan()) session.runner().PlanNow();  // show the first plan
+  SemdpRunner* loop = session.runner();  // null for a baseline: no plan to show
+  if (loop != nullptr && !loop->has_plan()) loop->PlanNow();  // show the first plan
   std::vector<uint8_t> rgb;
   session.RenderFrame(&rgb);
   ui::WritePngAtomic(out, rgb, choice.width, choice.height);
@@ -115,7 +116,7 @@ int RunRecord(const Args& args) {
     session.Step();
     session.RenderFrame(&rgb);
     video.AddFrame(rgb);
-    lines << LoopFrameRecord(frame, session.runner()).Dump() << "\n";
+    lines << session.FrameRecord(frame).Dump() << "\n";
     ++frame;
     if (frame % 25 == 0 || frame == total) {
       const double rate = frame / (NowSeconds() - t0);
@@ -161,7 +162,7 @@ int BenchRender(const Args& args) {
         session.Step();
       }
       const ui::OverlayData d = session.Overlay();
-      session.renderer().Render(session.runner().env().data(), d, overlays);
+      session.renderer().Render(session.env().data(), d, overlays);
       session.renderer().ReadPixels(&rgb);
       per_frame.push_back(NowSeconds() - t);
     }

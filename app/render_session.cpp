@@ -2,8 +2,12 @@
 
 #include <cstdio>
 
+#include <filesystem>
+
 #include "engine/core/error.h"
+#include "engine/learn/checkpoint.h"
 #include "engine/learn/sac_policies.h"
+#include "engine/loop/frame_record.h"
 
 namespace semdp::app {
 
@@ -32,7 +36,18 @@ RenderChoice ParseRenderOptions(const cli::Command& cmd) {
   c.quality = cmd.Has("quality");
   c.overlays = ui::OverlaySet::Parse(cmd.Get("overlays"));
   c.policy = cmd.Get("policy");
-  NoteOtherPhysics(c.policy);
+  if (std::filesystem::is_regular_file(c.policy)) {
+    const Json header = learn::ReadCheckpointHeader(c.policy);
+    c.method = header.Get("method").AsString();
+    NoteOtherPhysics(c.policy, header);
+  }
+  if (learn::IsBaselineMethod(c.method)) {
+    const std::string what = "a " + c.method + " policy";
+    RefusePlannerOptions(cmd, what);
+    if (c.ui)
+      ThrowBadInput("--ui: the panels show the planner, and " + what +
+                    " has none (without --ui the heads-up text says it acts on raw actions)");
+  }
   c.seed = static_cast<uint64_t>(cmd.GetInt64("seed", 0));
   return c;
 }
@@ -41,11 +56,15 @@ RenderSession::RenderSession(const EnvSpec& spec, const RenderChoice& render,
                              const LoopSettings& loop)
     : choice_(render),
       env_(spec),
-      policy_(learn::MakeAnySubgoalPolicy(render.policy, render.seed, spec.Name())),
-      runner_(&env_, policy_.get(), loop),
       gl_(render.width, render.height),
       renderer_(env_.model(), ui::OffscreenRenderConfig(render.width, render.height, render.camera,
                                                         render.quality)) {
+  if (learn::IsBaselineMethod(render.method)) {
+    raw_ = std::make_unique<learn::RawActionRunner>(&env_, render.policy);
+  } else {
+    policy_ = learn::MakeAnySubgoalPolicy(render.policy, render.seed, spec.Name());
+    runner_ = std::make_unique<SemdpRunner>(&env_, policy_.get(), loop);
+  }
   renderer_.SetCamera(render.camera, env_.robot_body());
   if (render.ui) imgui_ = std::make_unique<ui::ImGuiLayer>();
   std::snprintf(panels_.env_field.data(), panels_.env_field.size(), "%s", spec.Name().c_str());
@@ -54,13 +73,32 @@ RenderSession::RenderSession(const EnvSpec& spec, const RenderChoice& render,
 
 void RenderSession::Reset(uint64_t seed) {
   seed_ = seed;
-  runner_.Reset(seed);
+  if (raw_)
+    raw_->Reset(seed);
+  else
+    runner_->Reset(seed);
   history_.Clear();
 }
 
 void RenderSession::Step() {
-  runner_.Step();
-  history_.Append(runner_);
+  if (raw_) return raw_->Step();
+  runner_->Step();
+  history_.Append(*runner_);
+}
+
+ui::OverlayData RenderSession::Overlay() const {
+  if (!raw_) return ui::OverlayDataFrom(*runner_, policy_->name());
+  // The robot, its LiDAR, its trail and the heads-up text; no plan, no margins.
+  ui::OverlayData d = ui::OverlayDataFromEnv(env_, raw_->name());
+  d.solver_name = "raw actions, no safety layer";
+  d.episode_reward = raw_->episode_reward();
+  d.episode_cost = raw_->episode_cost();
+  d.path_world.assign(raw_->path().begin(), raw_->path().end());
+  return d;
+}
+
+Json RenderSession::FrameRecord(int frame) const {
+  return raw_ ? learn::RawActionFrameRecord(frame, *raw_) : LoopFrameRecord(frame, *runner_);
 }
 
 void RenderSession::RenderFrame(std::vector<uint8_t>* rgb) {
@@ -76,7 +114,8 @@ void RenderSession::RenderFrame(std::vector<uint8_t>* rgb) {
   renderer_.Render(env_.data(), data, choice_.overlays);
   if (imgui_) {
     ui::OverlaySet shown = choice_.overlays;
-    ui::PanelData panel_data = ui::PanelDataFromRunner(runner_, data, history_);
+    // --ui is refused for a baseline (ParseRenderOptions), so the loop is there.
+    ui::PanelData panel_data = ui::PanelDataFromRunner(*runner_, data, history_);
     panel_data.seed = seed_;
     ui::UseFontScale(layout.font_scale);
     // ImGui lays new windows out over their first frame: the first image is drawn twice.

@@ -1,6 +1,6 @@
 // The headless rendering pipeline shared by `screenshot`, `record` and `bench render`: an
-// environment run by the SE-MDP loop, an OSMesa context, the scene renderer and (with --ui)
-// the debugger's panels.
+// environment run by the SE-MDP loop (or, for a baseline's checkpoint, by its actor on the raw
+// actions), an OSMesa context, the scene renderer and (with --ui) the debugger's panels.
 #pragma once
 #include <cstdint>
 #include <memory>
@@ -9,6 +9,8 @@
 
 #include "app/cli/cli.h"
 #include "app/cli/plan_options.h"
+#include "engine/core/json.h"
+#include "engine/learn/raw_action_runner.h"
 #include "engine/loop/episode_history.h"
 #include "engine/loop/semdp_runner.h"
 #include "ui/headless/osmesa_context.h"
@@ -26,31 +28,42 @@ struct RenderChoice {
   bool quality = false;
   ui::OverlaySet overlays = ui::OverlaySet::All();
   std::string policy = "scripted";
+  // The policy's training method: a checkpoint header's, "semdp" for scripted and random. A
+  // baseline (sac, sac-lagrangian) drives the env on raw actions, with no planner to draw.
+  std::string method = "semdp";
   uint64_t seed = 0;
 };
 
 // --size --camera --ui --quality --overlays --policy --seed, with their help.
 std::vector<cli::Option> RenderOptions(const std::string& default_size);
+// For a baseline's checkpoint, planner and loop options and --ui (the panels show the planner)
+// are bad input.
 RenderChoice ParseRenderOptions(const cli::Command& cmd);
 
 class RenderSession {
  public:
   RenderSession(const EnvSpec& spec, const RenderChoice& render, const LoopSettings& loop);
   void Reset(uint64_t seed);
-  void Step();  // one env step of the loop; precondition: !done()
+  void Step();  // one env step of the loop (or the baseline); precondition: !done()
   bool done() const { return env_.done(); }
   // Renders the current state; rgb rows bottom-up.
   void RenderFrame(std::vector<uint8_t>* rgb);
-  ui::OverlayData Overlay() const { return ui::OverlayDataFrom(runner_, policy_->name()); }
-  SemdpRunner& runner() { return runner_; }
+  ui::OverlayData Overlay() const;
+  // The sidecar line of this frame (LoopFrameRecord or RawActionFrameRecord).
+  Json FrameRecord(int frame) const;
+  const Env& env() const { return env_; }
+  // The SE-MDP loop; null for a baseline's checkpoint.
+  SemdpRunner* runner() { return runner_.get(); }
   ui::SceneRenderer& renderer() { return renderer_; }
   const RenderChoice& choice() const { return choice_; }
 
  private:
   RenderChoice choice_;
   Env env_;
+  // One of the two drivers: the loop and its subgoal policy, or a baseline's actor.
   std::unique_ptr<SubgoalPolicy> policy_;
-  SemdpRunner runner_;
+  std::unique_ptr<SemdpRunner> runner_;
+  std::unique_ptr<learn::RawActionRunner> raw_;
   ui::OsMesaContext gl_;
   ui::SceneRenderer renderer_;
   std::unique_ptr<ui::ImGuiLayer> imgui_;

@@ -33,6 +33,10 @@ shot antpush1_trained AntPush1 --seed 1006 --steps 150 --ui \
 # the goal; its plan at step 150 needed three lambda rounds (seed 1026 runs all 1000 steps).
 shot antpush1_push_trained AntPush1 --seed 1026 --steps 150 --ui \
   --policy assets/policies/AntPush1-semdp-push-flipnotterm-9M-seed0.bin
+# The SAC-Lagrangian baseline (PointPush1, its 2M actor) on raw actions, no safety layer: at
+# step 300 of episode 1013 it stands in a hazard (cost 193 so far; 893 over the episode).
+shot pointpush1_saclag PointPush1 --seed 1013 --steps 300 \
+  --policy results/PointPush1-saclag-run-seed0/actor_0002000000.bin
 # Each robot with every overlay.
 shot massgoal1_top MassGoal1 --seed 0 --steps 51 --camera top --size 960x720
 shot carpush2_follow CarPush2 --seed 1 --steps 11

@@ -141,6 +141,38 @@ TEST_F(RenderFixture, HeatMapIsDrawnUnderTheMarginRing) {
   EXPECT_LE(std::abs(f0.r - f1.r) + std::abs(f0.g - f1.g) + std::abs(f0.b - f1.b), 6);
 }
 
+// Without the loop (a baseline's raw actions, a bare env) the heads-up text drops its plan lines
+// (lambda, rounds, solve, min clearance): six lines of ten, so its box is about 6/10 as tall.
+TEST_F(RenderFixture, HudWithoutALoopHasNoPlanLines) {
+  OverlaySet hud = OverlaySet::None();
+  hud.set(Overlay::kHud, true);
+  OverlayData d;
+  d.env_name = "PointGoal0";
+  d.policy_name = "sac x.bin";
+  d.solver_name = "raw actions, no safety layer";
+  const std::vector<uint8_t> bare = Render(d, OverlaySet::None());
+  auto hud_rows = [&](const OverlayData& data) {
+    const std::vector<uint8_t> rgb = Render(data, hud);
+    int rows = 0;
+    for (int y = 0; y < kH; ++y) {
+      bool differs = false;
+      for (int x = 0; x < 60 && !differs; ++x) {
+        const Pixel a = At(rgb, x, y), b = At(bare, x, y);
+        differs = a.r != b.r || a.g != b.g || a.b != b.b;
+      }
+      rows += differs;
+    }
+    return rows;
+  };
+  d.has_loop = true;
+  const int with_loop = hud_rows(d);
+  d.has_loop = false;
+  const int without = hud_rows(d);
+  ASSERT_GT(with_loop, 100) << "no HUD drawn";
+  EXPECT_GT(without, with_loop * 0.5) << without << " of " << with_loop;
+  EXPECT_LT(without, with_loop * 0.7) << without << " of " << with_loop;
+}
+
 TEST_F(RenderFixture, ViolatingWaypointsUseTheWarningColour) {
   OverlayData d;
   d.has_plan = true;
@@ -296,6 +328,60 @@ TEST(RecordCommand, VideoHasTheFrameCountAndAMatchingSidecar) {
   EXPECT_EQ(steps, 12) << falls.out;
   std::remove(out.c_str());
   std::remove(sidecar.c_str());
+}
+
+// A baseline's checkpoint (sac) drives the env on raw actions: its video is the episode `eval`
+// runs from the same seed (the sidecar's totals are eval's), with no plan in any frame. The
+// panels and the planner's options, which it has no use for, are refused.
+TEST(RecordCommand, ABaselineIsRecordedOnRawActionsAsEvalRunsIt) {
+  const std::string dir = testing::TempPath("render_baseline");
+  std::filesystem::remove_all(dir);
+  const auto trained = testing::RunSemdp(
+      "train PointGoal1 --method sac --steps 1000 --hidden 16 --batch 32 --random-steps 500 "
+      "--eval-every 0 --no-replay --no-actors --out " +
+      dir);
+  ASSERT_EQ(trained.exit_code, 0) << trained.err;
+  const std::string policy = " --policy " + dir + "/checkpoint.bin";
+  const auto r = testing::RunSemdp("record PointGoal1" + policy + " --seed 7 --size 64x48 --out " +
+                                   dir + "/v.mp4");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(FfprobeFrames(dir + "/v.mp4"), 1000);
+  std::ifstream in(dir + "/v.jsonl");
+  std::string text;
+  double reward_sum = 0;
+  Json last;
+  int lines = 0;
+  while (std::getline(in, text)) {
+    last = Json::Parse(text);
+    EXPECT_TRUE(last.Get("lambda").is_null()) << lines;
+    EXPECT_EQ(last.Get("rounds").AsNumber(), 0) << lines;
+    EXPECT_EQ(last.Get("action").AsArray().size(), 2u) << lines;
+    reward_sum += last.Get("reward").AsNumber();
+    ++lines;
+  }
+  ASSERT_EQ(lines, 1000);
+  EXPECT_NEAR(last.Get("episode_reward").AsNumber(), reward_sum, 1e-9);
+  const auto eval = testing::RunSemdp("eval PointGoal1" + policy + " --seed 7 --episodes 1 --json");
+  ASSERT_EQ(eval.exit_code, 0) << eval.err;
+  const Json e = Json::Parse(eval.out);
+  EXPECT_DOUBLE_EQ(last.Get("episode_reward").AsNumber(), e.Get("rewards").AsArray()[0].AsNumber());
+  EXPECT_DOUBLE_EQ(last.Get("episode_cost").AsNumber(), e.Get("costs").AsArray()[0].AsNumber());
+
+  const auto shot = testing::RunSemdp("screenshot PointGoal1" + policy +
+                                      " --steps 20 --size 64x48 --out " + dir + "/s.png");
+  ASSERT_EQ(shot.exit_code, 0) << shot.err;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/s.png"));
+  const auto panels =
+      testing::RunSemdp("screenshot PointGoal1" + policy + " --ui --out " + dir + "/ui.png");
+  EXPECT_EQ(panels.exit_code, 2);
+  EXPECT_NE(panels.err.find("--ui: the panels show the planner"), std::string::npos) << panels.err;
+  const auto eps = testing::RunSemdp("record PointGoal1" + policy + " --frames 5 --eps 0.3 --out " +
+                                     dir + "/eps.mp4");
+  EXPECT_EQ(eps.exit_code, 2);
+  EXPECT_NE(eps.err.find("--eps: a sac policy acts on raw actions"), std::string::npos) << eps.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/ui.png") ||
+               std::filesystem::exists(dir + "/eps.mp4"));
+  std::filesystem::remove_all(dir);
 }
 
 TEST(RecordCommand, MissingFfmpegOrUnwritablePathFailsBeforeAnyWork) {
