@@ -1,7 +1,6 @@
 #include "app/render_session.h"
 
 #include <cstdio>
-
 #include <filesystem>
 
 #include "engine/core/error.h"
@@ -41,13 +40,7 @@ RenderChoice ParseRenderOptions(const cli::Command& cmd) {
     c.method = header.Get("method").AsString();
     NoteOtherPhysics(c.policy, header);
   }
-  if (learn::IsBaselineMethod(c.method)) {
-    const std::string what = "a " + c.method + " policy";
-    RefusePlannerOptions(cmd, what);
-    if (c.ui)
-      ThrowBadInput("--ui: the panels show the planner, and " + what +
-                    " has none (without --ui the heads-up text says it acts on raw actions)");
-  }
+  if (learn::IsBaselineMethod(c.method)) RefusePlannerOptions(cmd, "a " + c.method + " policy");
   c.seed = static_cast<uint64_t>(cmd.GetInt64("seed", 0));
   return c;
 }
@@ -60,6 +53,10 @@ RenderSession::RenderSession(const EnvSpec& spec, const RenderChoice& render,
       renderer_(env_.model(), ui::OffscreenRenderConfig(render.width, render.height, render.camera,
                                                         render.quality)) {
   if (learn::IsBaselineMethod(render.method)) {
+    if (render.ui)
+      ThrowBadInput("--ui: the panels show the planner, and a " + render.method +
+                    " policy has none (without --ui the heads-up text says it acts on raw "
+                    "actions)");
     raw_ = std::make_unique<learn::RawActionRunner>(&env_, render.policy);
   } else {
     policy_ = learn::MakeAnySubgoalPolicy(render.policy, render.seed, spec.Name());
@@ -114,7 +111,7 @@ void RenderSession::RenderFrame(std::vector<uint8_t>* rgb) {
   renderer_.Render(env_.data(), data, choice_.overlays);
   if (imgui_) {
     ui::OverlaySet shown = choice_.overlays;
-    // --ui is refused for a baseline (ParseRenderOptions), so the loop is there.
+    // --ui is refused for a baseline (the constructor), so the loop is there.
     ui::PanelData panel_data = ui::PanelDataFromRunner(*runner_, data, history_);
     panel_data.seed = seed_;
     ui::UseFontScale(layout.font_scale);

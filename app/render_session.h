@@ -36,8 +36,8 @@ struct RenderChoice {
 
 // --size --camera --ui --quality --overlays --policy --seed, with their help.
 std::vector<cli::Option> RenderOptions(const std::string& default_size);
-// For a baseline's checkpoint, planner and loop options and --ui (the panels show the planner)
-// are bad input.
+// For a baseline's checkpoint, planner and loop options are bad input (and --ui, which
+// RenderSession refuses: the panels show the planner).
 RenderChoice ParseRenderOptions(const cli::Command& cmd);
 
 class RenderSession {
