@@ -177,6 +177,13 @@ TEST(FallReport, RejectsWhatIsNotALoopSidecarNamingTheLine) {
   for (const auto& [k, v] : no_plan.Items())
     if (k != "target_last") stripped.Set(k, v);
   EXPECT_NE(message(good + stripped.Dump()).find("line 2: no \"target_last\""), std::string::npos);
+  // A baseline's frame (`record` of a sac checkpoint): raw actions, null planner fields.
+  Json baseline = Json::Object();
+  for (const auto& [k, v] : no_plan.Items())
+    if (k != "planned" && k != "target_last" && k != "subgoal") baseline.Set(k, v);
+  baseline.Set("lambda", nullptr).Set("action", Json(std::vector<double>{0.1, -0.2}));
+  EXPECT_NE(message(good + baseline.Dump()).find("line 2: a baseline's frame"), std::string::npos)
+      << message(good + baseline.Dump());
   EXPECT_NE(message(Line(1, 0, 0.0, 1.0, 0.14, false, 0.0, false)).find("line 1: step below 1"),
             std::string::npos);
   Json huge_step = Json::Parse(Line(1, 2, 0.0, 1.0, 0.14, false, 0.0, false));

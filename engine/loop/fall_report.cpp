@@ -32,6 +32,11 @@ Frame ParseFrame(const std::string& text, int line) {
   try {
     const Json j = Json::Parse(text);
     if (!j.is_object()) throw Error(ErrorKind::kBadInput, "not a JSON object");
+    // `record` of a baseline's checkpoint writes its actions and no plan: nothing to sort by.
+    if (!j.Has("planned") && j.Has("action") && j.Has("lambda") && j.Get("lambda").is_null())
+      throw Error(ErrorKind::kBadInput,
+                  "a baseline's frame (raw actions, no plan): the falls are sorted by what the "
+                  "SE-MDP loop was doing, so only its sidecars can be read");
     f.seed = Field(j, "episode_seed").AsUint64();
     const long long step = Field(j, "step").AsInt64();
     if (step < 1 || step > 1000000000LL)
