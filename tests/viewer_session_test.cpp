@@ -285,6 +285,21 @@ TEST(ViewerSession, APickedPolicyBringsItsRecordedFollowerUnlessTheUserChoseOne)
   Frame(&s);
   EXPECT_EQ(s.runner().follower_name(), analytic);
 
+  // A baseline's checkpoint picks no subgoals: refused with a pointer to what shows it, and the
+  // session keeps its policy.
+  const std::string baseline =
+      ProjectRoot() + "/results/PointPush1-saclag-run-seed0/actor_0002000000.bin";
+  try {
+    s.SwitchPolicy(baseline);
+    ADD_FAILURE() << "a baseline was taken";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::kBadInput);
+    EXPECT_NE(std::string(e.what()).find("sac-lagrangian policy on raw actions: the viewer"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(s.policy_name(), std::filesystem::weakly_canonical(push).string());
+
   SessionConfig pinned = Config("CarPush2", 1000);
   pinned.loop.follower_path = recorded(plain).found;
   pinned.follower_pinned = true;

@@ -10,6 +10,7 @@
 #include "engine/core/error.h"
 #include "engine/core/files.h"
 #include "engine/env/env_spec.h"
+#include "engine/learn/checkpoint.h"
 #include "engine/learn/learned_follower.h"
 #include "engine/learn/sac_policies.h"
 #include "engine/loop/loop_controls.h"
@@ -153,6 +154,13 @@ void ViewerSession::SetSeed(uint64_t seed) {
 void ViewerSession::SwitchPolicy(const std::string& name) {
   // Built first and swapped in only when complete: a bad name or file changes nothing.
   std::unique_ptr<SubgoalPolicy> made;
+  if (!IsBuiltinPolicy(name) && std::filesystem::is_regular_file(name)) {
+    const std::string method = learn::ReadCheckpointHeader(name).Get("method").AsString();
+    if (learn::IsBaselineMethod(method))
+      ThrowBadInput(name + " is a " + method +
+                    " policy on raw actions: the viewer shows the SE-MDP loop; semdp record "
+                    "and semdp screenshot show a baseline");
+  }
   if (name != "mouse") made = learn::MakeAnySubgoalPolicy(name, seed_, env_->name());
   // A trained policy acts as it was trained: with its recorded follower, unless the user chose
   // one.
