@@ -44,7 +44,7 @@ int RunScreenshot(const Args& args) {
   const RenderChoice choice = ParseRenderOptions(cmd);
   LoopSettings planner = ParsePlannerOptions(cmd);
   ParseLoopOptions(cmd, &planner);
-  UseCheckpointFollower(choice.policy, &planner);
+  if (choice.policy_header) UseCheckpointFollower(choice.policy, *choice.policy_header, &planner);
   RenderSession session(spec, choice, planner);
   for (int i = 0; i < steps; ++i) {
     if (session.done()) ThrowBadInput("the episode ended at step " + std::to_string(i));
@@ -91,7 +91,7 @@ int RunRecord(const Args& args) {
   // Everything that can fail cheaply fails before any work: ffmpeg, paths, sizes, robots.
   LoopSettings planner = ParsePlannerOptions(cmd);
   ParseLoopOptions(cmd, &planner);
-  UseCheckpointFollower(choice.policy, &planner);
+  if (choice.policy_header) UseCheckpointFollower(choice.policy, *choice.policy_header, &planner);
   learn::ResolveFollowerPath(spec.robot, planner.follower_path, AssetPath("policies"));
   if (ui::FindOnPath("ffmpeg").empty())
     ThrowRuntime("ffmpeg is not installed (apt-get install ffmpeg)");

@@ -36,9 +36,9 @@ RenderChoice ParseRenderOptions(const cli::Command& cmd) {
   c.overlays = ui::OverlaySet::Parse(cmd.Get("overlays"));
   c.policy = cmd.Get("policy");
   if (std::filesystem::is_regular_file(c.policy)) {
-    const Json header = learn::ReadCheckpointHeader(c.policy);
-    c.method = header.Get("method").AsString();
-    NoteOtherPhysics(c.policy, header);
+    c.policy_header = learn::ReadCheckpointHeader(c.policy);
+    c.method = c.policy_header->Get("method").AsString();
+    NoteOtherPhysics(c.policy, *c.policy_header);
   }
   if (learn::IsBaselineMethod(c.method)) RefusePlannerOptions(cmd, "a " + c.method + " policy");
   c.seed = static_cast<uint64_t>(cmd.GetInt64("seed", 0));

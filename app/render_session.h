@@ -4,6 +4,7 @@
 #pragma once
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,7 @@ struct RenderChoice {
   // The policy's training method: a checkpoint header's, "semdp" for scripted and random. A
   // baseline (sac, sac-lagrangian) drives the env on raw actions, with no planner to draw.
   std::string method = "semdp";
+  std::optional<Json> policy_header;  // a checkpoint's, read once; none for scripted, random
   uint64_t seed = 0;
 };
 

@@ -148,6 +148,14 @@ TEST(EvalCommand, UsesTheFollowerACheckpointWasTrainedWith) {
   r = testing::RunSemdp("eval PointGoal0 --episodes 1 --policy " + policy);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("which is not here"), std::string::npos) << r.err;
+  // The rendering commands look for it too (and so fail the same way without it).
+  for (const std::string& render :
+       {"screenshot PointGoal0 --size 64x48 --out " + dir + "/s.png",
+        "record PointGoal0 --frames 2 --size 64x48 --out " + dir + "/v.mp4"}) {
+    r = testing::RunSemdp(render + " --policy " + policy);
+    EXPECT_EQ(r.exit_code, 2) << render;
+    EXPECT_NE(r.err.find("which is not here"), std::string::npos) << render << ": " << r.err;
+  }
   std::filesystem::remove_all(dir);
 }
 
