@@ -268,8 +268,13 @@ TEST(Viewer, HostileScriptsAndSignalsLeaveNothingHalfWritten) {
     r = testing::RunShell(viewer + "--frames 2 --script " + path);
     EXPECT_EQ(r.exit_code, 2) << path << r.err;
   }
-  r = testing::RunShell("(" + viewer + "--log " + log + " & pid=$!; sleep 4; " +
-                        "pkill -TERM -P $pid -x semdp-view; wait $pid; " + "echo rc=$?)");
+  // The viewer's own exit status, from a shell under xvfb-run: xvfb-run's cleanup itself
+  // fails now and then (exit 5) after a child that exits with 130 (measured here: 2 of 6).
+  // --frames bounds the run (minutes) should the signal miss it.
+  r = testing::RunShell("(xvfb-run -a sh -c '" + std::string(SEMDP_VIEWER) +
+                        " PointGoal1 --fresh --frames 3000 --log " + log +
+                        "; echo rc=$?' & pid=$!; sleep 4; " +
+                        "pkill -TERM -P $(pgrep -d, -P $pid) -x semdp-view; wait $pid)");
   EXPECT_NE(r.out.find("rc=130"), std::string::npos) << r.out << r.err;
   EXPECT_FALSE(std::filesystem::exists(log));
   EXPECT_FALSE(std::filesystem::exists(log + ".partial"));
