@@ -384,17 +384,20 @@ int RunEval(const Args& args) {
   } else if (cmd.Has("every") || cmd.Has("resume")) {
     ThrowBadInput(std::string(cmd.Has("every") ? "--every" : "--resume") + " needs --checkpoints");
   }
-  // The training method of the policy: its checkpoint header's (read once, for the physics
-  // note and the recorded follower too); the built-in scripted and random subgoals drive the
-  // SE-MDP loop.
-  std::string method = learn::MethodName(learn::Method::kSemdp);
-  std::optional<Json> header;  // none for scripted and random
+  // The policy's checkpoint header, read once (for the physics note and the recorded follower
+  // too); none for the built-in scripted and random subgoals, which drive the SE-MDP loop.
+  std::optional<Json> header;
   if (checkpoint) {
     if (!std::filesystem::exists(policy_name))
       ThrowBadInput("--policy: no such checkpoint '" + policy_name + "' (or use scripted, random)");
     header = learn::ReadCheckpointHeader(policy_name);
-    method = header->Get("method").AsString();
-    if (!learn::IsSemdpMethod(method)) RefusePlannerOptions(cmd, "a " + method + " policy");
+  }
+  const Json* policy_header = header ? &*header : nullptr;
+  const std::string method = learn::PolicyMethodOf(policy_header);
+  // A baseline acts on the env's actions: no planner, no eps', no follower to set or report.
+  const bool baseline = !learn::IsSemdpMethod(method);
+  if (header) {
+    if (baseline) RefusePlannerOptions(cmd, "a " + method + " policy");
     NoteOtherPhysics(policy_name, *header);
     UseCheckpointFollower(policy_name, *header, &choice);
   }
@@ -404,7 +407,7 @@ int RunEval(const Args& args) {
     for (double e : sweep)
       if (!(e > 0) || e > 5) ThrowBadInput("--eps-sweep: every eps' must be in (0, 5] m");
     // A baseline has no planner: every eps' would give the same episodes.
-    if (!learn::IsSemdpMethod(method))
+    if (baseline)
       ThrowBadInput("--eps-sweep: " + policy_name + " is a " + method +
                     " policy on raw actions, with no eps' to sweep");
   }
@@ -414,10 +417,9 @@ int RunEval(const Args& args) {
   // SE-MDP loop; `tag` starts the progress line's text, then the eps' of an SE-MDP policy.
   auto evaluate = [&](const LoopSettings& c, const std::string& policy, const Json* header,
                       const char* tag) {
-    const std::string method = header != nullptr ? header->Get("method").AsString()
-                                                 : learn::MethodName(learn::Method::kSemdp);
     char eps[32] = "";
-    if (learn::IsSemdpMethod(method)) std::snprintf(eps, sizeof eps, "eps' %g, ", c.eps_m);
+    if (learn::IsSemdpMethod(learn::PolicyMethodOf(header)))
+      std::snprintf(eps, sizeof eps, "eps' %g, ", c.eps_m);
     EvalStats st;
     const double t0 = NowSeconds();
     auto report = [&](int e) {
@@ -464,7 +466,6 @@ int RunEval(const Args& args) {
     return st;
   };
   if (sweep_checkpoints) return CheckpointSweep(cmd, spec, choice, actors, evaluate);
-  const Json* policy_header = header ? &*header : nullptr;
   if (!sweep.empty())
     return EpsSweep(cmd, spec, policy_name, policy_header, choice, sweep, evaluate);
 
@@ -473,8 +474,6 @@ int RunEval(const Args& args) {
   const double plan_med = Median(st.plan_ms);
   const std::string follower =
       learn::FollowerNameFor(spec.robot, method, choice.follower_path, AssetPath("policies"));
-  // A baseline acts on the env's actions: no planner, no eps', no follower to report.
-  const bool baseline = !learn::IsSemdpMethod(method);
   if (cmd.Has("json")) {
     Json out = Json::Object();
     out.Set("env", spec.Name()).Set("policy", policy_name).Set("method", method);

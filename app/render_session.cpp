@@ -37,12 +37,15 @@ RenderChoice ParseRenderOptions(const cli::Command& cmd) {
   c.policy = cmd.Get("policy");
   if (std::filesystem::is_regular_file(c.policy)) {
     c.policy_header = learn::ReadCheckpointHeader(c.policy);
-    c.method = c.policy_header->Get("method").AsString();
     NoteOtherPhysics(c.policy, *c.policy_header);
   }
-  if (learn::IsBaselineMethod(c.method)) RefusePlannerOptions(cmd, "a " + c.method + " policy");
+  if (learn::IsBaselineMethod(c.method())) RefusePlannerOptions(cmd, "a " + c.method() + " policy");
   c.seed = static_cast<uint64_t>(cmd.GetInt64("seed", 0));
   return c;
+}
+
+std::string RenderChoice::method() const {
+  return learn::PolicyMethodOf(policy_header ? &*policy_header : nullptr);
 }
 
 RenderSession::RenderSession(const EnvSpec& spec, const RenderChoice& render,
@@ -52,14 +55,18 @@ RenderSession::RenderSession(const EnvSpec& spec, const RenderChoice& render,
       gl_(render.width, render.height),
       renderer_(env_.model(), ui::OffscreenRenderConfig(render.width, render.height, render.camera,
                                                         render.quality)) {
-  if (learn::IsBaselineMethod(render.method)) {
+  if (learn::IsBaselineMethod(render.method())) {
     if (render.ui)
-      ThrowBadInput("--ui: the panels show the planner, and a " + render.method +
+      ThrowBadInput("--ui: the panels show the planner, and a " + render.method() +
                     " policy has none (without --ui the heads-up text says it acts on raw "
                     "actions)");
-    raw_ = std::make_unique<learn::RawActionRunner>(&env_, render.policy);
+    raw_ = std::make_unique<learn::RawActionRunner>(&env_, render.policy, *render.policy_header);
   } else {
-    policy_ = learn::MakeAnySubgoalPolicy(render.policy, render.seed, spec.Name());
+    if (render.policy_header)
+      policy_ = std::make_unique<learn::CheckpointSubgoalPolicy>(
+          render.policy, *render.policy_header, spec.Name());
+    else
+      policy_ = learn::MakeAnySubgoalPolicy(render.policy, render.seed, spec.Name());
     runner_ = std::make_unique<SemdpRunner>(&env_, policy_.get(), loop);
   }
   renderer_.SetCamera(render.camera, env_.robot_body());

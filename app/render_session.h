@@ -29,11 +29,12 @@ struct RenderChoice {
   bool quality = false;
   ui::OverlaySet overlays = ui::OverlaySet::All();
   std::string policy = "scripted";
-  // The policy's training method: a checkpoint header's, "semdp" for scripted and random. A
-  // baseline (sac, sac-lagrangian) drives the env on raw actions, with no planner to draw.
-  std::string method = "semdp";
   std::optional<Json> policy_header;  // a checkpoint's, read once; none for scripted, random
   uint64_t seed = 0;
+
+  // The policy's training method: its checkpoint header's, "semdp" for scripted and random. A
+  // baseline (sac, sac-lagrangian) drives the env on raw actions, with no planner to draw.
+  std::string method() const;
 };
 
 // --size --camera --ui --quality --overlays --policy --seed, with their help.

@@ -17,9 +17,9 @@ class PyPolicy {
  public:
   PyPolicy(const std::string& path, uint64_t seed) : path_(path) {
     header_ = learn::ReadCheckpointHeader(path);
-    agent_ =
-        std::make_unique<learn::SacAgent>(learn::SacConfigFromJson(header_.Get("config")), seed);
-    info_ = learn::LoadCheckpoint(path, agent_.get());
+    learn::LoadedActor actor = learn::LoadActor(path, header_, seed);
+    agent_ = std::move(actor.agent);
+    info_ = actor.info;
     agent_->rng() = Rng(seed);
   }
 

@@ -332,6 +332,22 @@ std::string FindRecordedFollower(const std::string& recorded) {
   return "";
 }
 
+LoadedActor LoadActor(const std::string& path, const Json& header, uint64_t seed) {
+  LoadedActor a;
+  a.agent = std::make_unique<SacAgent>(SacConfigFromJson(header.Get("config")), seed);
+  a.info = LoadCheckpoint(path, a.agent.get());
+  return a;
+}
+
+std::string CheckpointLabel(const std::string& path) {
+  const std::filesystem::path p(path);
+  return (p.parent_path().filename() / p.filename()).string();
+}
+
+std::string PolicyMethodOf(const Json* header) {
+  return header != nullptr ? header->Get("method").AsString() : "semdp";
+}
+
 bool IsSemdpMethod(const std::string& method) {
   return method == "semdp";
 }

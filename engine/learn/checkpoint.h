@@ -12,6 +12,7 @@
 // shipped policy does not need it): the trainer saves it beside, see ReplayBuffer::Save.
 #pragma once
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include "engine/core/json.h"
@@ -86,5 +87,21 @@ std::string RecordedFollowerPath(const RecordedFollower& f, const std::string& p
 // the rest of `agent` is left as it was; info.actor_only says so). Throws semdp::Error (bad input)
 // for a missing, truncated, corrupt or mismatched file.
 CheckpointInfo LoadCheckpoint(const std::string& path, SacAgent* agent);
+
+// A trained actor as every reader of one builds it: a SacAgent made from the header's config
+// (`header` is the file's, read by the caller; its rng seeded with `seed`), then the file's
+// networks loaded into it.
+struct LoadedActor {
+  std::unique_ptr<SacAgent> agent;
+  CheckpointInfo info;
+};
+LoadedActor LoadActor(const std::string& path, const Json& header, uint64_t seed = 0);
+
+// How pictures and sidecars name a checkpoint: its folder and file, "actors/actor_0002000000.bin".
+std::string CheckpointLabel(const std::string& path);
+
+// The training method of a high-level policy: its checkpoint header's, or "semdp" for the
+// built-in scripted and random subgoals (`header` null), which drive the SE-MDP loop.
+std::string PolicyMethodOf(const Json* header);
 
 }  // namespace semdp::learn

@@ -19,8 +19,7 @@ LearnedFollower::LearnedFollower(const std::string& checkpoint, Robot robot) : p
   if (h.Get("method").AsString() != "follower" || h.Get("env").AsString() != want.Name())
     ThrowBadInput(checkpoint + " is a " + h.Get("method").AsString() + " checkpoint for " +
                   h.Get("env").AsString() + ", not a follower for " + want.Name());
-  agent_ = std::make_unique<SacAgent>(SacConfigFromJson(h.Get("config")), 0);
-  LoadCheckpoint(checkpoint, agent_.get());
+  agent_ = LoadActor(checkpoint, h).agent;
 }
 
 std::string LearnedFollower::name() const {

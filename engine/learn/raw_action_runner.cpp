@@ -1,7 +1,5 @@
 #include "engine/learn/raw_action_runner.h"
 
-#include <filesystem>
-
 #include "engine/core/error.h"
 #include "engine/learn/checkpoint.h"
 #include "engine/loop/frame_record.h"
@@ -11,18 +9,20 @@ namespace semdp::learn {
 
 RawActionRunner::RawActionRunner(Env* env, SacAgent* agent) : env_(env), agent_(agent) {}
 
-RawActionRunner::RawActionRunner(Env* env, const std::string& path) : env_(env) {
-  const Json h = ReadCheckpointHeader(path);
-  const std::string method = h.Get("method").AsString();
+RawActionRunner::RawActionRunner(Env* env, const std::string& path)
+    : RawActionRunner(env, path, ReadCheckpointHeader(path)) {}
+
+RawActionRunner::RawActionRunner(Env* env, const std::string& path, const Json& header)
+    : env_(env) {
+  const std::string method = header.Get("method").AsString();
   if (!IsBaselineMethod(method))
     ThrowBadInput(path + " is a " + method + " checkpoint, not a baseline's (sac, sac-lagrangian)");
-  if (h.Get("env").AsString() != env->name())
-    ThrowBadInput(path + " was trained on " + h.Get("env").AsString() + ", not " + env->name());
-  owned_ = std::make_unique<SacAgent>(SacConfigFromJson(h.Get("config")), 0);
-  LoadCheckpoint(path, owned_.get());
+  if (header.Get("env").AsString() != env->name())
+    ThrowBadInput(path + " was trained on " + header.Get("env").AsString() + ", not " +
+                  env->name());
+  owned_ = LoadActor(path, header).agent;
   agent_ = owned_.get();
-  const std::filesystem::path p(path);
-  name_ = method + " " + (p.parent_path().filename() / p.filename()).string();
+  name_ = method + " " + CheckpointLabel(path);
 }
 
 void RawActionRunner::Reset(uint64_t seed) {

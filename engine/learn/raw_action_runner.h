@@ -22,6 +22,8 @@ class RawActionRunner {
   // Loads the actor of the checkpoint at `path`. Throws semdp::Error (bad input) unless it is a
   // baseline's checkpoint (not an SE-MDP one) for env's environment.
   RawActionRunner(Env* env, const std::string& path);
+  // The same, with the file's header already read.
+  RawActionRunner(Env* env, const std::string& path, const Json& header);
 
   void Reset(uint64_t seed);
   void Step();  // the mean action; precondition: !env().done()

@@ -9,18 +9,19 @@ namespace semdp::learn {
 
 CheckpointSubgoalPolicy::CheckpointSubgoalPolicy(const std::string& path,
                                                  const std::string& env_name)
+    : CheckpointSubgoalPolicy(path, ReadCheckpointHeader(path), env_name) {}
+
+CheckpointSubgoalPolicy::CheckpointSubgoalPolicy(const std::string& path, const Json& header,
+                                                 const std::string& env_name)
     : path_(path) {
-  const Json h = ReadCheckpointHeader(path);
-  if (!IsSemdpMethod(h.Get("method").AsString()) || h.Get("env").AsString() != env_name)
-    ThrowBadInput(path + " is a " + h.Get("method").AsString() + " checkpoint for " +
-                  h.Get("env").AsString() + ", not an SE-MDP policy for " + env_name);
-  agent_ = std::make_unique<SacAgent>(SacConfigFromJson(h.Get("config")), 0);
-  LoadCheckpoint(path, agent_.get());
+  if (!IsSemdpMethod(header.Get("method").AsString()) || header.Get("env").AsString() != env_name)
+    ThrowBadInput(path + " is a " + header.Get("method").AsString() + " checkpoint for " +
+                  header.Get("env").AsString() + ", not an SE-MDP policy for " + env_name);
+  agent_ = LoadActor(path, header).agent;
 }
 
 std::string CheckpointSubgoalPolicy::name() const {
-  const std::filesystem::path p(path_);
-  return "sac " + (p.parent_path().filename() / p.filename()).string();
+  return "sac " + CheckpointLabel(path_);
 }
 
 HighAction CheckpointSubgoalPolicy::Act(const Env& env) {

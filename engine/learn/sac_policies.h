@@ -1,6 +1,7 @@
 // SAC as the SE-MDP's high-level policy (the trainer sets its a' through a PendingActionPolicy,
 // engine/loop/subgoal_policy.h, so it knows exactly which a' each plan came from).
 #pragma once
+#include "engine/core/json.h"
 #include "engine/learn/sac.h"
 #include "engine/loop/subgoal_policy.h"
 
@@ -29,6 +30,8 @@ namespace semdp::learn {
 class CheckpointSubgoalPolicy : public SubgoalPolicy {
  public:
   CheckpointSubgoalPolicy(const std::string& path, const std::string& env_name);
+  // With the file's header already read.
+  CheckpointSubgoalPolicy(const std::string& path, const Json& header, const std::string& env_name);
   std::string name() const override;  // "sac <file name>"
   HighAction Act(const Env& env) override;
 

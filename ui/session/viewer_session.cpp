@@ -155,13 +155,16 @@ void ViewerSession::SwitchPolicy(const std::string& name) {
   // Built first and swapped in only when complete: a bad name or file changes nothing.
   std::unique_ptr<SubgoalPolicy> made;
   if (!IsBuiltinPolicy(name) && std::filesystem::is_regular_file(name)) {
-    const std::string method = learn::ReadCheckpointHeader(name).Get("method").AsString();
+    const Json header = learn::ReadCheckpointHeader(name);
+    const std::string method = header.Get("method").AsString();
     if (learn::IsBaselineMethod(method))
       ThrowBadInput(name + " is a " + method +
                     " policy on raw actions: the viewer shows the SE-MDP loop; semdp record "
                     "and semdp screenshot show a baseline");
+    made = std::make_unique<learn::CheckpointSubgoalPolicy>(name, header, env_->name());
+  } else if (name != "mouse") {
+    made = learn::MakeAnySubgoalPolicy(name, seed_, env_->name());
   }
-  if (name != "mouse") made = learn::MakeAnySubgoalPolicy(name, seed_, env_->name());
   // A trained policy acts as it was trained: with its recorded follower, unless the user chose
   // one.
   LoopSettings loop = loop_;
