@@ -379,7 +379,8 @@ int RunEval(const Args& args) {
       ThrowBadInput("--checkpoints: the actors in '" + cmd.Get("checkpoints") + "' are " + env +
                     "'s, not " + spec.Name() + "'s");
     // One method for all of them (ListKeptActors).
-    if (!learn::IsSemdpMethod(actors[0].method))
+    learn::RequireTrainedPolicy(actors[0].path, actors[0].header);
+    if (learn::IsBaselineMethod(actors[0].method))
       RefusePlannerOptions(cmd, "a " + actors[0].method + " actor");
   } else if (cmd.Has("every") || cmd.Has("resume")) {
     ThrowBadInput(std::string(cmd.Has("every") ? "--every" : "--resume") + " needs --checkpoints");
@@ -391,11 +392,12 @@ int RunEval(const Args& args) {
     if (!std::filesystem::exists(policy_name))
       ThrowBadInput("--policy: no such checkpoint '" + policy_name + "' (or use scripted, random)");
     header = learn::ReadCheckpointHeader(policy_name);
+    learn::RequireTrainedPolicy(policy_name, *header);
   }
   const Json* policy_header = header ? &*header : nullptr;
   const std::string method = learn::PolicyMethodOf(policy_header);
   // A baseline acts on the env's actions: no planner, no eps', no follower to set or report.
-  const bool baseline = !learn::IsSemdpMethod(method);
+  const bool baseline = learn::IsBaselineMethod(method);
   if (header) {
     if (baseline) RefusePlannerOptions(cmd, "a " + method + " policy");
     NoteOtherPhysics(policy_name, *header);

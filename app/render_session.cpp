@@ -37,6 +37,7 @@ RenderChoice ParseRenderOptions(const cli::Command& cmd) {
   c.policy = cmd.Get("policy");
   if (std::filesystem::is_regular_file(c.policy)) {
     c.policy_header = learn::ReadCheckpointHeader(c.policy);
+    learn::RequireTrainedPolicy(c.policy, *c.policy_header);
     NoteOtherPhysics(c.policy, *c.policy_header);
   }
   if (learn::IsBaselineMethod(c.method())) RefusePlannerOptions(cmd, "a " + c.method() + " policy");

@@ -144,6 +144,24 @@ TEST(EvalCommand, UsesTheFollowerACheckpointWasTrainedWith) {
   EXPECT_EQ(Json::Parse(r.out).Get("follower").AsString(), "other.bin");
   EXPECT_NE(r.err.find("was trained with follower " + follower), std::string::npos) << r.err;
 
+  // A follower's checkpoint is not a policy: each command that takes --policy says so, and
+  // writes nothing. (Without the check, eval went on to an observation-size error.)
+  const std::string not_policy = "is a follower checkpoint, not a policy of semdp train";
+  for (const std::string& cmd :
+       {"eval PointGoal0 --episodes 1 --policy " + follower,
+        "eval PointGoal0 --episodes 1 --eps 0.3 --policy " + follower,
+        "eval PointGoal0 --episodes 1 --eps-sweep 0.3,0.4 --out " + dir + "/sweep --policy " +
+            follower,
+        "eval PointGoal0 --episodes 1 --checkpoints " + dir + "/f/actors --out " + dir + "/ce",
+        "screenshot PointGoal0 --size 64x48 --out " + dir + "/s.png --policy " + follower,
+        "record PointGoal0 --frames 2 --size 64x48 --out " + dir + "/v.mp4 --policy " + follower}) {
+    r = testing::RunSemdp(cmd);
+    EXPECT_EQ(r.exit_code, 2) << cmd;
+    EXPECT_NE(r.err.find(not_policy), std::string::npos) << cmd << ": " << r.err;
+  }
+  for (const char* out : {"/sweep", "/ce", "/s.png", "/v.mp4"})
+    EXPECT_FALSE(std::filesystem::exists(dir + out)) << out;
+
   std::filesystem::remove(follower);
   r = testing::RunSemdp("eval PointGoal0 --episodes 1 --policy " + policy);
   EXPECT_EQ(r.exit_code, 2);

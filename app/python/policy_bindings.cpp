@@ -78,9 +78,10 @@ py::dict Evaluate(const std::string& path, const std::string& env_arg, int episo
   const Json header = learn::ReadCheckpointHeader(path);
   const std::string env_name =
       env_arg.empty() ? header.Get("env").AsString() : ParseEnvName(env_arg).Name();
+  learn::RequireTrainedPolicy(path, header);
   const std::string method = header.Get("method").AsString();
   // A baseline acts on raw actions: a planner or follower given to it would change nothing.
-  if (!learn::IsSemdpMethod(method) && !(planner.is_none() && follower.is_none()))
+  if (learn::IsBaselineMethod(method) && !(planner.is_none() && follower.is_none()))
     ThrowBadInput(std::string(planner.is_none() ? "follower" : "planner") + ": a " + method +
                   " policy acts on raw actions, with no planner or follower to set");
   LoopSettings s = SettingsOfPlanner(planner);

@@ -348,6 +348,13 @@ std::string PolicyMethodOf(const Json* header) {
   return header != nullptr ? header->Get("method").AsString() : "semdp";
 }
 
+void RequireTrainedPolicy(const std::string& path, const Json& header) {
+  const std::string method = header.Get("method").AsString();
+  if (!IsSemdpMethod(method) && !IsBaselineMethod(method))
+    ThrowBadInput(path + " is a " + method +
+                  " checkpoint, not a policy of semdp train (semdp, sac, sac-lagrangian)");
+}
+
 bool IsSemdpMethod(const std::string& method) {
   return method == "semdp";
 }

@@ -104,4 +104,8 @@ std::string CheckpointLabel(const std::string& path);
 // built-in scripted and random subgoals (`header` null), which drive the SE-MDP loop.
 std::string PolicyMethodOf(const Json* header);
 
+// Throws semdp::Error (bad input) unless `header` (the file at `path`'s) is a policy that
+// `semdp train` made: an SE-MDP policy or a baseline. A follower's checkpoint is neither.
+void RequireTrainedPolicy(const std::string& path, const Json& header);
+
 }  // namespace semdp::learn

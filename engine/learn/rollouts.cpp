@@ -172,6 +172,7 @@ std::vector<EvalEpisode> EvaluateCheckpoint(const std::string& path, const Json&
   if (header.Get("env").AsString() != spec.Name())
     ThrowBadInput(path + " was trained on " + header.Get("env").AsString() + ", not " +
                   spec.Name());
+  RequireTrainedPolicy(path, header);
   const bool semdp = IsSemdpMethod(header.Get("method").AsString());
   EnvOptions eo;
   eo.single_goal = single_goal;

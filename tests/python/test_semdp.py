@@ -261,6 +261,11 @@ def test_evaluate_gives_the_episodes_of_semdp_eval(tmp_path):
     for given in ({"planner": semdp.Planner(eps=0.3)}, {"follower": ""}):
         with pytest.raises(ValueError, match=f"{next(iter(given))}: a sac policy acts on raw"):
             semdp.evaluate(base + "/checkpoint.bin", episodes=1, **given)
+    # A follower's checkpoint is not a policy, with or without a planner.
+    follower = os.path.join(ROOT, "assets", "policies", "Point-follower-1M-seed0.bin")
+    for given in ({}, {"planner": semdp.Planner(eps=0.3)}):
+        with pytest.raises(ValueError, match="is a follower checkpoint, not a policy of semdp "):
+            semdp.evaluate(follower, episodes=1, **given)
     with pytest.raises(ValueError, match="no such checkpoint"):
         semdp.evaluate("missing.bin")
     with pytest.raises(ValueError, match="was trained on PointPush1, not PointGoal1"):
