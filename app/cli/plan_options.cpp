@@ -96,11 +96,6 @@ void NoteOtherPhysics(const std::string& path, const Json& header) {
   if (!note.empty()) std::fprintf(stderr, "note: %s\n", note.c_str());
 }
 
-std::optional<learn::RecordedFollower> CheckpointFollower(const std::string& policy) {
-  if (policy.empty() || !std::filesystem::is_regular_file(policy)) return std::nullopt;
-  return CheckpointFollowerOf(learn::ReadCheckpointHeader(policy));
-}
-
 std::optional<learn::RecordedFollower> CheckpointFollowerOf(const Json& header) {
   if (!learn::IsSemdpMethod(header.Get("method").AsString())) return std::nullopt;
   learn::RecordedFollower recorded = learn::RecordedFollowerOf(header);

@@ -38,10 +38,8 @@ void UseCheckpointFollower(const std::string& policy, LoopSettings* loop);
 // The same for a header already read (ReadCheckpointHeader(policy)).
 void UseCheckpointFollower(const std::string& policy, const Json& header, LoopSettings* loop);
 
-// What the SE-MDP checkpoint at `policy` records of its follower; nullopt when `policy` is not a
-// file, not an SE-MDP checkpoint, or from before followers were recorded.
-std::optional<learn::RecordedFollower> CheckpointFollower(const std::string& policy);
-// The same from a checkpoint header (nullopt for other methods and unrecorded followers).
+// What an SE-MDP checkpoint's header records of its follower; nullopt for other methods and
+// for checkpoints from before followers were recorded.
 std::optional<learn::RecordedFollower> CheckpointFollowerOf(const Json& header);
 
 // Prints a note on stderr when the checkpoint at `path` was trained on other dynamics than this

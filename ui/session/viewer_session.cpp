@@ -36,12 +36,13 @@ bool IsBuiltinPolicy(const std::string& name) {
   return name == "mouse" || name == "scripted" || name == "random";
 }
 
-// The follower to run `policy` with: an SE-MDP checkpoint's recorded one (throws when it is not
-// here), else `current` (a built-in policy, or a checkpoint from before followers were recorded,
-// keeps the follower in use).
-std::string FollowerForPolicy(const std::string& policy, const std::string& current) {
-  if (IsBuiltinPolicy(policy)) return current;
-  const std::optional<learn::RecordedFollower> recorded = app::CheckpointFollower(policy);
+// The follower to run `policy` with: an SE-MDP checkpoint's recorded one (read from its
+// `header`; throws when it is not here), else `current` (a built-in policy, header null, or a
+// checkpoint from before followers were recorded, keeps the follower in use).
+std::string FollowerForPolicy(const std::string& policy, const Json* header,
+                              const std::string& current) {
+  if (header == nullptr) return current;
+  const std::optional<learn::RecordedFollower> recorded = app::CheckpointFollowerOf(*header);
   if (!recorded) return current;
   return learn::RecordedFollowerPath(*recorded, policy, "a follower in the Follower panel");
 }
@@ -154,21 +155,23 @@ void ViewerSession::SetSeed(uint64_t seed) {
 void ViewerSession::SwitchPolicy(const std::string& name) {
   // Built first and swapped in only when complete: a bad name or file changes nothing.
   std::unique_ptr<SubgoalPolicy> made;
+  std::optional<Json> header;  // a checkpoint's, read once
   if (!IsBuiltinPolicy(name) && std::filesystem::is_regular_file(name)) {
-    const Json header = learn::ReadCheckpointHeader(name);
-    const std::string method = header.Get("method").AsString();
+    header = learn::ReadCheckpointHeader(name);
+    const std::string method = header->Get("method").AsString();
     if (learn::IsBaselineMethod(method))
       ThrowBadInput(name + " is a " + method +
                     " policy on raw actions: the viewer shows the SE-MDP loop; semdp record "
                     "and semdp screenshot show a baseline");
-    made = std::make_unique<learn::CheckpointSubgoalPolicy>(name, header, env_->name());
+    made = std::make_unique<learn::CheckpointSubgoalPolicy>(name, *header, env_->name());
   } else if (name != "mouse") {
     made = learn::MakeAnySubgoalPolicy(name, seed_, env_->name());
   }
   // A trained policy acts as it was trained: with its recorded follower, unless the user chose
   // one.
   LoopSettings loop = loop_;
-  if (!follower_pinned_) loop.follower_path = FollowerForPolicy(name, loop_.follower_path);
+  if (!follower_pinned_)
+    loop.follower_path = FollowerForPolicy(name, header ? &*header : nullptr, loop_.follower_path);
   auto runner =
       std::make_unique<SemdpRunner>(env_.get(), made ? made.get() : mouse_policy_.get(), loop);
   const bool had = runner_ != nullptr;
