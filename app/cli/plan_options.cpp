@@ -103,11 +103,6 @@ std::optional<learn::RecordedFollower> CheckpointFollowerOf(const Json& header) 
   return recorded;
 }
 
-void UseCheckpointFollower(const std::string& policy, LoopSettings* choice) {
-  if (policy.empty() || !std::filesystem::is_regular_file(policy)) return;
-  UseCheckpointFollower(policy, learn::ReadCheckpointHeader(policy), choice);
-}
-
 void UseCheckpointFollower(const std::string& policy, const Json& header, LoopSettings* choice) {
   const std::optional<learn::RecordedFollower> has = CheckpointFollowerOf(header);
   if (!has) return;

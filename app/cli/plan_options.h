@@ -34,8 +34,7 @@ void RefusePlannerOptions(const cli::Command& cmd, const std::string& what);
 // --follower the loop then uses that one (found as recorded, under the project root, or by its
 // file name in assets/policies); an explicit --follower still wins, with a note when it is not
 // the recorded one. Throws semdp::Error (bad input) when the recorded follower is nowhere.
-void UseCheckpointFollower(const std::string& policy, LoopSettings* loop);
-// The same for a header already read (ReadCheckpointHeader(policy)).
+// `header` is the checkpoint's (ReadCheckpointHeader(policy)).
 void UseCheckpointFollower(const std::string& policy, const Json& header, LoopSettings* loop);
 
 // What an SE-MDP checkpoint's header records of its follower; nullopt for other methods and

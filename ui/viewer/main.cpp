@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <optional>
 
 #include "app/cli/cli.h"
@@ -16,6 +17,7 @@
 #include "engine/core/error.h"
 #include "engine/core/files.h"
 #include "engine/env/env_spec.h"
+#include "engine/learn/checkpoint.h"
 #include "engine/learn/learned_follower.h"
 #include "ui/io/image_io.h"
 #include "ui/panels/font_atlas.h"
@@ -114,11 +116,15 @@ int Run(int argc, char** argv) {
   const bool fresh = cmd.Has("fresh");
   ui::PersistedSettings settings = fresh ? ui::PersistedSettings() : ui::PersistedSettings::Load();
   if (cmd.Has("policy")) settings.policy = cmd.Get("policy");
-  app::NoteOtherPhysics(settings.policy);
+  std::optional<Json> header;  // a checkpoint's, read once here
+  if (std::filesystem::is_regular_file(settings.policy)) {
+    header = learn::ReadCheckpointHeader(settings.policy);
+    app::NoteOtherPhysics(settings.policy, *header);
+  }
   if (cmd.Has("camera")) settings.camera = cmd.Get("camera");
   config.quality = cmd.Has("quality");
   app::ParseLoopOptions(cmd, &config.session.loop);
-  app::UseCheckpointFollower(settings.policy, &config.session.loop);
+  if (header) app::UseCheckpointFollower(settings.policy, *header, &config.session.loop);
   config.session.follower_pinned = cmd.Has("follower");
   // The Ant has no analytic follower: refuse it at once when none is shipped either.
   learn::ResolveFollowerPath(ParseEnvName(config.session.env).robot,
