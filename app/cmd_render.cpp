@@ -42,9 +42,7 @@ int RunScreenshot(const Args& args) {
   ui::CheckWritable(out);
   const int steps = cmd.GetInt("steps", 0, 1000000);
   const RenderChoice choice = ParseRenderOptions(cmd);
-  LoopSettings planner = ParsePlannerOptions(cmd);
-  ParseLoopOptions(cmd, &planner);
-  if (choice.policy_header) UseCheckpointFollower(choice.policy, *choice.policy_header, &planner);
+  LoopSettings planner = ParseRenderLoop(cmd, choice);
   RenderSession session(spec, choice, planner);
   for (int i = 0; i < steps; ++i) {
     if (session.done()) ThrowBadInput("the episode ended at step " + std::to_string(i));
@@ -89,9 +87,7 @@ int RunRecord(const Args& args) {
   const int fps = cmd.GetInt("fps", 1, 240);
   const RenderChoice choice = ParseRenderOptions(cmd);
   // Everything that can fail cheaply fails before any work: ffmpeg, paths, sizes, robots.
-  LoopSettings planner = ParsePlannerOptions(cmd);
-  ParseLoopOptions(cmd, &planner);
-  if (choice.policy_header) UseCheckpointFollower(choice.policy, *choice.policy_header, &planner);
+  LoopSettings planner = ParseRenderLoop(cmd, choice);
   learn::ResolveFollowerPath(spec.robot, planner.follower_path, AssetPath("policies"));
   if (ui::FindOnPath("ffmpeg").empty())
     ThrowRuntime("ffmpeg is not installed (apt-get install ffmpeg)");

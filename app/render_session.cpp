@@ -45,6 +45,13 @@ RenderChoice ParseRenderOptions(const cli::Command& cmd) {
   return c;
 }
 
+LoopSettings ParseRenderLoop(const cli::Command& cmd, const RenderChoice& choice) {
+  LoopSettings loop = ParsePlannerOptions(cmd);
+  ParseLoopOptions(cmd, &loop);
+  if (choice.policy_header) UseCheckpointFollower(choice.policy, *choice.policy_header, &loop);
+  return loop;
+}
+
 std::string RenderChoice::method() const {
   return learn::PolicyMethodOf(policy_header ? &*policy_header : nullptr);
 }

@@ -42,6 +42,9 @@ std::vector<cli::Option> RenderOptions(const std::string& default_size);
 // For a baseline's checkpoint, planner and loop options are bad input (and --ui, which
 // RenderSession refuses: the panels show the planner).
 RenderChoice ParseRenderOptions(const cli::Command& cmd);
+// The loop's settings for `choice`: the planner and loop options, and a checkpoint's recorded
+// follower unless --follower names one (UseCheckpointFollower).
+LoopSettings ParseRenderLoop(const cli::Command& cmd, const RenderChoice& choice);
 
 class RenderSession {
  public:
