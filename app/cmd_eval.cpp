@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <optional>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "app/cli/cli.h"
 #include "app/cli/plan_options.h"
@@ -89,14 +91,40 @@ void SetSummary(const EvalSummary& s, Json* j) {
       .Set("flipped_episodes", s.flipped);
 }
 
-// The directory --out names, made if needed.
-std::string OutDir(const std::string& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec || !std::filesystem::is_directory(dir))
-    ThrowBadInput("--out: cannot make directory '" + dir + "'");
-  return dir;
-}
+// The folder --out names, made (with any missing parents) before the first episode, so that an
+// unwritable place fails before minutes of work. Checks that need the folder's name (--resume's
+// JSON) or the policy (its arena, its recorded follower) come after it and may still fail; the
+// folders made here are then removed again if nothing was written into them, so bad input, a
+// failure or a signal never leaves an empty folder behind.
+class OutFolder {
+ public:
+  explicit OutFolder(const std::string& dir) : dir_(dir) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    fs::path p = fs::path(dir).lexically_normal();
+    if (p.filename().empty()) p = p.parent_path();  // "out/" names "out"
+    for (; !p.empty(); p = p.parent_path()) {
+      if (fs::exists(p, ec) || ec) break;  // there already (or unknown): never ours to remove
+      made_.push_back(p);
+    }
+    fs::create_directories(dir, ec);
+    if (ec || !fs::is_directory(dir)) ThrowBadInput("--out: cannot make directory '" + dir + "'");
+  }
+  ~OutFolder() {
+    std::error_code ec;
+    for (const std::filesystem::path& p : made_) {  // deepest first
+      if (!std::filesystem::is_empty(p, ec) || ec) break;
+      std::filesystem::remove(p, ec);
+    }
+  }
+  OutFolder(const OutFolder&) = delete;
+  OutFolder& operator=(const OutFolder&) = delete;
+  const std::string& path() const { return dir_; }
+
+ private:
+  std::string dir_;
+  std::vector<std::filesystem::path> made_;  // the folders this made, deepest first
+};
 
 // --eps-sweep: the same episodes at each eps' (the paper's Fig. 7 trade-off), a table on
 // stdout (or JSON), DIR/eps_sweep.csv and DIR/eps_sweep.png (reward against cost with eps'
@@ -105,7 +133,8 @@ template <typename Evaluate>
 int EpsSweep(const cli::Command& cmd, const EnvSpec& spec, const std::string& policy,
              const Json* header, LoopSettings choice, const std::vector<double>& sweep,
              Evaluate evaluate) {
-  const std::string dir = OutDir(cmd.Get("out"));
+  const OutFolder out(cmd.Get("out"));
+  const std::string& dir = out.path();
   std::ostringstream csv;
   csv << "eps_m,episodes,reward_mean,reward_std,cost_mean,cost_std,success_rate\n";
   PlotSeries reward, cost;
@@ -243,7 +272,8 @@ Json WriteCheckpointEvals(const std::string& dir, const EnvSpec& spec, const std
 template <typename Evaluate>
 int CheckpointSweep(const cli::Command& cmd, const EnvSpec& spec, const LoopSettings& base,
                     const std::vector<learn::KeptActor>& actors, Evaluate evaluate) {
-  const std::string dir = OutDir(cmd.Has("out") ? cmd.Get("out") : cmd.Get("checkpoints"));
+  const OutFolder out(cmd.Has("out") ? cmd.Get("out") : cmd.Get("checkpoints"));
+  const std::string& dir = out.path();
   const std::string json_path = dir + "/checkpoint_evals.json";
   const int episodes = cmd.GetInt("episodes", 1, 100000);
   Json head = Json::Object();

@@ -162,10 +162,28 @@ TEST(EvalCommand, UsesTheFollowerACheckpointWasTrainedWith) {
   for (const char* out : {"/sweep", "/ce", "/s.png", "/v.mp4"})
     EXPECT_FALSE(std::filesystem::exists(dir + out)) << out;
 
+  // A policy of another arena, found once the sweep's folder is made: that folder (and the
+  // parent it needed) goes again, while a folder that was there stays.
+  std::filesystem::create_directories(dir + "/was_there");
+  for (const char* out : {"/new/sweep", "/was_there"}) {
+    r = testing::RunSemdp("eval PointGoal1 --episodes 1 --eps-sweep 0.3,0.4 --policy " + policy +
+                          " --out " + dir + out);
+    EXPECT_EQ(r.exit_code, 2) << out;
+    EXPECT_NE(r.err.find("was trained on PointGoal0, not PointGoal1"), std::string::npos) << r.err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir + "/new"));
+  EXPECT_TRUE(std::filesystem::is_directory(dir + "/was_there"));
+
   std::filesystem::remove(follower);
   r = testing::RunSemdp("eval PointGoal0 --episodes 1 --policy " + policy);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("which is not here"), std::string::npos) << r.err;
+  // So do the run's kept actors, and their evaluation leaves no folder behind.
+  r = testing::RunSemdp("eval PointGoal0 --episodes 1 --checkpoints " + dir + "/p/actors --out " +
+                        dir + "/ce2");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("which is not here"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/ce2"));
   // The rendering commands look for it too (and so fail the same way without it).
   for (const std::string& render :
        {"screenshot PointGoal0 --size 64x48 --out " + dir + "/s.png",
@@ -300,10 +318,13 @@ TEST(EvalCommand, CheckpointRowsAreTheEvalsOfEachKeptActor) {
     EXPECT_EQ(b.exit_code, 2) << other << ": " << b.err;
     EXPECT_NE(b.err.find("was run with other"), std::string::npos) << b.err;
   }
-  EXPECT_EQ(testing::RunSemdp("eval PointGoal1 --checkpoints " + actors + same +
-                              " --resume --out " + dir + "/fresh")
-                .exit_code,
-            2);
+  const auto nothing = testing::RunSemdp("eval PointGoal1 --checkpoints " + actors + same +
+                                         " --resume --out " + dir + "/fresh");
+  EXPECT_EQ(nothing.exit_code, 2);
+  EXPECT_NE(nothing.err.find("--resume: no " + dir + "/fresh/checkpoint_evals.json"),
+            std::string::npos)
+      << nothing.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/fresh"));  // no empty folder left
   WriteFileAtomic(actors + "/checkpoint_evals.json", "{\"env\": ");
   const auto corrupt =
       testing::RunSemdp("eval PointGoal1 --checkpoints " + actors + same + " --resume");
@@ -330,6 +351,7 @@ TEST(EvalCommand, CheckpointRowsAreTheEvalsOfEachKeptActor) {
     const auto b = testing::RunSemdp("eval " + bad + " --episodes 1 --out " + dir + "/bad");
     EXPECT_EQ(b.exit_code, 2) << bad << ": " << b.err;
     EXPECT_EQ(testing::CountLines(b.err), 1) << bad << ": " << b.err;
+    EXPECT_FALSE(std::filesystem::exists(dir + "/bad")) << bad;
   }
   EXPECT_NE(testing::RunSemdp("eval PointGoal0 --checkpoints " + actors).err.find("PointGoal1"),
             std::string::npos);
