@@ -13,6 +13,7 @@
 #include "app/cli/plan_options.h"
 #include "app/commands.h"
 #include "engine/core/clock.h"
+#include "engine/core/error.h"
 #include "engine/core/files.h"
 #include "engine/core/json.h"
 #include "engine/core/line_plot.h"
@@ -387,6 +388,14 @@ int RunEval(const Args& args) {
                    "planner time.",
                    {"ENV"}, options);
   if (!cmd.Parse(args)) return 0;
+  // Ctrl-C or SIGTERM: stop once the episodes under way end (exit 130). What is done stays:
+  // --checkpoints has written a row per actor evaluated, and --resume goes on from there.
+  // Installed first, so that a signal during the set-up is not lost.
+  InstallStopHandlers(cmd.Has("checkpoints")
+                          ? "\neval: stopping after the episodes under way; the actors evaluated "
+                            "so far are kept (--resume goes on; again to quit at once)\n"
+                          : "\neval: stopping after the episodes under way (again to quit at "
+                            "once)\n");
   const EnvSpec spec = ParseEnvName(cmd.Positional(0));
   const int episodes = cmd.GetInt("episodes", 1, 100000);
   const uint64_t seed = static_cast<uint64_t>(cmd.GetInt64("seed", 0));
@@ -464,6 +473,7 @@ int RunEval(const Args& args) {
     };
     // Each episode is counted and reported as it ends (a Car or Ant episode takes seconds).
     auto add = [&](int e, const learn::EvalEpisode& ep) {
+      ThrowIfStopRequested();  // RunEpisodes then stops the other threads after their episode
       st.rewards.push_back(ep.reward);
       st.costs.push_back(ep.cost);
       st.successes += ep.success;

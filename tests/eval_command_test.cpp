@@ -343,6 +343,28 @@ TEST(EvalCommand, CheckpointRowsAreTheEvalsOfEachKeptActor) {
       << thin.err;
   EXPECT_TRUE(std::filesystem::exists(dir + "/thin/checkpoint_evals.csv"));
 
+  // A signal once the first actor's row is written: exit 130 after the episodes under way, the
+  // rows done are kept, and --resume evaluates only the rest.
+  const std::string stopped = dir + "/stopped", eight = " --episodes 8 --out " + stopped;
+  const auto s = testing::RunShell(
+      std::string(SEMDP_BINARY) + " eval PointGoal1 --checkpoints " + actors + eight + " 2> " +
+      dir + "/stop.err & pid=$!; for i in $(seq 600); do [ -f " + stopped +
+      "/checkpoint_evals.json ] && break; sleep 0.05; done; kill -TERM $pid; wait $pid; " +
+      "echo rc=$?");
+  EXPECT_NE(s.out.find("rc=130"), std::string::npos) << s.out << ReadFile(dir + "/stop.err");
+  EXPECT_NE(ReadFile(dir + "/stop.err").find("the actors evaluated so far are kept"),
+            std::string::npos);
+  const size_t kept =
+      Json::Parse(ReadFile(stopped + "/checkpoint_evals.json")).Get("rows").AsArray().size();
+  EXPECT_GE(kept, 1u);
+  EXPECT_LT(kept, 4u);
+  const auto rest =
+      testing::RunSemdp("eval PointGoal1 --checkpoints " + actors + eight + " --resume");
+  ASSERT_EQ(rest.exit_code, 0) << rest.err;
+  EXPECT_EQ(testing::CountLines(rest.out), 5) << rest.out;
+  EXPECT_EQ(rest.err.find("actor 1/4"), std::string::npos) << rest.err;
+  EXPECT_NE(rest.err.find("actor 4/4"), std::string::npos) << rest.err;
+
   for (const std::string& bad : std::vector<std::string>{
            "PointGoal1 --checkpoints " + actors + " --policy scripted",
            "PointGoal1 --checkpoints " + actors + " --eps-sweep 0.4", "PointGoal1 --every 1000",

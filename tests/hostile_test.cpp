@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/core/files.h"
 #include "engine/core/hash.h"
 #include "engine/core/json.h"
 #include "test_util.h"
@@ -224,6 +225,28 @@ TEST_F(Hostile, SignalsDuringRecordLeaveNothing) {
     EXPECT_NE(r.out.find("rc=130"), std::string::npos) << sig << "\n" << r.out << r.err;
     EXPECT_FALSE(fs::exists(video)) << sig;
     EXPECT_FALSE(fs::exists(video + ".partial")) << sig;
+  }
+}
+
+// A signal during an eps' sweep: exit 130 once the episodes under way end, and no results, not
+// even the empty folder made for them.
+TEST_F(Hostile, SignalsDuringEvalLeaveNoFolder) {
+  for (const char* sig : {"TERM", "INT"}) {
+    const std::string out = Dir() + "/sweep_" + sig, err = out + ".err";
+    ++g_cases;
+    const auto r = testing::RunShell(
+        std::string(SEMDP_BINARY) + " eval PointGoal0 --episodes 1000 --eps-sweep 0.3,0.5 " +
+        "--out " + out + "/deep 2> " + err + " & pid=$!; " +
+        // Signalled once it has ended an episode, however long a loaded machine takes. (1000
+        // episodes, about 40 s, bound a missed signal: a background job starts with SIGINT
+        // ignored unless eval installs its handler.)
+        "for i in $(seq 600); do grep -q 'episode 2/' " + err + " && break; sleep 0.1; done; " +
+        "kill -" + sig + " $pid; wait $pid; echo rc=$?");
+    EXPECT_NE(r.out.find("rc=130"), std::string::npos) << sig << "\n" << r.out << r.err;
+    const std::string said = ReadFile(err);
+    EXPECT_NE(said.find("eval: stopping after the episodes under way"), std::string::npos) << said;
+    EXPECT_NE(said.find("semdp eval: error: stopped by a signal"), std::string::npos) << said;
+    EXPECT_FALSE(fs::exists(out)) << sig;
   }
 }
 
