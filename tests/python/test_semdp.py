@@ -3,7 +3,11 @@
 Run by CTest (python_module) with PYTHONPATH at the built module and SEMDP_BINARY set."""
 import json
 import os
+import signal
 import subprocess
+import sys
+import textwrap
+import time
 
 import numpy as np
 import pytest
@@ -272,6 +276,32 @@ def test_evaluate_gives_the_episodes_of_semdp_eval(tmp_path):
         semdp.evaluate(path, env="PointGoal1", episodes=1)
     with pytest.raises(ValueError, match="threads"):
         semdp.evaluate(path, threads=0)
+
+
+def test_ctrl_c_stops_evaluate_after_the_episodes_under_way():
+    path = os.path.join(ROOT, "assets", "policies", "PointPush1-semdp-9M-seed0.bin")
+    for threads in (1, 2):
+        # 100000 episodes would take hours: only the interrupt can end it within the timeout.
+        script = textwrap.dedent(f"""
+            import signal, sys
+            import semdp
+            signal.signal(signal.SIGINT, signal.default_int_handler)
+            print("started", flush=True)
+            try:
+                semdp.evaluate({path!r}, episodes=100000, threads={threads})
+            except KeyboardInterrupt:
+                print("interrupted", flush=True)
+                sys.exit(3)
+            """)
+        p = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True)
+        try:
+            assert p.stdout.readline().strip() == "started"
+            time.sleep(1.0)  # into the episodes
+            p.send_signal(signal.SIGINT)
+            out, _ = p.communicate(timeout=120)
+        finally:
+            p.kill()
+        assert p.returncode == 3 and out.strip() == "interrupted", (threads, p.returncode, out)
 
 
 def test_render_gives_rgb_and_the_overlays_change_it():
