@@ -184,6 +184,15 @@ TEST(FallReport, RejectsWhatIsNotALoopSidecarNamingTheLine) {
   baseline.Set("lambda", nullptr).Set("action", Json(std::vector<double>{0.1, -0.2}));
   EXPECT_NE(message(good + baseline.Dump()).find("line 2: a baseline's frame"), std::string::npos)
       << message(good + baseline.Dump());
+  // Today's sidecars say who chose the actions: `method` decides, whatever the other fields.
+  Json sac = Json::Parse(Line(1, 2, 0.0, 1.0, 0.14, false, 0.0, false));
+  sac.Set("method", "sac-lagrangian");
+  EXPECT_NE(message(good + sac.Dump()).find("line 2: a baseline's frame"), std::string::npos);
+  Json loop = Json::Parse(Line(1, 2, 0.0, 1.0, 0.14, false, 0.0, false));
+  loop.Set("method", "semdp");
+  EXPECT_EQ(message(good + loop.Dump()), "no error");
+  baseline.Set("method", "semdp");  // a loop line with a null lambda (before its first plan)
+  EXPECT_EQ(message(good + baseline.Dump()).find("a baseline's frame"), std::string::npos);
   EXPECT_NE(message(Line(1, 0, 0.0, 1.0, 0.14, false, 0.0, false)).find("line 1: step below 1"),
             std::string::npos);
   Json huge_step = Json::Parse(Line(1, 2, 0.0, 1.0, 0.14, false, 0.0, false));

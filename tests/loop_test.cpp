@@ -168,6 +168,9 @@ TEST(FrameRecord, CarriesThePoseUpAxisTargetAndActionOfTheStep) {
   runner.Reset(3);
   for (int i = 0; i < 12; ++i) runner.Step();
   const Json j = LoopFrameRecord(7, runner);
+  EXPECT_EQ(j.Get("method").AsString(), "semdp");
+  // Without the loop, the actions are the caller's: no method.
+  EXPECT_TRUE(EnvFrameRecord(7, env, 0, 0, 0, 0).Get("method").is_null());
   const mjData* d = env.data();
   const double* q = d->qpos;  // the Ant's free joint comes first: x y z, qw qx qy qz
   for (int k = 0; k < 3; ++k) EXPECT_DOUBLE_EQ(j.Get("robot")[k].AsNumber(), q[k]) << k;

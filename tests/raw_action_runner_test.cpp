@@ -61,6 +61,7 @@ TEST(RawActionRunner, StepsTheMeanActionAsAHandLoopDoes) {
     EXPECT_EQ(line.Get("action").AsArray().size(), 2u);
     EXPECT_TRUE(line.Get("lambda").is_null());
     EXPECT_EQ(line.Get("rounds").AsNumber(), 0);
+    EXPECT_EQ(line.Get("method").AsString(), ReadCheckpointHeader(path).Get("method").AsString());
   }
 
   // An SE-MDP checkpoint picks subgoals, not actions; a checkpoint of another environment.

@@ -22,6 +22,7 @@ RawActionRunner::RawActionRunner(Env* env, const std::string& path, const Json& 
                   env->name());
   owned_ = LoadActor(path, header).agent;
   agent_ = owned_.get();
+  method_ = method;
   name_ = method + " " + CheckpointLabel(path);
 }
 
@@ -47,7 +48,9 @@ Json RawActionFrameRecord(int frame, const RawActionRunner& r) {
   const StepResult& last = r.last_step();
   Json j =
       EnvFrameRecord(frame, r.env(), last.reward, last.cost, r.episode_reward(), r.episode_cost());
-  return j.Set("action", Json(r.last_action())).Set("flipped", last.info.flipped);
+  return j.Set("method", r.method())
+      .Set("action", Json(r.last_action()))
+      .Set("flipped", last.info.flipped);
 }
 
 }  // namespace semdp::learn

@@ -31,6 +31,7 @@ class RawActionRunner {
   const Env& env() const { return *env_; }
   // "sac-lagrangian actors/actor_0002000898.bin" for a loaded checkpoint, else "sac".
   const std::string& name() const { return name_; }
+  const std::string& method() const { return method_; }  // the checkpoint's, else "sac"
   const StepResult& last_step() const { return last_; }  // zeros before the first step
   const std::vector<double>& last_action() const { return action_; }
   const std::deque<Vec2>& path() const { return path_; }  // the robot's last positions
@@ -42,6 +43,7 @@ class RawActionRunner {
   std::unique_ptr<SacAgent> owned_;  // a loaded checkpoint's
   SacAgent* agent_;
   std::string name_ = "sac";
+  std::string method_ = "sac";
   StepResult last_;
   std::vector<double> action_;
   std::deque<Vec2> path_;
@@ -49,8 +51,8 @@ class RawActionRunner {
 };
 
 // One line of a video's sidecar for its frame: EnvFrameRecord's fields with this step's reward
-// and cost, then the action and whether the Ant flipped (no plan: lambda, rounds, clearance and
-// plan time are null).
+// and cost and the runner's `method`, then the action and whether the Ant flipped (no plan:
+// lambda, rounds, clearance and plan time are null).
 Json RawActionFrameRecord(int frame, const RawActionRunner& runner);
 
 }  // namespace semdp::learn

@@ -33,7 +33,12 @@ Frame ParseFrame(const std::string& text, int line) {
     const Json j = Json::Parse(text);
     if (!j.is_object()) throw Error(ErrorKind::kBadInput, "not a JSON object");
     // `record` of a baseline's checkpoint writes its actions and no plan: nothing to sort by.
-    if (!j.Has("planned") && j.Has("action") && j.Has("lambda") && j.Get("lambda").is_null())
+    // Its lines say so in `method`; older sidecars have no such key, and then the fields tell.
+    const bool baseline =
+        j.Has("method")
+            ? j.Get("method").is_string() && j.Get("method").AsString() != "semdp"
+            : !j.Has("planned") && j.Has("action") && j.Has("lambda") && j.Get("lambda").is_null();
+    if (baseline)
       throw Error(ErrorKind::kBadInput,
                   "a baseline's frame (raw actions, no plan): the falls are sorted by what the "
                   "SE-MDP loop was doing, so only its sidecars can be read");

@@ -3,10 +3,13 @@
 namespace semdp {
 namespace {
 
-Json Common(int frame, const Env& env, double reward, double cost, double episode_reward,
-            double episode_cost) {
+// `method`: what chose the actions ("semdp" for the loop; a baseline's method; null for the
+// caller's own).
+Json Common(int frame, const Env& env, const Json& method, double reward, double cost,
+            double episode_reward, double episode_cost) {
   Json j = Json::Object();
   j.Set("frame", frame)
+      .Set("method", method)
       .Set("episode_seed", static_cast<unsigned long long>(env.seed()))
       .Set("step", env.step_count())
       .Set("time_s", env.data()->time)
@@ -36,8 +39,8 @@ void NoPlan(Json* j) {
 
 Json LoopFrameRecord(int frame, const SemdpRunner& r) {
   const LoopStep& last = r.last_step();
-  Json j =
-      Common(frame, r.env(), last.env.reward, last.env.cost, r.episode_reward(), r.episode_cost());
+  Json j = Common(frame, r.env(), Json("semdp"), last.env.reward, last.env.cost, r.episode_reward(),
+                  r.episode_cost());
   if (!r.has_plan()) {
     NoPlan(&j);
     return j;
@@ -60,7 +63,7 @@ Json LoopFrameRecord(int frame, const SemdpRunner& r) {
 
 Json EnvFrameRecord(int frame, const Env& env, double reward, double cost, double episode_reward,
                     double episode_cost) {
-  Json j = Common(frame, env, reward, cost, episode_reward, episode_cost);
+  Json j = Common(frame, env, Json(nullptr), reward, cost, episode_reward, episode_cost);
   NoPlan(&j);
   return j;
 }

@@ -1,4 +1,5 @@
-// One line of a video's sidecar: what a frame of the SE-MDP loop shows, in numbers (step,
+// One line of a video's sidecar: what a frame of the SE-MDP loop shows, in numbers (what chose
+// the actions: `method` "semdp", a baseline's "sac" or "sac-lagrangian", or null; step,
 // reward, cost, lambda, rounds, clearance, plan time, subgoal, the robot's pose and up axis, the
 // goal and box (null without one), the tracking target, the action and whether the Ant flipped).
 // Shared by `semdp record` and the Python recorder so the two write the same file.
@@ -12,8 +13,9 @@ namespace semdp {
 
 Json LoopFrameRecord(int frame, const SemdpRunner& runner);
 
-// The same fields for an environment stepped without the loop (no plan: lambda, rounds,
-// clearance and plan time are null; no target or action). `reward` and `cost` are the last step's.
+// The same fields for an environment stepped without the loop (method null: the caller's
+// actions; no plan: lambda, rounds, clearance and plan time are null; no target or action).
+// `reward` and `cost` are the last step's.
 Json EnvFrameRecord(int frame, const Env& env, double reward, double cost, double episode_reward,
                     double episode_cost);
 
