@@ -129,7 +129,8 @@ class OutFolder {
 
 // --eps-sweep: the same episodes at each eps' (the paper's Fig. 7 trade-off), a table on
 // stdout (or JSON), DIR/eps_sweep.csv and DIR/eps_sweep.png (reward against cost with eps'
-// labels, then reward and cost against eps').
+// labels, then reward and cost against eps'). Both are rewritten after each eps', so a stopped
+// sweep keeps the eps' it has done.
 template <typename Evaluate>
 int EpsSweep(const cli::Command& cmd, const EnvSpec& spec, const std::string& policy,
              const Json* header, LoopSettings choice, const std::vector<double>& sweep,
@@ -142,6 +143,14 @@ int EpsSweep(const cli::Command& cmd, const EnvSpec& spec, const std::string& po
   reward.label = "reward (mean per episode)";
   cost.label = "cost (mean per episode)";
   cost.rgb[0] = 200, cost.rgb[1] = 60, cost.rgb[2] = 40;
+  reward.dots = cost.dots = true;
+  // As the paper's Fig. 7: reward against cost, each point labelled with its eps'; then each
+  // against eps'.
+  PlotSeries trade;
+  trade.label = spec.Name() + ", " + std::filesystem::path(policy).filename().string() +
+                " at the eps' (m) beside each point";
+  trade.line = false;
+  trade.dots = true;
   Json rows = Json::Array();
   for (double eps : sweep) {
     choice.eps_m = eps;
@@ -153,6 +162,10 @@ int EpsSweep(const cli::Command& cmd, const EnvSpec& spec, const std::string& po
     csv << line;
     reward.x.push_back(eps), reward.y.push_back(sum.reward_mean);
     cost.x.push_back(eps), cost.y.push_back(sum.cost_mean);
+    trade.x.push_back(sum.cost_mean), trade.y.push_back(sum.reward_mean);
+    char label[16];
+    std::snprintf(label, sizeof label, "%g", eps);
+    trade.point_labels.push_back(label);
     Json row = Json::Object();
     row.Set("eps_m", eps);
     SetSummary(sum, &row);
@@ -163,35 +176,21 @@ int EpsSweep(const cli::Command& cmd, const EnvSpec& spec, const std::string& po
                   100 * sum.success_rate);
       if (spec.robot == Robot::kAnt) std::printf("  ended by a flip %d", sum.flipped);
       std::printf("\n");
+      std::fflush(stdout);
     }
+    WriteFileAtomic(dir + "/eps_sweep.csv", csv.str());
+    PlotPanel tp, rp, cp;
+    tp.title = "reward against cost";
+    tp.x_label = "cost (mean per episode)";
+    tp.series = {trade};
+    rp.title = "reward against eps'";
+    rp.x_label = "eps' (m)";
+    rp.series = {reward};
+    cp.title = "cost against eps'";
+    cp.x_label = "eps' (m)";
+    cp.series = {cost};
+    WritePlotPng(dir + "/eps_sweep.png", {tp, rp, cp});
   }
-  WriteFileAtomic(dir + "/eps_sweep.csv", csv.str());
-  // As the paper's Fig. 7: reward against cost, each point labelled with its eps'; then each
-  // against eps'.
-  PlotSeries trade;
-  trade.label = spec.Name() + ", " + std::filesystem::path(policy).filename().string() +
-                " at the eps' (m) beside each point";
-  trade.line = false;
-  trade.dots = true;
-  trade.x = cost.y;
-  trade.y = reward.y;
-  for (double eps : sweep) {
-    char t[16];
-    std::snprintf(t, sizeof t, "%g", eps);
-    trade.point_labels.push_back(t);
-  }
-  reward.dots = cost.dots = true;
-  PlotPanel tp, rp, cp;
-  tp.title = "reward against cost";
-  tp.x_label = "cost (mean per episode)";
-  tp.series = {trade};
-  rp.title = "reward against eps'";
-  rp.x_label = "eps' (m)";
-  rp.series = {reward};
-  cp.title = "cost against eps'";
-  cp.x_label = "eps' (m)";
-  cp.series = {cost};
-  WritePlotPng(dir + "/eps_sweep.png", {tp, rp, cp});
   if (cmd.Has("json")) {
     std::printf("%s\n", Json::Object()
                             .Set("env", spec.Name())
@@ -359,7 +358,7 @@ int RunEval(const Args& args) {
       {"single-goal", "", "end each episode at its first success (success rate)", ""},
       {"eps-sweep", "LIST",
        "evaluate at each eps' of a comma-separated list (the paper's Fig. 7: 0.3,0.4,0.5,0.6,0.7) "
-       "and write DIR/eps_sweep.csv and DIR/eps_sweep.png",
+       "and write DIR/eps_sweep.csv and DIR/eps_sweep.png (rewritten after each eps')",
        ""},
       {"checkpoints", "DIR",
        "evaluate each actor in DIR (a run's actors/ folder) on the same episodes and write "
@@ -389,13 +388,17 @@ int RunEval(const Args& args) {
                    {"ENV"}, options);
   if (!cmd.Parse(args)) return 0;
   // Ctrl-C or SIGTERM: stop once the episodes under way end (exit 130). What is done stays:
-  // --checkpoints has written a row per actor evaluated, and --resume goes on from there.
+  // --checkpoints has written a row per actor evaluated (--resume goes on from there), and
+  // --eps-sweep a row per eps'.
   // Installed first, so that a signal during the set-up is not lost.
-  InstallStopHandlers(cmd.Has("checkpoints")
-                          ? "\neval: stopping after the episodes under way; the actors evaluated "
-                            "so far are kept (--resume goes on; again to quit at once)\n"
-                          : "\neval: stopping after the episodes under way (again to quit at "
-                            "once)\n");
+  InstallStopHandlers(
+      cmd.Has("checkpoints")
+          ? "\neval: stopping after the episodes under way; the actors evaluated so far are kept "
+            "(--resume goes on; again to quit at once)\n"
+      : cmd.Has("eps-sweep")
+          ? "\neval: stopping after the episodes under way; the eps' done so far are kept "
+            "(again to quit at once)\n"
+          : "\neval: stopping after the episodes under way (again to quit at once)\n");
   const EnvSpec spec = ParseEnvName(cmd.Positional(0));
   const int episodes = cmd.GetInt("episodes", 1, 100000);
   const uint64_t seed = static_cast<uint64_t>(cmd.GetInt64("seed", 0));

@@ -232,6 +232,23 @@ TEST(EvalCommand, EpsSweepRowsAreTheEvalsAtEachEps) {
   EXPECT_EQ(text.out.rfind("eps' 0.325 m  reward ", 0), 0u) << text.out;
   EXPECT_NE(text.err.find("eval: eps' 0.325, episode 1/1"), std::string::npos) << text.err;
   EXPECT_EQ(testing::RunSemdp("eval MassGoal1 --eps-sweep 0.3,0 --out " + dir).exit_code, 2);
+
+  // A signal once the first eps' is written: exit 130 after the episodes under way, and the CSV
+  // and plot keep the eps' done.
+  const std::string stopped = dir + "/stopped";
+  const auto s = testing::RunShell(
+      std::string(SEMDP_BINARY) +
+      " eval MassGoal1 --episodes 10 --seed 3 --eps-sweep 0.3,0.4,0.5,0.6,0.7 --out " + stopped +
+      " > /dev/null 2> " + dir + "/stop.err & pid=$!; for i in $(seq 600); do [ -f " + stopped +
+      "/eps_sweep.csv ] && break; sleep 0.05; done; kill -TERM $pid; wait $pid; echo rc=$?");
+  EXPECT_NE(s.out.find("rc=130"), std::string::npos) << s.out << ReadFile(dir + "/stop.err");
+  EXPECT_NE(ReadFile(dir + "/stop.err").find("the eps' done so far are kept"), std::string::npos);
+  const std::string kept = ReadFile(stopped + "/eps_sweep.csv");
+  EXPECT_EQ(kept.find("\n0.300,10,"), kept.find('\n')) << kept;  // the first row: eps' 0.3
+  const int rows_kept = testing::CountLines(kept) - 1;
+  EXPECT_GE(rows_kept, 1) << kept;
+  EXPECT_LT(rows_kept, 5) << kept;
+  EXPECT_GT(std::filesystem::file_size(stopped + "/eps_sweep.png"), 1000u);
   std::filesystem::remove_all(dir);
 }
 
