@@ -352,6 +352,7 @@ def test_recorder_writes_the_mp4_and_the_sidecar_of_semdp_record(tmp_path):
                     "160x96", "--policy", "random"], check=True, capture_output=True)
     ref_lines = [json.loads(x) for x in open(str(tmp_path / "ref.jsonl"))]
     assert [sorted(x) for x in ref_lines] == [sorted(x) for x in lines]
+    assert {x["method"] for x in lines} == {"semdp"}
     # An exception inside the block leaves nothing behind.
     broken = str(tmp_path / "broken.mp4")
     with pytest.raises(RuntimeError):
@@ -359,6 +360,13 @@ def test_recorder_writes_the_mp4_and_the_sidecar_of_semdp_record(tmp_path):
             rec2.capture(semdp.make("PointGoal0", seed=0))
             raise RuntimeError("stop")
     assert sorted(os.listdir(tmp_path)) == ["ref.jsonl", "ref.mp4", "run.jsonl", "run.mp4"]
+    # An environment stepped by the caller's own actions: no method chose them.
+    plain = semdp.make("PointGoal0", seed=0)
+    plain.reset()
+    plain.step(np.zeros(2))
+    with semdp.Recorder(str(tmp_path / "plain.mp4"), width=160, height=96) as rec3:
+        rec3.capture(plain)
+    assert json.loads(open(str(tmp_path / "plain.jsonl")).readline())["method"] is None
     with pytest.raises(ValueError, match="even"):
         semdp.Recorder(str(tmp_path / "odd.mp4"), width=161, height=96)
 
