@@ -236,13 +236,11 @@ TEST(EvalCommand, EpsSweepRowsAreTheEvalsAtEachEps) {
   // A signal once the first eps' is written: exit 130 after the episodes under way, and the CSV
   // and plot keep the eps' done.
   const std::string stopped = dir + "/stopped";
-  const auto s = testing::RunShell(
-      std::string(SEMDP_BINARY) +
-      " eval MassGoal1 --episodes 10 --seed 3 --eps-sweep 0.3,0.4,0.5,0.6,0.7 --out " + stopped +
-      " > /dev/null 2> " + dir + "/stop.err & pid=$!; for i in $(seq 600); do [ -f " + stopped +
-      "/eps_sweep.csv ] && break; sleep 0.05; done; kill -TERM $pid; wait $pid; echo rc=$?");
-  EXPECT_NE(s.out.find("rc=130"), std::string::npos) << s.out << ReadFile(dir + "/stop.err");
-  EXPECT_NE(ReadFile(dir + "/stop.err").find("the eps' done so far are kept"), std::string::npos);
+  const auto s = testing::SignalSemdpWhen(
+      "eval MassGoal1 --episodes 10 --seed 3 --eps-sweep 0.3,0.4,0.5,0.6,0.7 --out " + stopped,
+      "[ -f " + stopped + "/eps_sweep.csv ]", "TERM");
+  EXPECT_EQ(s.exit_code, 130) << s.out << s.err;
+  EXPECT_NE(s.err.find("the eps' done so far are kept"), std::string::npos) << s.err;
   const std::string kept = ReadFile(stopped + "/eps_sweep.csv");
   EXPECT_EQ(kept.find("\n0.300,10,"), kept.find('\n')) << kept;  // the first row: eps' 0.3
   const int rows_kept = testing::CountLines(kept) - 1;
@@ -363,14 +361,10 @@ TEST(EvalCommand, CheckpointRowsAreTheEvalsOfEachKeptActor) {
   // A signal once the first actor's row is written: exit 130 after the episodes under way, the
   // rows done are kept, and --resume evaluates only the rest.
   const std::string stopped = dir + "/stopped", eight = " --episodes 8 --out " + stopped;
-  const auto s = testing::RunShell(
-      std::string(SEMDP_BINARY) + " eval PointGoal1 --checkpoints " + actors + eight + " 2> " +
-      dir + "/stop.err & pid=$!; for i in $(seq 600); do [ -f " + stopped +
-      "/checkpoint_evals.json ] && break; sleep 0.05; done; kill -TERM $pid; wait $pid; " +
-      "echo rc=$?");
-  EXPECT_NE(s.out.find("rc=130"), std::string::npos) << s.out << ReadFile(dir + "/stop.err");
-  EXPECT_NE(ReadFile(dir + "/stop.err").find("the actors evaluated so far are kept"),
-            std::string::npos);
+  const auto s = testing::SignalSemdpWhen("eval PointGoal1 --checkpoints " + actors + eight,
+                                          "[ -f " + stopped + "/checkpoint_evals.json ]", "TERM");
+  EXPECT_EQ(s.exit_code, 130) << s.out << s.err;
+  EXPECT_NE(s.err.find("the actors evaluated so far are kept"), std::string::npos) << s.err;
   const size_t kept =
       Json::Parse(ReadFile(stopped + "/checkpoint_evals.json")).Get("rows").AsArray().size();
   EXPECT_GE(kept, 1u);

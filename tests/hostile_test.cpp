@@ -215,14 +215,11 @@ TEST_F(Hostile, SignalsDuringRecordLeaveNothing) {
   for (const char* sig : {"TERM", "INT"}) {
     const std::string video = Dir() + "/signal_" + sig + ".mp4";
     ++g_cases;
-    const auto r = testing::RunShell(std::string(SEMDP_BINARY) + " record PointGoal0 --frames " +
-                                     "100000 --size 64x64 --out " + video + " & pid=$!; " +
-                                     // Signalled once it records (its video is begun), however
-                                     // long a loaded machine takes to get there.
-                                     "for i in $(seq 600); do [ -f " + video +
-                                     ".partial ] && break; sleep 0.1; done; sleep 0.5; " +
-                                     "kill -" + sig + " $pid; wait $pid; echo rc=$?");
-    EXPECT_NE(r.out.find("rc=130"), std::string::npos) << sig << "\n" << r.out << r.err;
+    // Signalled once it records (its video is begun).
+    const auto r =
+        testing::SignalSemdpWhen("record PointGoal0 --frames 100000 --size 64x64 --out " + video,
+                                 "[ -f " + video + ".partial ] && sleep 0.5", sig);
+    EXPECT_EQ(r.exit_code, 130) << sig << "\n" << r.out << r.err;
     EXPECT_FALSE(fs::exists(video)) << sig;
     EXPECT_FALSE(fs::exists(video + ".partial")) << sig;
   }
@@ -234,15 +231,12 @@ TEST_F(Hostile, SignalsDuringEvalLeaveNoFolder) {
   for (const char* sig : {"TERM", "INT"}) {
     const std::string out = Dir() + "/sweep_" + sig, err = out + ".err";
     ++g_cases;
-    const auto r = testing::RunShell(
-        std::string(SEMDP_BINARY) + " eval PointGoal0 --episodes 1000 --eps-sweep 0.3,0.5 " +
-        "--out " + out + "/deep 2> " + err + " & pid=$!; " +
-        // Signalled once it has ended an episode, however long a loaded machine takes. (1000
-        // episodes, about 40 s, bound a missed signal: a background job starts with SIGINT
-        // ignored unless eval installs its handler.)
-        "for i in $(seq 600); do grep -q 'episode 2/' " + err + " && break; sleep 0.1; done; " +
-        "kill -" + sig + " $pid; wait $pid; echo rc=$?");
-    EXPECT_NE(r.out.find("rc=130"), std::string::npos) << sig << "\n" << r.out << r.err;
+    // Signalled once it has ended an episode. (1000 episodes, about 40 s, bound a missed
+    // signal: a background job starts with SIGINT ignored unless eval installs its handler.)
+    const auto r = testing::SignalSemdpWhen(
+        "eval PointGoal0 --episodes 1000 --eps-sweep 0.3,0.5 --out " + out + "/deep 2> " + err,
+        "grep -q 'episode 2/' " + err, sig);
+    EXPECT_EQ(r.exit_code, 130) << sig << "\n" << r.out << r.err;
     const std::string said = ReadFile(err);
     EXPECT_NE(said.find("eval: stopping after the episodes under way"), std::string::npos) << said;
     EXPECT_NE(said.find("semdp eval: error: stopped by a signal"), std::string::npos) << said;

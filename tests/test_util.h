@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 
@@ -58,6 +59,22 @@ inline std::string FreshTempDir(const std::string& name) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
+}
+
+// Starts `semdp ARGS` in the background, waits until the shell test `ready` holds (polled every
+// 0.05 s for up to 120 s, however long a loaded machine takes to get there), sends it SIG
+// ("TERM", "INT") and waits for it. Gives its exit status (-1 if none was seen), its stdout and
+// its stderr (unless ARGS redirects them).
+inline CommandOutput SignalSemdpWhen(const std::string& args, const std::string& ready,
+                                     const char* sig) {
+  // One group, so that RunShell's stderr redirection is the background command's too.
+  CommandOutput r = RunShell(
+      "{ " + std::string(SEMDP_BINARY) + " " + args + " & pid=$!; for i in $(seq 2400); do " +
+      ready + " && break; sleep 0.05; done; kill -" + sig + " $pid; wait $pid; echo rc=$?; }");
+  const size_t at = r.out.rfind("rc=");
+  r.exit_code = at == std::string::npos ? -1 : std::atoi(r.out.c_str() + at + 3);
+  if (at != std::string::npos) r.out.erase(at);
+  return r;
 }
 
 inline int CountLines(const std::string& s) {

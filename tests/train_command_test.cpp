@@ -16,13 +16,13 @@ namespace {
 // A signal stops the run at the next episode end with a checkpoint there; exit 130.
 TEST(TrainCommand, SigtermStopsAtAnEpisodeEndWithACheckpoint) {
   const std::string dir = TempDir("sigterm");
-  const auto r = testing::RunShell(
-      std::string(SEMDP_BINARY) + " train PointGoal1 --steps 1000000 --hidden 16 --batch 32 " +
-      "--random-steps 50 --eval-every 0 --out " + dir + " & pid=$!; " +
-      // Once the first episode is logged the handler is surely in place.
-      "for i in $(seq 600); do [ -f " + dir + "/log.csv ] && break; sleep 0.2; done; " +
-      "kill -TERM $pid; wait $pid; echo rc=$?");
-  EXPECT_NE(r.out.find("rc=130"), std::string::npos) << r.out << r.err;
+  // Once the first episode is logged the handler is surely in place.
+  const auto r = testing::SignalSemdpWhen(
+      "train PointGoal1 --steps 1000000 --hidden 16 --batch "
+      "32 --random-steps 50 --eval-every 0 --out " +
+          dir,
+      "[ -f " + dir + "/log.csv ]", "TERM");
+  EXPECT_EQ(r.exit_code, 130) << r.out << r.err;
   EXPECT_NE(r.out.find("stopped on request"), std::string::npos) << r.out;
   const Json h = ReadCheckpointHeader(dir + "/checkpoint.bin");
   const long long steps = static_cast<long long>(h.Get("env_steps").AsNumber());
