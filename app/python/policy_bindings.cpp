@@ -97,21 +97,19 @@ py::dict Evaluate(const std::string& path, const std::string& env_arg, int episo
   }
   // Ctrl-C is seen between episodes: the episodes under way end (RunEpisodes stops its other
   // threads), and Python gets its KeyboardInterrupt here, with the GIL held again.
-  bool interrupted = false;
-  auto check_signals = [&interrupted](int, const learn::EvalEpisode&) {
+  // (Nothing else interrupts C++ work in the module: it installs no signal handlers.)
+  auto check_signals = [](int, const learn::EvalEpisode&) {
     py::gil_scoped_acquire acquire;
-    if (PyErr_CheckSignals() != 0) {
-      interrupted = true;  // the Python error stays set until it is raised below
-      throw Error(ErrorKind::kInterrupted, "interrupted");
-    }
+    // The Python error stays set until it is raised below.
+    if (PyErr_CheckSignals() != 0) throw Error(ErrorKind::kInterrupted, "interrupted");
   };
   std::vector<learn::EvalEpisode> eps;
   try {
     py::gil_scoped_release release;
     eps = learn::EvaluateCheckpoint(path, header, env_name, episodes, seed, single_goal, s,
                                     check_signals, threads);
-  } catch (const Error&) {
-    if (interrupted) throw py::error_already_set();
+  } catch (const Error& e) {
+    if (e.kind() == ErrorKind::kInterrupted) throw py::error_already_set();
     throw;
   }
   std::vector<double> rewards, costs, plan_ms;
