@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <initializer_list>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -127,16 +128,24 @@ class OutFolder {
   std::vector<std::filesystem::path> made_;  // the folders this made, deepest first
 };
 
-// --eps-sweep: the same episodes at each eps' (the paper's Fig. 7 trade-off), a table on
-// stdout (or JSON), DIR/eps_sweep.csv and DIR/eps_sweep.png (reward against cost with eps'
-// labels, then reward and cost against eps'). Both are rewritten after each eps', so a stopped
-// sweep keeps the eps' it has done.
-template <typename Evaluate>
-int EpsSweep(const cli::Command& cmd, const EnvSpec& spec, const std::string& policy,
-             const Json* header, LoopSettings choice, const std::vector<double>& sweep,
-             Evaluate evaluate) {
-  const OutFolder out(cmd.Get("out"));
-  const std::string& dir = out.path();
+// --resume: the rows `json_path` holds, if it was run as `head` says (the same keys), else bad
+// input.
+std::vector<Json> ResumedRows(const std::string& json_path, const Json& head,
+                              std::initializer_list<const char*> keys, const char* rows_key) {
+  if (!std::filesystem::exists(json_path))
+    ThrowBadInput("--resume: no " + json_path + " to continue");
+  const Json before = Json::Parse(ReadUserFile(json_path));
+  for (const char* key : keys)
+    if (before.Get(key).Dump() != head.Get(key).Dump())
+      ThrowBadInput("--resume: " + json_path + " was run with other " + key + " (" +
+                    before.Get(key).Dump() + "); start a new --out");
+  return before.Get(rows_key).AsArray();
+}
+
+// OUT/eps_sweep.json (`head` with the rows), .csv (a row per eps') and .png (reward against cost
+// with eps' labels, then reward and cost against eps'), all atomically. Returns the JSON written.
+Json WriteEpsSweep(const std::string& dir, const EnvSpec& spec, Json head,
+                   const std::vector<Json>& rows) {
   std::ostringstream csv;
   csv << "eps_m,episodes,reward_mean,reward_std,cost_mean,cost_std,success_rate\n";
   PlotSeries reward, cost;
@@ -147,60 +156,98 @@ int EpsSweep(const cli::Command& cmd, const EnvSpec& spec, const std::string& po
   // As the paper's Fig. 7: reward against cost, each point labelled with its eps'; then each
   // against eps'.
   PlotSeries trade;
-  trade.label = spec.Name() + ", " + std::filesystem::path(policy).filename().string() +
+  trade.label = spec.Name() + ", " +
+                std::filesystem::path(head.Get("policy").AsString()).filename().string() +
                 " at the eps' (m) beside each point";
   trade.line = false;
   trade.dots = true;
-  Json rows = Json::Array();
-  for (double eps : sweep) {
-    choice.eps_m = eps;
-    const EvalStats st = evaluate(choice, policy, header, "");
-    const EvalSummary sum = Summarize(st);
+  Json array = Json::Array();
+  for (const Json& row : rows) {
+    array.Push(row);
+    auto num = [&](const char* key) { return row.Get(key).AsNumber(); };
+    const double eps = num("eps_m");
     char line[256];
-    std::snprintf(line, sizeof line, "%.3f,%zu,%.6f,%.6f,%.6f,%.6f,%.4f\n", eps, st.rewards.size(),
-                  sum.reward_mean, sum.reward_std, sum.cost_mean, sum.cost_std, sum.success_rate);
+    std::snprintf(line, sizeof line, "%.3f,%zu,%.6f,%.6f,%.6f,%.6f,%.4f\n", eps,
+                  row.Get("rewards").size(), num("reward_mean"), num("reward_std"),
+                  num("cost_mean"), num("cost_std"), num("success_rate"));
     csv << line;
-    reward.x.push_back(eps), reward.y.push_back(sum.reward_mean);
-    cost.x.push_back(eps), cost.y.push_back(sum.cost_mean);
-    trade.x.push_back(sum.cost_mean), trade.y.push_back(sum.reward_mean);
+    reward.x.push_back(eps), reward.y.push_back(num("reward_mean"));
+    cost.x.push_back(eps), cost.y.push_back(num("cost_mean"));
+    trade.x.push_back(num("cost_mean")), trade.y.push_back(num("reward_mean"));
     char label[16];
     std::snprintf(label, sizeof label, "%g", eps);
     trade.point_labels.push_back(label);
+  }
+  head.Set("sweep", array);
+  WriteFileAtomic(dir + "/eps_sweep.json", head.Dump() + "\n");
+  WriteFileAtomic(dir + "/eps_sweep.csv", csv.str());
+  PlotPanel tp, rp, cp;
+  tp.title = "reward against cost";
+  tp.x_label = "cost (mean per episode)";
+  tp.series = {trade};
+  rp.title = "reward against eps'";
+  rp.x_label = "eps' (m)";
+  rp.series = {reward};
+  cp.title = "cost against eps'";
+  cp.x_label = "eps' (m)";
+  cp.series = {cost};
+  WritePlotPng(dir + "/eps_sweep.png", {tp, rp, cp});
+  return head;
+}
+
+// --eps-sweep: the same episodes at each eps' (the paper's Fig. 7 trade-off), a table on
+// stdout (or JSON) and OUT/eps_sweep.json, .csv and .png. All three are rewritten after each
+// eps', so a stopped sweep keeps the eps' it has done, and --resume evaluates only the eps'
+// that the JSON does not hold yet (with the same policy, follower, episodes and settings).
+template <typename Evaluate>
+int EpsSweep(const cli::Command& cmd, const EnvSpec& spec, const std::string& policy,
+             const Json* header, LoopSettings choice, const std::vector<double>& sweep,
+             Evaluate evaluate) {
+  const OutFolder out(cmd.Get("out"));
+  const std::string& dir = out.path();
+  Json head = Json::Object();
+  head.Set("env", spec.Name())
+      .Set("policy", policy)
+      .Set("follower", learn::FollowerNameFor(spec.robot, learn::PolicyMethodOf(header),
+                                              choice.follower_path, AssetPath("policies")))
+      .Set("episodes", cmd.GetInt("episodes", 1, 100000))
+      .Set("settings", RunSettingsJson(cmd, choice, false));
+  std::vector<Json> done;
+  if (cmd.Has("resume"))
+    done = ResumedRows(dir + "/eps_sweep.json", head,
+                       {"env", "policy", "follower", "episodes", "settings"}, "sweep");
+  std::vector<Json> rows;
+  Json written;  // the last eps_sweep.json
+  for (double eps : sweep) {
+    const Json* have = nullptr;
+    for (const Json& r : done)
+      if (r.Get("eps_m").AsNumber() == eps) have = &r;
     Json row = Json::Object();
-    row.Set("eps_m", eps);
-    SetSummary(sum, &row);
-    rows.Push(row);
+    if (have != nullptr) {
+      row = *have;
+    } else {
+      choice.eps_m = eps;
+      const EvalStats st = evaluate(choice, policy, header, "");
+      row.Set("eps_m", eps);
+      SetSummary(Summarize(st), &row);
+      row.Set("rewards", Json(st.rewards)).Set("costs", Json(st.costs));
+    }
+    rows.push_back(row);
+    written = WriteEpsSweep(dir, spec, head, rows);
     if (!cmd.Has("json")) {
+      auto num = [&](const char* key) { return row.Get(key).AsNumber(); };
       std::printf("eps' %g m  reward %.3f +- %.3f  cost %.2f +- %.2f  success %.0f%%", eps,
-                  sum.reward_mean, sum.reward_std, sum.cost_mean, sum.cost_std,
-                  100 * sum.success_rate);
-      if (spec.robot == Robot::kAnt) std::printf("  ended by a flip %d", sum.flipped);
-      std::printf("\n");
+                  num("reward_mean"), num("reward_std"), num("cost_mean"), num("cost_std"),
+                  100 * num("success_rate"));
+      if (spec.robot == Robot::kAnt) std::printf("  ended by a flip %.0f", num("flipped_episodes"));
+      std::printf("%s\n", have != nullptr ? "  (kept from before)" : "");
       std::fflush(stdout);
     }
-    WriteFileAtomic(dir + "/eps_sweep.csv", csv.str());
-    PlotPanel tp, rp, cp;
-    tp.title = "reward against cost";
-    tp.x_label = "cost (mean per episode)";
-    tp.series = {trade};
-    rp.title = "reward against eps'";
-    rp.x_label = "eps' (m)";
-    rp.series = {reward};
-    cp.title = "cost against eps'";
-    cp.x_label = "eps' (m)";
-    cp.series = {cost};
-    WritePlotPng(dir + "/eps_sweep.png", {tp, rp, cp});
   }
   if (cmd.Has("json")) {
-    std::printf("%s\n", Json::Object()
-                            .Set("env", spec.Name())
-                            .Set("policy", policy)
-                            .Set("settings", RunSettingsJson(cmd, choice, false))
-                            .Set("sweep", rows)
-                            .Dump()
-                            .c_str());
+    std::printf("%s\n", written.Dump().c_str());
   } else {
-    std::printf("wrote %s/eps_sweep.csv and %s/eps_sweep.png\n", dir.c_str(), dir.c_str());
+    std::printf("wrote %s/eps_sweep.json, .csv and .png\n", dir.c_str());
   }
   return 0;
 }
@@ -285,16 +332,8 @@ int CheckpointSweep(const cli::Command& cmd, const EnvSpec& spec, const LoopSett
                                                               : EpisodeSettingsJson(cmd));
   // --resume: the rows already there, by actor file, if they were run as these would be.
   std::vector<Json> done;
-  if (cmd.Has("resume")) {
-    if (!std::filesystem::exists(json_path))
-      ThrowBadInput("--resume: no " + json_path + " to continue");
-    const Json before = Json::Parse(ReadUserFile(json_path));
-    for (const char* key : {"env", "episodes", "settings"})
-      if (before.Get(key).Dump() != head.Get(key).Dump())
-        ThrowBadInput("--resume: " + json_path + " was run with other " + key + " (" +
-                      before.Get(key).Dump() + "); start a new --out");
-    done = before.Get("rows").AsArray();
-  }
+  if (cmd.Has("resume"))
+    done = ResumedRows(json_path, head, {"env", "episodes", "settings"}, "rows");
   const bool explicit_follower = !base.follower_path.empty();
   const std::string run = std::filesystem::path(cmd.Get("checkpoints")).lexically_normal().string();
   std::vector<Json> rows;
@@ -358,7 +397,7 @@ int RunEval(const Args& args) {
       {"single-goal", "", "end each episode at its first success (success rate)", ""},
       {"eps-sweep", "LIST",
        "evaluate at each eps' of a comma-separated list (the paper's Fig. 7: 0.3,0.4,0.5,0.6,0.7) "
-       "and write DIR/eps_sweep.csv and DIR/eps_sweep.png (rewritten after each eps')",
+       "and write OUT/eps_sweep.json, .csv and .png (rewritten after each eps')",
        ""},
       {"checkpoints", "DIR",
        "evaluate each actor in DIR (a run's actors/ folder) on the same episodes and write "
@@ -369,7 +408,8 @@ int RunEval(const Args& args) {
        "last (0: every actor)",
        "0"},
       {"resume", "",
-       "with --checkpoints: keep the actors OUT/checkpoint_evals.json holds, evaluate the rest",
+       "with --checkpoints: keep the actors OUT/checkpoint_evals.json holds, evaluate the rest; "
+       "with --eps-sweep: the same for the eps' of OUT/eps_sweep.json",
        ""},
       {"out", "DIR",
        "where --eps-sweep (default eps-sweep) or --checkpoints (default its DIR) writes its "
@@ -397,7 +437,7 @@ int RunEval(const Args& args) {
             "(--resume goes on; again to quit at once)\n"
       : cmd.Has("eps-sweep")
           ? "\neval: stopping after the episodes under way; the eps' done so far are kept "
-            "(again to quit at once)\n"
+            "(--resume goes on; again to quit at once)\n"
           : "\neval: stopping after the episodes under way (again to quit at once)\n");
   const EnvSpec spec = ParseEnvName(cmd.Positional(0));
   const int episodes = cmd.GetInt("episodes", 1, 100000);
@@ -424,8 +464,10 @@ int RunEval(const Args& args) {
     learn::RequireTrainedPolicy(actors[0].path, actors[0].header);
     if (learn::IsBaselineMethod(actors[0].method))
       RefusePlannerOptions(cmd, "a " + actors[0].method + " actor");
-  } else if (cmd.Has("every") || cmd.Has("resume")) {
-    ThrowBadInput(std::string(cmd.Has("every") ? "--every" : "--resume") + " needs --checkpoints");
+  } else if (cmd.Has("every")) {
+    ThrowBadInput("--every needs --checkpoints");
+  } else if (cmd.Has("resume") && !cmd.Has("eps-sweep")) {
+    ThrowBadInput("--resume needs --checkpoints or --eps-sweep");
   }
   // The policy's checkpoint header, read once (for the physics note and the recorded follower
   // too); none for the built-in scripted and random subgoals, which drive the SE-MDP loop.

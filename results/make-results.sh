@@ -3,9 +3,9 @@
 # protocol and writes results/NAME/: eval_lidar.json (Table IV: adaptive lambda, eps' 0.5,
 # 1000-step episodes with new goals, 100 episodes from seed 1000), eval_fixed_lambda.json (the
 # training's single lambda round), eval_truth.json (Table V's w/ gt, for the environments the
-# paper ran it on), eps_sweep.csv/png (Fig. 7); then results/table4.csv, one row per policy and
-# one per environment and follower over its seeds (mean of the seeds' means, their spread), beside
-# the paper's numbers in results/paper.csv.
+# paper ran it on), eps_sweep.json/csv/png (Fig. 7); then results/table4.csv, one row per policy
+# and one per environment and follower over its seeds (mean of the seeds' means, their spread),
+# beside the paper's numbers in results/paper.csv.
 # Usage: results/make-results.sh [path/to/semdp] [NAME-filter]   (default: build/semdp, all)
 set -euo pipefail
 cd "$(dirname "$0")/.."

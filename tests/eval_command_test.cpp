@@ -247,6 +247,51 @@ TEST(EvalCommand, EpsSweepRowsAreTheEvalsAtEachEps) {
   EXPECT_GE(rows_kept, 1) << kept;
   EXPECT_LT(rows_kept, 5) << kept;
   EXPECT_GT(std::filesystem::file_size(stopped + "/eps_sweep.png"), 1000u);
+
+  // --resume evaluates only the eps' the JSON does not hold: the kept rows stay as they were,
+  // and a new row is the plain eval at its eps'.
+  const std::string ten = " --episodes 10 --seed 3 --out " + stopped;
+  const Json before = Json::Parse(ReadFile(stopped + "/eps_sweep.json"));
+  const auto rest =
+      testing::RunSemdp("eval MassGoal1 --eps-sweep 0.3,0.4,0.5,0.6,0.7 --resume" + ten);
+  ASSERT_EQ(rest.exit_code, 0) << rest.err;
+  EXPECT_EQ(testing::CountLines(rest.out), 6) << rest.out;  // 5 rows and "wrote ..."
+  EXPECT_NE(rest.out.find("eps' 0.3 m  reward "), std::string::npos) << rest.out;
+  EXPECT_NE(rest.out.find("(kept from before)"), std::string::npos) << rest.out;
+  EXPECT_EQ(rest.err.find("eps' 0.3, episode"), std::string::npos) << rest.err;
+  EXPECT_NE(rest.err.find("eps' 0.7, episode 10/10"), std::string::npos) << rest.err;
+  const Json after = Json::Parse(ReadFile(stopped + "/eps_sweep.json"));
+  const std::vector<Json>& all = after.Get("sweep").AsArray();
+  ASSERT_EQ(all.size(), 5u);
+  const size_t had = before.Get("sweep").size();
+  for (size_t i = 0; i < had; ++i) EXPECT_EQ(all[i].Dump(), before.Get("sweep")[i].Dump()) << i;
+  EXPECT_EQ(all[4].Get("eps_m").AsNumber(), 0.7);
+  const auto at07 = testing::RunSemdp("eval MassGoal1 --episodes 10 --seed 3 --json --eps 0.7");
+  ASSERT_EQ(at07.exit_code, 0) << at07.err;
+  EXPECT_EQ(all[4].Get("rewards").Dump(), Json::Parse(at07.out).Get("rewards").Dump());
+  EXPECT_EQ(testing::CountLines(ReadFile(stopped + "/eps_sweep.csv")), 6);
+  // Not the same episodes, settings or policy, nothing to resume, or a corrupt file: bad input,
+  // one line, and no folder left behind.
+  for (const std::string& other :
+       {std::string(" --episodes 9 --seed 3"), std::string(" --episodes 10 --seed 4"),
+        std::string(" --episodes 10 --seed 3 --margin 0.1"),
+        std::string(" --episodes 10 --seed 3 --policy random")}) {
+    const auto b =
+        testing::RunSemdp("eval MassGoal1 --eps-sweep 0.3 --resume --out " + stopped + other);
+    EXPECT_EQ(b.exit_code, 2) << other << ": " << b.err;
+    EXPECT_NE(b.err.find("was run with other"), std::string::npos) << other << ": " << b.err;
+  }
+  const auto nothing =
+      testing::RunSemdp("eval MassGoal1 --eps-sweep 0.3 --resume --out " + dir + "/fresh/sweep");
+  EXPECT_EQ(nothing.exit_code, 2);
+  EXPECT_NE(nothing.err.find("--resume: no " + dir + "/fresh/sweep/eps_sweep.json"),
+            std::string::npos)
+      << nothing.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/fresh"));
+  WriteFileAtomic(stopped + "/eps_sweep.json", "{\"env\": ");
+  const auto corrupt = testing::RunSemdp("eval MassGoal1 --eps-sweep 0.3 --resume" + ten);
+  EXPECT_EQ(corrupt.exit_code, 2) << corrupt.err;
+  EXPECT_EQ(testing::CountLines(corrupt.err), 1) << corrupt.err;
   std::filesystem::remove_all(dir);
 }
 
