@@ -1,5 +1,6 @@
 // `semdp eval`: run the SE-MDP loop for whole episodes and report reward, cost, success and
 // planner time (reference section 6 metrics).
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -128,18 +129,55 @@ class OutFolder {
   std::vector<std::filesystem::path> made_;  // the folders this made, deepest first
 };
 
-// --resume: the rows `json_path` holds, if it was run as `head` says (the same keys), else bad
-// input.
+// A row's line in eps_sweep.csv; throws semdp::Error (bad input) when the row lacks a field.
+std::string EpsSweepCsvLine(const Json& row) {
+  auto num = [&](const char* key) { return row.Get(key).AsNumber(); };
+  char line[256];
+  std::snprintf(line, sizeof line, "%.3f,%zu,%.6f,%.6f,%.6f,%.6f,%.4f\n", num("eps_m"),
+                row.Get("rewards").AsArray().size(), num("reward_mean"), num("reward_std"),
+                num("cost_mean"), num("cost_std"), num("success_rate"));
+  return line;
+}
+
+// A row's line in checkpoint_evals.csv; throws semdp::Error (bad input) when it lacks a field.
+std::string CheckpointCsvLine(const Json& row) {
+  auto num = [&](const char* key) { return row.Get(key).AsNumber(); };
+  char line[320];
+  std::snprintf(line, sizeof line, "%.0f,%zu,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.4f,%.0f,%s\n",
+                num("env_steps"), row.Get("rewards").AsArray().size(), num("reward_mean"),
+                num("reward_std"), num("reward_se"), num("cost_mean"), num("cost_std"),
+                num("cost_se"), num("success_rate"), num("flipped_episodes"),
+                std::filesystem::path(row.Get("policy").AsString()).filename().c_str());
+  return line;
+}
+
+// --resume: the rows `json_path` holds, if it was run as `head` says (the same keys) and each row
+// has what `check_row` reads, else bad input, before any episode is run.
+template <typename CheckRow>
 std::vector<Json> ResumedRows(const std::string& json_path, const Json& head,
-                              std::initializer_list<const char*> keys, const char* rows_key) {
+                              std::initializer_list<const char*> keys, const char* rows_key,
+                              CheckRow check_row) {
   if (!std::filesystem::exists(json_path))
     ThrowBadInput("--resume: no " + json_path + " to continue");
-  const Json before = Json::Parse(ReadUserFile(json_path));
+  const std::string text = ReadUserFile(json_path);
+  Json before;
+  std::vector<Json> rows;
+  size_t row = 0;  // 1 + the index of the row being checked
+  try {
+    before = Json::Parse(text);
+    for (const char* key : keys) before.Get(key);
+    rows = before.Get(rows_key).AsArray();
+    for (row = 1; row <= rows.size(); ++row) check_row(rows[row - 1]);
+  } catch (const Error& e) {
+    ThrowBadInput("--resume: " + json_path + ": " +
+                  (row > 0 ? std::string(rows_key) + "[" + std::to_string(row - 1) + "]: " : "") +
+                  e.what());
+  }
   for (const char* key : keys)
     if (before.Get(key).Dump() != head.Get(key).Dump())
       ThrowBadInput("--resume: " + json_path + " was run with other " + key + " (" +
                     before.Get(key).Dump() + "); start a new --out");
-  return before.Get(rows_key).AsArray();
+  return rows;
 }
 
 // OUT/eps_sweep.json (`head` with the rows), .csv (a row per eps') and .png (reward against cost
@@ -166,11 +204,7 @@ Json WriteEpsSweep(const std::string& dir, const EnvSpec& spec, Json head,
     array.Push(row);
     auto num = [&](const char* key) { return row.Get(key).AsNumber(); };
     const double eps = num("eps_m");
-    char line[256];
-    std::snprintf(line, sizeof line, "%.3f,%zu,%.6f,%.6f,%.6f,%.6f,%.4f\n", eps,
-                  row.Get("rewards").size(), num("reward_mean"), num("reward_std"),
-                  num("cost_mean"), num("cost_std"), num("success_rate"));
-    csv << line;
+    csv << EpsSweepCsvLine(row);
     reward.x.push_back(eps), reward.y.push_back(num("reward_mean"));
     cost.x.push_back(eps), cost.y.push_back(num("cost_mean"));
     trade.x.push_back(num("cost_mean")), trade.y.push_back(num("reward_mean"));
@@ -198,7 +232,8 @@ Json WriteEpsSweep(const std::string& dir, const EnvSpec& spec, Json head,
 // --eps-sweep: the same episodes at each eps' (the paper's Fig. 7 trade-off), a table on
 // stdout (or JSON) and OUT/eps_sweep.json, .csv and .png. All three are rewritten after each
 // eps', so a stopped sweep keeps the eps' it has done, and --resume evaluates only the eps'
-// that the JSON does not hold yet (with the same policy, follower, episodes and settings).
+// that the JSON does not hold yet (with the same policy, follower, episodes and settings) and
+// keeps the rest.
 template <typename Evaluate>
 int EpsSweep(const cli::Command& cmd, const EnvSpec& spec, const std::string& policy,
              const Json* header, LoopSettings choice, const std::vector<double>& sweep,
@@ -213,12 +248,23 @@ int EpsSweep(const cli::Command& cmd, const EnvSpec& spec, const std::string& po
       .Set("episodes", cmd.GetInt("episodes", 1, 100000))
       .Set("settings", RunSettingsJson(cmd, choice, false));
   std::vector<Json> done;
-  if (cmd.Has("resume"))
+  // The eps' to run: LIST in its order; with --resume also those the JSON holds beyond LIST, all
+  // in increasing eps', so that a resumed sweep extends its curve and loses no row.
+  std::vector<double> all = sweep;
+  if (cmd.Has("resume")) {
     done = ResumedRows(dir + "/eps_sweep.json", head,
-                       {"env", "policy", "follower", "episodes", "settings"}, "sweep");
+                       {"env", "policy", "follower", "episodes", "settings"}, "sweep",
+                       [](const Json& r) {
+                         EpsSweepCsvLine(r);
+                         r.Get("flipped_episodes").AsNumber();  // the text report's
+                       });
+    for (const Json& r : done) all.push_back(r.Get("eps_m").AsNumber());
+    std::sort(all.begin(), all.end());
+    all.erase(std::unique(all.begin(), all.end()), all.end());
+  }
   std::vector<Json> rows;
   Json written;  // the last eps_sweep.json
-  for (double eps : sweep) {
+  for (double eps : all) {
     const Json* have = nullptr;
     for (const Json& r : done)
       if (r.Get("eps_m").AsNumber() == eps) have = &r;
@@ -284,13 +330,7 @@ Json WriteCheckpointEvals(const std::string& dir, const EnvSpec& spec, const std
   for (const Json& row : rows) {
     array.Push(row);
     auto num = [&](const char* key) { return row.Get(key).AsNumber(); };
-    char line[320];
-    std::snprintf(line, sizeof line, "%.0f,%zu,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.4f,%.0f,%s\n",
-                  num("env_steps"), row.Get("rewards").size(), num("reward_mean"),
-                  num("reward_std"), num("reward_se"), num("cost_mean"), num("cost_std"),
-                  num("cost_se"), num("success_rate"), num("flipped_episodes"),
-                  std::filesystem::path(row.Get("policy").AsString()).filename().c_str());
-    csv << line;
+    csv << CheckpointCsvLine(row);
     reward.Add(num("env_steps"), num("reward_mean"), num("reward_se"));
     cost.Add(num("env_steps"), num("cost_mean"), num("cost_se"));
   }
@@ -333,7 +373,10 @@ int CheckpointSweep(const cli::Command& cmd, const EnvSpec& spec, const LoopSett
   // --resume: the rows already there, by actor file, if they were run as these would be.
   std::vector<Json> done;
   if (cmd.Has("resume"))
-    done = ResumedRows(json_path, head, {"env", "episodes", "settings"}, "rows");
+    done = ResumedRows(json_path, head, {"env", "episodes", "settings"}, "rows", [](const Json& r) {
+      CheckpointCsvLine(r);
+      r.Get("follower").AsString();  // compared below
+    });
   const bool explicit_follower = !base.follower_path.empty();
   const std::string run = std::filesystem::path(cmd.Get("checkpoints")).lexically_normal().string();
   std::vector<Json> rows;

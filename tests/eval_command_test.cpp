@@ -270,6 +270,33 @@ TEST(EvalCommand, EpsSweepRowsAreTheEvalsAtEachEps) {
   ASSERT_EQ(at07.exit_code, 0) << at07.err;
   EXPECT_EQ(all[4].Get("rewards").Dump(), Json::Parse(at07.out).Get("rewards").Dump());
   EXPECT_EQ(testing::CountLines(ReadFile(stopped + "/eps_sweep.csv")), 6);
+  // A resumed LIST with another eps' adds it in eps' order and keeps every row it does not name.
+  const auto more = testing::RunSemdp("eval MassGoal1 --eps-sweep 0.45 --resume" + ten);
+  ASSERT_EQ(more.exit_code, 0) << more.err;
+  const Json six = Json::Parse(ReadFile(stopped + "/eps_sweep.json"));
+  ASSERT_EQ(six.Get("sweep").size(), 6u);
+  EXPECT_EQ(six.Get("sweep")[2].Get("eps_m").AsNumber(), 0.45);
+  for (size_t i = 0; i < 5; ++i)
+    EXPECT_EQ(six.Get("sweep")[i < 2 ? i : i + 1].Dump(), all[i].Dump()) << i;
+  // A row that lacks what the files are made of is found before any episode, and the JSON
+  // stays as it was.
+  Json tampered = six;
+  Json rows_without = Json::Array();
+  for (size_t i = 0; i < 6; ++i) {
+    Json r = Json::Object();
+    for (const auto& [key, value] : six.Get("sweep")[i].Items())
+      if (!(i == 1 && key == "rewards")) r.Set(key, value);
+    rows_without.Push(r);
+  }
+  tampered.Set("sweep", rows_without);
+  WriteFileAtomic(stopped + "/eps_sweep.json", tampered.Dump());
+  const auto lacking = testing::RunSemdp("eval MassGoal1 --eps-sweep 0.35 --resume" + ten);
+  EXPECT_EQ(lacking.exit_code, 2) << lacking.err;
+  EXPECT_EQ(testing::CountLines(lacking.err), 1) << lacking.err;
+  EXPECT_NE(lacking.err.find("sweep[1]: JSON object has no key 'rewards'"), std::string::npos)
+      << lacking.err;
+  EXPECT_EQ(ReadFile(stopped + "/eps_sweep.json"), tampered.Dump());
+  WriteFileAtomic(stopped + "/eps_sweep.json", six.Dump());
   // Not the same episodes, settings or policy, nothing to resume, or a corrupt file: bad input,
   // one line, and no folder left behind.
   for (const std::string& other :
@@ -385,6 +412,22 @@ TEST(EvalCommand, CheckpointRowsAreTheEvalsOfEachKeptActor) {
             std::string::npos)
       << nothing.err;
   EXPECT_FALSE(std::filesystem::exists(dir + "/fresh"));  // no empty folder left
+  // A row without the follower it was run with is refused before any episode.
+  Json tampered = after;
+  Json rows_without = Json::Array();
+  for (size_t i = 0; i < 4; ++i) {
+    Json r = Json::Object();
+    for (const auto& [key, value] : rows4[i].Items())
+      if (!(i == 0 && key == "follower")) r.Set(key, value);
+    rows_without.Push(r);
+  }
+  WriteFileAtomic(actors + "/checkpoint_evals.json", tampered.Set("rows", rows_without).Dump());
+  const auto lacking =
+      testing::RunSemdp("eval PointGoal1 --checkpoints " + actors + same + " --resume");
+  EXPECT_EQ(lacking.exit_code, 2) << lacking.err;
+  EXPECT_NE(lacking.err.find("rows[0]: JSON object has no key 'follower'"), std::string::npos)
+      << lacking.err;
+  EXPECT_EQ(lacking.err.find("episode"), std::string::npos) << lacking.err;
   WriteFileAtomic(actors + "/checkpoint_evals.json", "{\"env\": ");
   const auto corrupt =
       testing::RunSemdp("eval PointGoal1 --checkpoints " + actors + same + " --resume");
