@@ -2,6 +2,7 @@
 // sac or sac-lagrangian checkpoint): the mean action from each reset, as a hand-written loop
 // over the same checkpoint gives it; SE-MDP checkpoints and other environments are refused.
 #include "engine/learn/raw_action_runner.h"
+#include "engine/learn/raw_action_timeline.h"
 
 #include <gtest/gtest.h>
 
@@ -63,6 +64,51 @@ TEST(RawActionRunner, StepsTheMeanActionAsAHandLoopDoes) {
     EXPECT_EQ(line.Get("rounds").AsNumber(), 0);
     EXPECT_EQ(line.Get("method").AsString(), ReadCheckpointHeader(path).Get("method").AsString());
   }
+
+  // A snapshot taken mid-episode puts the runner back there: the rest of the episode repeats.
+  runner.Reset(23);
+  for (int i = 0; i < 300; ++i) runner.Step();
+  const RawActionSnapshot at300 = runner.Snapshot();
+  std::vector<double> rewards;
+  for (int i = 0; i < 200; ++i) runner.Step(), rewards.push_back(runner.last_step().reward);
+  const Point2 end = env.robot_xy();
+  const double total = runner.episode_reward();
+  runner.Reset(24);  // elsewhere first
+  runner.Step();
+  runner.Restore(at300);
+  EXPECT_EQ(env.step_count(), 300);
+  EXPECT_EQ(runner.path().size(), 300u);
+  for (int i = 0; i < 200; ++i) {
+    runner.Step();
+    ASSERT_EQ(runner.last_step().reward, rewards[i]) << i;
+  }
+  EXPECT_EQ(env.robot_xy().x, end.x);
+  EXPECT_EQ(env.robot_xy().y, end.y);
+  EXPECT_EQ(runner.episode_reward(), total);
+
+  // Its timeline: a snapshot per step, a mark at each step with cost; recording after going
+  // back replaces the future and its marks.
+  RawActionTimeline timeline;
+  runner.Reset(25);
+  timeline.Record(runner);
+  std::vector<int> cost_steps;
+  for (int t = 1; t <= 1000; ++t) {
+    runner.Step();
+    timeline.Record(runner);
+    if (runner.last_step().cost > 0) cost_steps.push_back(t);
+  }
+  ASSERT_EQ(timeline.size(), 1001);
+  EXPECT_EQ(timeline.marks()[static_cast<int>(TimelineMark::kCost)], cost_steps);
+  ASSERT_FALSE(cost_steps.empty());  // this actor's episode 25 meets a hazard
+  const int back = cost_steps[0];
+  runner.Restore(timeline.at(back - 1));
+  EXPECT_EQ(env.step_count(), back - 1);
+  EXPECT_EQ(runner.episode_cost(), 0);
+  timeline.Record(runner);
+  EXPECT_EQ(timeline.size(), back);
+  EXPECT_TRUE(timeline.marks()[static_cast<int>(TimelineMark::kCost)].empty());
+  runner.Step();  // the same step again, with its cost
+  EXPECT_GT(runner.last_step().cost, 0);
 
   // An SE-MDP checkpoint picks subgoals, not actions; a checkpoint of another environment.
   const std::string semdp_dir = TempDir("raw_action_semdp");

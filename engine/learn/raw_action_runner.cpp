@@ -44,6 +44,19 @@ void RawActionRunner::Step() {
   if (static_cast<int>(path_.size()) > kPathHistorySteps) path_.pop_front();
 }
 
+RawActionSnapshot RawActionRunner::Snapshot() const {
+  return {env_->save_state(), last_, action_, path_, episode_reward_, episode_cost_};
+}
+
+void RawActionRunner::Restore(const RawActionSnapshot& s) {
+  env_->restore_state(s.env);
+  last_ = s.last;
+  action_ = s.action;
+  path_ = s.path;
+  episode_reward_ = s.episode_reward;
+  episode_cost_ = s.episode_cost;
+}
+
 Json RawActionFrameRecord(int frame, const RawActionRunner& r) {
   const StepResult& last = r.last_step();
   Json j =

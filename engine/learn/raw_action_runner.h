@@ -15,6 +15,15 @@
 
 namespace semdp::learn {
 
+// Everything needed to put a runner back exactly at an earlier step (the viewer's scrubbing).
+struct RawActionSnapshot {
+  EnvState env;
+  StepResult last;
+  std::vector<double> action;
+  std::deque<Vec2> path;
+  double episode_reward = 0, episode_cost = 0;
+};
+
 class RawActionRunner {
  public:
   // Acts with `agent` (not owned); `env` and `agent` must outlive the runner.
@@ -27,6 +36,8 @@ class RawActionRunner {
 
   void Reset(uint64_t seed);
   void Step();  // the mean action; precondition: !env().done()
+  RawActionSnapshot Snapshot() const;
+  void Restore(const RawActionSnapshot& snapshot);  // a snapshot of this runner's env
 
   const Env& env() const { return *env_; }
   // "sac-lagrangian actors/actor_0002000898.bin" for a loaded checkpoint, else "sac".

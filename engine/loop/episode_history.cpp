@@ -8,9 +8,13 @@ namespace semdp {
 // the plot.
 constexpr double kPlotClearanceCapM = 3.0;
 
+void EpisodeHistory::AppendStep(double reward_so_far, double cost_so_far) {
+  reward_sum.push_back(static_cast<float>(reward_so_far));
+  cost_sum.push_back(static_cast<float>(cost_so_far));
+}
+
 void EpisodeHistory::Append(const SemdpRunner& runner) {
-  reward_sum.push_back(static_cast<float>(runner.episode_reward()));
-  cost_sum.push_back(static_cast<float>(runner.episode_cost()));
+  AppendStep(runner.episode_reward(), runner.episode_cost());
   if (runner.last_step().planned) {
     plan_lambda.push_back(static_cast<float>(runner.plan().lambda));
     plan_ms.push_back(static_cast<float>(runner.plan().trace.ms_total));

@@ -13,6 +13,8 @@ struct EpisodeHistory {
   std::vector<float> plan_lambda, plan_ms, clearance;  // per plan
   void Clear() { *this = {}; }
   void Append(const SemdpRunner& runner);  // after runner.Step()
+  // An env step without the loop (a baseline's): the episode's sums so far, no plan.
+  void AppendStep(double reward_so_far, double cost_so_far);
   // Back to the first `steps` env steps (scrubbing); the per-plan series keep their plans.
   void TruncateSteps(size_t steps);
 };

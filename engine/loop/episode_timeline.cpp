@@ -16,6 +16,11 @@ const char* TimelineMarkName(TimelineMark mark) {
   return "?";
 }
 
+void TrimMarksFrom(TimelineMarks* marks, int step) {
+  for (std::vector<int>& m : *marks)
+    while (!m.empty() && m.back() >= step) m.pop_back();
+}
+
 void EpisodeTimeline::Clear() {
   steps_.clear();
   for (std::vector<int>& m : marks_) m.clear();
@@ -26,9 +31,7 @@ void EpisodeTimeline::Record(const SemdpRunner& runner) {
   steps_.resize(std::min(steps_.size(), static_cast<size_t>(t)));
   steps_.resize(static_cast<size_t>(t) + 1);
   steps_[static_cast<size_t>(t)] = runner.Snapshot();
-  // The marks of the replaced future go with it (each list is ascending).
-  for (std::vector<int>& m : marks_)
-    while (!m.empty() && m.back() >= t) m.pop_back();
+  TrimMarksFrom(&marks_, t);  // the marks of the replaced future go with it
   const LoopState& s = steps_[static_cast<size_t>(t)].loop;
   if (s.last.env.cost > 0) marks_[static_cast<int>(TimelineMark::kCost)].push_back(t);
   if (!s.last.planned || !s.has_plan) return;

@@ -15,6 +15,8 @@ const char* TimelineMarkName(TimelineMark mark);  // "cost", "lambda max", "infe
 
 // Steps with each mark, ascending.
 using TimelineMarks = std::array<std::vector<int>, kTimelineMarkCount>;
+// Drops the marks at `step` and after (a new future replaces them).
+void TrimMarksFrom(TimelineMarks* marks, int step);
 
 class EpisodeTimeline {
  public:
