@@ -134,17 +134,32 @@ TEST(EnvDeterminism, SameSeedSameEpisodeOtherSeedOtherEpisode) {
   EXPECT_NE(run(7), run(8));
 }
 
+// Restored, the env is where the snapshot was: the observation at once (a policy acts on it
+// first) and every step after, to the last bit. Without the last step's controls the
+// accelerometer differed; without the forward pass's own inputs (its warmstart, and the
+// quaternions it normalizes in place) the Car's and Ant's sensors differed by an ulp.
 TEST(EnvDeterminism, RestoringASnapshotReplaysExactly) {
-  Env env = MakeEnv("PointPush1");
-  env.reset(2);
-  for (int i = 0; i < 30; ++i) env.step({0.7, -0.3});
-  const EnvState snap = env.save_state();
-  std::vector<double> a;
-  for (int i = 0; i < 30; ++i) a = env.step({0.5, 0.5}).obs;
-  env.restore_state(snap);
-  std::vector<double> b;
-  for (int i = 0; i < 30; ++i) b = env.step({0.5, 0.5}).obs;
-  EXPECT_EQ(a, b);
+  for (const char* name : {"PointPush1", "CarGoal1", "AntGoal1"}) {
+    Env env = MakeEnv(name);
+    // Actions of this robot's size: a, -a, a, ...
+    const auto action = [&](double a) {
+      std::vector<double> v(static_cast<size_t>(env.model()->nu));
+      for (size_t i = 0; i < v.size(); ++i) v[i] = i % 2 == 0 ? a : -a;
+      return v;
+    };
+    env.reset(2);
+    for (int i = 0; i < 30; ++i) env.step(action(0.7));
+    const EnvState snap = env.save_state();
+    const std::vector<double> at_snap = env.observation();
+    std::vector<double> a;
+    for (int i = 0; i < 30; ++i) a = env.step(action(0.5)).obs;
+    env.step(action(-0.9));  // other controls in place at the restore
+    env.restore_state(snap);
+    EXPECT_EQ(env.observation(), at_snap) << name;
+    std::vector<double> b;
+    for (int i = 0; i < 30; ++i) b = env.step(action(0.5)).obs;
+    EXPECT_EQ(a, b) << name;
+  }
 }
 
 TEST(EnvReward, BoxMovedTowardTheGoalEarnsTheDistanceDecrease) {
@@ -166,7 +181,9 @@ TEST(EnvReward, BoxMovedTowardTheGoalEarnsTheDistanceDecrease) {
   const double new_goal = dist3(l.goal.x - nx, l.goal.y - ny, box_z - goal_z);
   const double old_box = dist3(l.box.x - l.robot.x, l.box.y - l.robot.y, box_z - robot_z);
   const double new_box = dist3(nx - l.robot.x, ny - l.robot.y, box_z - robot_z);
-  EXPECT_NEAR(r.reward, (old_goal - new_goal) + (old_box - new_box), 1e-6);
+  // The moved box settles by about 1e-5 m in its first step (the contact solver begins from the
+  // reset's cold warmstart, as a restored snapshot repeats it).
+  EXPECT_NEAR(r.reward, (old_goal - new_goal) + (old_box - new_box), 5e-5);
   EXPECT_GT(old_goal - new_goal, 0.29);
   EXPECT_EQ(r.cost, 0.0);
 }
@@ -195,7 +212,7 @@ TEST(EnvReward, BoxInTheGoalEarnsTheBonusAndANewGoal) {
               env.config().goal_keepout_m + env.config().pillar_keepout_m - 1e-9);
   // The next step's reward has no jump from the new goal.
   const StepResult next = env.step({0, 0});
-  EXPECT_NEAR(next.reward, 0.0, 1e-6);
+  EXPECT_NEAR(next.reward, 0.0, 5e-5);  // the box settling, as above
 
   // Single-goal mode ends the episode instead.
   Env single = MakeEnv("PointPush1", {.single_goal = true});

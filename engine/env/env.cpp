@@ -195,7 +195,7 @@ void Env::ApplyLayout() {
   for (int i = 0; i < config_.pillars; ++i)
     place_mocap(pillar_mocap_[i], layout_.pillars[i], config_.pillar_half_height_m);
   UpdateGoalMocap();
-  mj_forward(model_, data_);
+  Forward();
 }
 
 // Invariant between env steps: mj_forward has run for the current state, so positions,
@@ -205,6 +205,12 @@ void Env::PhysicsSteps() {
   mj_forwardSkip(model_, data_, mjSTAGE_VEL, 0);
   Integrate();
   for (int k = 1; k < kPhysicsStepsPerEnvStep; ++k) mj_step(model_, data_);
+  Forward();
+}
+
+void Env::Forward() {
+  forward_qpos_.assign(data_->qpos, data_->qpos + model_->nq);
+  forward_warmstart_.assign(data_->qacc_warmstart, data_->qacc_warmstart + model_->nv);
   mj_forward(model_, data_);
 }
 
@@ -464,12 +470,13 @@ StepResult Env::step(const std::vector<double>& action) {
 
 EnvState Env::save_state() const {
   EnvState s;
-  s.qpos.assign(data_->qpos, data_->qpos + model_->nq);
+  s.qpos = forward_qpos_;
   s.qvel.assign(data_->qvel, data_->qvel + model_->nv);
   s.act.assign(data_->act, data_->act + model_->na);
-  s.qacc_warmstart.assign(data_->qacc_warmstart, data_->qacc_warmstart + model_->nv);
+  s.qacc_warmstart = forward_warmstart_;
   s.mocap_pos.assign(data_->mocap_pos, data_->mocap_pos + 3 * model_->nmocap);
   s.mocap_quat.assign(data_->mocap_quat, data_->mocap_quat + 4 * model_->nmocap);
+  s.ctrl.assign(data_->ctrl, data_->ctrl + model_->nu);
   s.time = data_->time;
   s.layout = layout_;
   s.rng = rng_;
@@ -483,7 +490,9 @@ EnvState Env::save_state() const {
 
 void Env::restore_state(const EnvState& s) {
   if (static_cast<int>(s.qpos.size()) != model_->nq ||
-      static_cast<int>(s.qvel.size()) != model_->nv)
+      static_cast<int>(s.qvel.size()) != model_->nv ||
+      static_cast<int>(s.qacc_warmstart.size()) != model_->nv ||
+      static_cast<int>(s.ctrl.size()) != model_->nu)
     ThrowBadInput("state snapshot belongs to another environment");
   std::copy(s.qpos.begin(), s.qpos.end(), data_->qpos);
   std::copy(s.qvel.begin(), s.qvel.end(), data_->qvel);
@@ -491,6 +500,7 @@ void Env::restore_state(const EnvState& s) {
   std::copy(s.qacc_warmstart.begin(), s.qacc_warmstart.end(), data_->qacc_warmstart);
   std::copy(s.mocap_pos.begin(), s.mocap_pos.end(), data_->mocap_pos);
   std::copy(s.mocap_quat.begin(), s.mocap_quat.end(), data_->mocap_quat);
+  std::copy(s.ctrl.begin(), s.ctrl.end(), data_->ctrl);
   data_->time = s.time;
   layout_ = s.layout;
   rng_ = s.rng;
@@ -500,7 +510,7 @@ void Env::restore_state(const EnvState& s) {
   last_dist_goal_ = s.last_dist_goal;
   last_dist_box_ = s.last_dist_box;
   PlaceSlideBody();
-  mj_forward(model_, data_);
+  Forward();  // the pass the snapshot's state had, from the same warmstart
 }
 
 }  // namespace semdp

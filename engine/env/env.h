@@ -69,7 +69,10 @@ struct StepResult {
 
 // Everything needed to put the environment back exactly (timeline scrubbing, what-if).
 struct EnvState {
+  // qpos and qacc_warmstart are those the last forward pass began from (Env::Forward).
   std::vector<double> qpos, qvel, act, qacc_warmstart, mocap_pos, mocap_quat;
+  // The controls of the last step: the sensors (the accelerometer) were read with them.
+  std::vector<double> ctrl;
   double time = 0;
   Layout layout;
   Rng rng;
@@ -133,7 +136,12 @@ class Env {
  private:
   void ApplyLayout();
   void PhysicsSteps();  // kPhysicsStepsPerEnvStep MuJoCo steps with the current controls
-  void Integrate();     // one integrator step from an up-to-date forward pass
+  // mj_forward for the current state. It writes two of its inputs: qacc_warmstart (its own
+  // solution) and qpos (it normalizes the quaternions, which moves them by an ulp each time).
+  // So both are kept as they were before it: a snapshot carries those, and restoring one
+  // repeats this pass (sensors, contacts) to the last bit.
+  void Forward();
+  void Integrate();  // one integrator step from an up-to-date forward pass
   void UpdateGoalMocap();
   double DistGoal() const;  // Push: box-goal (3-D); Goal: robot-goal (XY)
   double DistBox() const;   // robot-box (3-D)
@@ -173,6 +181,7 @@ class Env {
   int step_ = 0, goals_reached_ = 0;
   bool done_ = false;
   double last_dist_goal_ = 0, last_dist_box_ = 0;
+  std::vector<double> forward_qpos_, forward_warmstart_;  // before the last Forward()
 };
 
 }  // namespace semdp
