@@ -64,10 +64,6 @@ RenderSession::RenderSession(const EnvSpec& spec, const RenderChoice& render,
       renderer_(env_.model(), ui::OffscreenRenderConfig(render.width, render.height, render.camera,
                                                         render.quality)) {
   if (learn::IsBaselineMethod(render.method())) {
-    if (render.ui)
-      ThrowBadInput("--ui: the panels show the planner, and a " + render.method() +
-                    " policy has none (without --ui the heads-up text says it acts on raw "
-                    "actions)");
     raw_ = std::make_unique<learn::RawActionRunner>(&env_, render.policy, *render.policy_header);
   } else {
     if (render.policy_header)
@@ -93,7 +89,11 @@ void RenderSession::Reset(uint64_t seed) {
 }
 
 void RenderSession::Step() {
-  if (raw_) return raw_->Step();
+  if (raw_) {
+    raw_->Step();
+    history_.AppendStep(raw_->episode_reward(), raw_->episode_cost());
+    return;
+  }
   runner_->Step();
   history_.Append(*runner_);
 }
@@ -101,12 +101,8 @@ void RenderSession::Step() {
 ui::OverlayData RenderSession::Overlay() const {
   if (!raw_) return ui::OverlayDataFrom(*runner_, policy_->name());
   // The robot, its LiDAR, its trail and the heads-up text; no plan, no margins.
-  ui::OverlayData d = ui::OverlayDataFromEnv(env_, raw_->name());
-  d.solver_name = "raw actions, no safety layer";
-  d.episode_reward = raw_->episode_reward();
-  d.episode_cost = raw_->episode_cost();
-  d.path_world.assign(raw_->path().begin(), raw_->path().end());
-  return d;
+  return ui::OverlayDataFromRawActions(env_, raw_->name(), raw_->episode_reward(),
+                                       raw_->episode_cost(), raw_->path());
 }
 
 Json RenderSession::FrameRecord(int frame) const {
@@ -126,8 +122,9 @@ void RenderSession::RenderFrame(std::vector<uint8_t>* rgb) {
   renderer_.Render(env_.data(), data, choice_.overlays);
   if (imgui_) {
     ui::OverlaySet shown = choice_.overlays;
-    // --ui is refused for a baseline (the constructor), so the loop is there.
-    ui::PanelData panel_data = ui::PanelDataFromRunner(*runner_, data, history_);
+    ui::PanelData panel_data =
+        raw_ ? ui::PanelDataFromRawActions(env_, raw_->method(), data, history_)
+             : ui::PanelDataFromRunner(*runner_, data, history_);
     panel_data.seed = seed_;
     ui::UseFontScale(layout.font_scale);
     // ImGui lays new windows out over their first frame: the first image is drawn twice.

@@ -39,8 +39,8 @@ struct RenderChoice {
 
 // --size --camera --ui --quality --overlays --policy --seed, with their help.
 std::vector<cli::Option> RenderOptions(const std::string& default_size);
-// For a baseline's checkpoint, planner and loop options are bad input (and --ui, which
-// RenderSession refuses: the panels show the planner).
+// For a baseline's checkpoint, planner and loop options are bad input (with --ui its panels say
+// there is no planner).
 RenderChoice ParseRenderOptions(const cli::Command& cmd);
 // The loop's settings for `choice`: the planner and loop options, and a checkpoint's recorded
 // follower unless --follower names one (UseCheckpointFollower).

@@ -75,4 +75,10 @@ view 1920x1080 PointPush2 --seed 4 --camera follow --size 1920x1080 --frames 12 
 # last finished plan and the view says "planning".
 printf '0 key space\n2 set waypoints 300\n4 set solver ipopt\n' > "$script"
 view 1600x900 PointPush1 --camera top --size 1280x720 --frames 9 --screenshot "$out/viewer_planning.png"
+# The SAC-Lagrangian baseline's 2M actor in the viewer: episode 1013 run at 20 steps a frame to
+# step 300, where it stands in a hazard; no planner, the cost bookmarks on the timeline.
+printf '0 set speed 20\n15 key space\n' > "$script"
+view 1600x900 PointPush1 --seed 1013 --camera follow --size 1280x720 --frames 18 \
+  --policy results/PointPush1-saclag-run-seed0/actor_0002000000.bin \
+  --screenshot "$out/viewer_baseline.png"
 rm -f "$script"

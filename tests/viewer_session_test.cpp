@@ -14,6 +14,7 @@
 #include "engine/core/files.h"
 #include "engine/learn/checkpoint.h"
 #include "engine/learn/learned_follower.h"
+#include "engine/learn/raw_action_runner.h"
 #include "engine/learn/sac_policies.h"
 #include "test_util.h"
 #include "ui/session/input_script.h"
@@ -45,6 +46,11 @@ SessionConfig Config(const std::string& env, uint64_t seed) {
   c.seed = seed;
   c.policy = "scripted";
   return c;
+}
+
+// A SAC-Lagrangian actor kept in the repository (PointPush1, 2e6 env steps).
+std::string kBaseline() {
+  return ProjectRoot() + "/results/PointPush1-saclag-run-seed0/actor_0002000000.bin";
 }
 
 TEST(ViewerKeys, EveryNameParsesBackToItsKey) {
@@ -171,6 +177,101 @@ TEST(ViewerSession, ScrubbingRestoresTheStepAndTheFutureRepeats) {
   EXPECT_EQ(s.runner().episode_reward(), reward30);
   s.ScrubTo(1000000);  // past the end: the last recorded step
   EXPECT_EQ(s.env().step_count(), 30);
+
+  // A trained policy acts on the observation at a high-level step: scrubbed back to one, it
+  // picks the same subgoal again (the accelerometer it reads is restored to the last bit).
+  SessionConfig trained = Config("PointPush1", 11);
+  trained.policy = AssetPath("policies/PointPush1-semdp-9M-seed0.bin");
+  ViewerSession t(trained);
+  t.Key(ViewerKey::kPause);
+  for (int i = 0; i < 4; ++i) t.Key(ViewerKey::kStepHigh);
+  FramesUntil(&t, [&] { return t.env().step_count() == 40; });
+  ASSERT_EQ(t.env().step_count(), 40);
+  const Point2 t40 = t.env().robot_xy();
+  const Vec2 subgoal40 = t.runner().plan().subgoal_world;
+  t.ScrubTo(20);
+  for (int i = 0; i < 2; ++i) t.Key(ViewerKey::kStepHigh);
+  FramesUntil(&t, [&] { return t.env().step_count() == 40; });
+  EXPECT_EQ(t.runner().plan().subgoal_world.x(), subgoal40.x());
+  EXPECT_EQ(t.env().robot_xy().x, t40.x);
+  EXPECT_EQ(t.env().robot_xy().y, t40.y);
+}
+
+// A baseline's checkpoint drives the env on raw actions: the episode a plain RawActionRunner
+// plays with the same seed, scrubbed back and repeated exactly, with no plan, no drag and no
+// comparison; switching to the loop and back starts the episode again; another environment
+// keeps the baseline when it is that environment's.
+TEST(ViewerSession, ABaselineDrivesTheEnvOnRawActionsAndScrubs) {
+  SessionConfig config = Config("PointPush1", 3);
+  config.policy = kBaseline();
+  ViewerSession s(config);
+  ASSERT_NE(s.baseline(), nullptr);
+  EXPECT_EQ(s.baseline()->method(), "sac-lagrangian");
+  EXPECT_EQ(s.policy_label().rfind("sac-lagrangian ", 0), 0u) << s.policy_label();
+  EXPECT_EQ(s.timeline_steps(), 1);
+  EXPECT_FALSE(s.planning());
+  s.Set("speed", "40");
+  FramesUntil(&s, [&] { return s.env().step_count() >= 200; });
+  s.Key(ViewerKey::kPause);
+  ASSERT_EQ(s.env().step_count(), 200);
+
+  Env env(ParseEnvName("PointPush1"));
+  learn::RawActionRunner plain(&env, kBaseline());
+  plain.Reset(3);
+  std::vector<Point2> xy = {env.robot_xy()};
+  for (int i = 0; i < 200; ++i) plain.Step(), xy.push_back(env.robot_xy());
+  EXPECT_EQ(s.env().robot_xy().x, xy[200].x);
+  EXPECT_EQ(s.env().robot_xy().y, xy[200].y);
+  EXPECT_EQ(s.baseline()->episode_reward(), plain.episode_reward());
+  EXPECT_EQ(s.timeline_steps(), 201);
+  ASSERT_EQ(s.history().reward_sum.size(), 200u);
+  EXPECT_EQ(s.history().reward_sum.back(), static_cast<float>(plain.episode_reward()));
+  EXPECT_TRUE(s.history().plan_lambda.empty());
+  const Json line = s.FrameLog();
+  EXPECT_EQ(line.Get("method").AsString(), "sac-lagrangian");
+  EXPECT_EQ(line.Get("plans").AsNumber(), 0);
+  EXPECT_FALSE(line.Has("lambda"));
+
+  s.ScrubTo(50);
+  EXPECT_EQ(s.env().step_count(), 50);
+  EXPECT_EQ(s.env().robot_xy().x, xy[50].x);
+  EXPECT_EQ(s.history().reward_sum.size(), 50u);
+  for (int i = 0; i < 150; ++i) s.Key(ViewerKey::kStepEnv);
+  FramesUntil(&s, [&] { return s.env().step_count() == 200; });
+  EXPECT_EQ(s.env().robot_xy().x, xy[200].x);
+  EXPECT_EQ(s.env().robot_xy().y, xy[200].y);
+  EXPECT_EQ(s.baseline()->episode_reward(), plain.episode_reward());
+
+  // It picks actions, not subgoals: a drag is refused with a message, and there is no plan to
+  // compare.
+  s.BeginDrag(Vec2(0.5, 0.5));
+  EXPECT_FALSE(s.drag().active);
+  EXPECT_NE(s.error().find("picks raw actions, not subgoals"), std::string::npos) << s.error();
+  s.CompareSolvers();
+  EXPECT_EQ(s.comparison().waiting, 0);
+  EXPECT_EQ(s.env().step_count(), 200);
+
+  // The loop again: the episode starts again with a plan; then the baseline, from its start.
+  s.SwitchPolicy("scripted");
+  EXPECT_EQ(s.baseline(), nullptr);
+  EXPECT_EQ(s.env().step_count(), 0);
+  Frame(&s);
+  EXPECT_TRUE(s.runner().has_plan());
+  s.SwitchPolicy(kBaseline());
+  ASSERT_NE(s.baseline(), nullptr);
+  EXPECT_EQ(s.env().step_count(), 0);
+  EXPECT_EQ(s.timeline_steps(), 1);
+  EXPECT_EQ(s.history().reward_sum.size(), 0u);
+
+  // The same environment again keeps it; another takes the scripted subgoals.
+  s.AdoptEnv(s.PrepareEnv("PointPush1"));
+  ASSERT_NE(s.baseline(), nullptr);
+  EXPECT_EQ(&s.baseline()->env(), &s.env());
+  s.AdoptEnv(s.PrepareEnv("PointGoal1"));
+  EXPECT_EQ(s.baseline(), nullptr);
+  EXPECT_EQ(s.policy_name(), "scripted");
+  Frame(&s);
+  EXPECT_TRUE(s.runner().has_plan());
 }
 
 TEST(ViewerSession, ControlsChangeTheNextPlanAndBadValuesChangeNothing) {
@@ -285,20 +386,18 @@ TEST(ViewerSession, APickedPolicyBringsItsRecordedFollowerUnlessTheUserChoseOne)
   Frame(&s);
   EXPECT_EQ(s.runner().follower_name(), analytic);
 
-  // A baseline's checkpoint picks no subgoals: refused with a pointer to what shows it, and the
-  // session keeps its policy.
-  const std::string baseline =
-      ProjectRoot() + "/results/PointPush1-saclag-run-seed0/actor_0002000000.bin";
+  // A baseline of another environment is refused, and the session keeps its policy.
   try {
-    s.SwitchPolicy(baseline);
-    ADD_FAILURE() << "a baseline was taken";
+    s.SwitchPolicy(kBaseline());
+    ADD_FAILURE() << "a PointPush1 baseline was taken on CarPush2";
   } catch (const Error& e) {
     EXPECT_EQ(e.kind(), ErrorKind::kBadInput);
-    EXPECT_NE(std::string(e.what()).find("sac-lagrangian policy on raw actions: the viewer"),
+    EXPECT_NE(std::string(e.what()).find("was trained on PointPush1, not CarPush2"),
               std::string::npos)
         << e.what();
   }
   EXPECT_EQ(s.policy_name(), std::filesystem::weakly_canonical(push).string());
+  EXPECT_EQ(s.baseline(), nullptr);
 
   SessionConfig pinned = Config("CarPush2", 1000);
   pinned.loop.follower_path = recorded(plain).found;

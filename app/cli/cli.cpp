@@ -105,6 +105,12 @@ std::string Command::Help() const {
   return h.str();
 }
 
+bool Command::Defines(const std::string& name) const {
+  for (const Option& o : options_)
+    if (o.name == name) return true;
+  return false;
+}
+
 bool Command::Has(const std::string& name) const {
   Find(name);
   return values_.count(name) > 0;

@@ -27,6 +27,7 @@ class Command {
 
   const std::string& Positional(size_t i) const { return positional_values_.at(i); }
   bool Has(const std::string& name) const;
+  bool Defines(const std::string& name) const;     // the command has an option of this name
   std::string Get(const std::string& name) const;  // value or declared default
   // Integers within [min_value, max_value]; outside it is a bad-input error that names both.
   int GetInt(const std::string& name, int min_value, int max_value = 2147483647) const;

@@ -81,7 +81,7 @@ void RefusePlannerOptions(const cli::Command& cmd, const std::string& what) {
   std::vector<cli::Option> options = PlannerOptions();
   for (const cli::Option& o : LoopOptions()) options.push_back(o);
   for (const cli::Option& o : options)
-    if (cmd.Has(o.name))
+    if (cmd.Defines(o.name) && cmd.Has(o.name))
       ThrowBadInput("--" + o.name + ": " + what +
                     " acts on raw actions, with no planner or follower to set");
 }

@@ -25,9 +25,9 @@ LoopSettings ParsePlannerOptions(const cli::Command& cmd);
 std::vector<cli::Option> LoopOptions();
 void ParseLoopOptions(const cli::Command& cmd, LoopSettings* loop);
 
-// A baseline (sac, sac-lagrangian) acts on raw actions, so a planner or loop option would
-// change nothing: throws semdp::Error (bad input) naming the first one given, "--eps: `what`
-// acts on raw actions, with no planner or follower to set".
+// A baseline (sac, sac-lagrangian) acts on raw actions, so a planner or loop option (of those
+// `cmd` has) would change nothing: throws semdp::Error (bad input) naming the first one given,
+// "--eps: `what` acts on raw actions, with no planner or follower to set".
 void RefusePlannerOptions(const cli::Command& cmd, const std::string& what);
 
 // A high-level checkpoint trained with a learned follower records it (extra.follower): with no

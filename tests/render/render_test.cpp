@@ -371,16 +371,33 @@ TEST(RecordCommand, ABaselineIsRecordedOnRawActionsAsEvalRunsIt) {
                                       " --steps 20 --size 64x48 --out " + dir + "/s.png");
   ASSERT_EQ(shot.exit_code, 0) << shot.err;
   EXPECT_TRUE(std::filesystem::exists(dir + "/s.png"));
+  // With --ui the panels say there is no planner: the right column holds one paragraph where
+  // the loop's has the plan, its rounds and its constraint matrix.
+  const std::string ui_size = " --ui --steps 20 --size 640x360 --out ";
   const auto panels =
-      testing::RunSemdp("screenshot PointGoal1" + policy + " --ui --out " + dir + "/ui.png");
-  EXPECT_EQ(panels.exit_code, 2);
-  EXPECT_NE(panels.err.find("--ui: the panels show the planner"), std::string::npos) << panels.err;
+      testing::RunSemdp("screenshot PointGoal1" + policy + ui_size + dir + "/ui.png");
+  ASSERT_EQ(panels.exit_code, 0) << panels.err;
+  ASSERT_EQ(testing::RunSemdp("screenshot PointGoal1" + ui_size + dir + "/loop.png").exit_code, 0);
+  // Pixels that are not the docks' background in the right column's outer part.
+  const auto ink = [](const std::string& png) {
+    int w = 0, h = 0;
+    const std::vector<uint8_t> rgb = ReadPng(png, &w, &h);
+    int n = 0;
+    for (int y = 0; y < h; ++y)
+      for (int x = w - w / 6; x < w; ++x) {
+        const uint8_t* p = &rgb[3 * (static_cast<size_t>(y) * w + x)];
+        n += !(p[0] == 23 && p[1] == 23 && p[2] == 28);
+      }
+    return n;
+  };
+  const int baseline_ink = ink(dir + "/ui.png"), loop_ink = ink(dir + "/loop.png");
+  EXPECT_GT(baseline_ink, 0);
+  EXPECT_LT(baseline_ink, loop_ink / 2) << baseline_ink << " against " << loop_ink;
   const auto eps = testing::RunSemdp("record PointGoal1" + policy + " --frames 5 --eps 0.3 --out " +
                                      dir + "/eps.mp4");
   EXPECT_EQ(eps.exit_code, 2);
   EXPECT_NE(eps.err.find("--eps: a sac policy acts on raw actions"), std::string::npos) << eps.err;
-  EXPECT_FALSE(std::filesystem::exists(dir + "/ui.png") ||
-               std::filesystem::exists(dir + "/eps.mp4"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/eps.mp4"));
   std::filesystem::remove_all(dir);
 }
 

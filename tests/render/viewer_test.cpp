@@ -2,7 +2,7 @@
 // under the pointer in the docked layout's view (checked against the top camera's geometry and
 // the layout's sizes worked out by hand), with the columns shown or hidden, and replans;
 // a what-if preview while paused leaves the simulation alone until committed; an eps' slider
-// change changes the plan's clearance.
+// change changes the plan's clearance; a baseline's checkpoint runs eval's episode.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -229,6 +229,36 @@ TEST(Viewer, SlowPlansRunBesideTheFramesAndHonourTheTimeLimit) {
   EXPECT_EQ(limited.back().Get("solver").AsString(), "ipopt");
   EXPECT_EQ(limited.back().Get("plan_stopped").AsString(), "time limit");
   EXPECT_FALSE(limited.back().Get("planning").AsBool());
+}
+
+// A baseline's checkpoint in the window: its actor drives the robot on raw actions, and the
+// episode is eval's episode of the same seed (its reward to the last bit), with no plan; the
+// planner's and follower's options are refused for it.
+TEST(Viewer, ABaselineRunsTheEpisodeEvalRuns) {
+  const std::string baseline =
+      ProjectRoot() + "/results/PointPush1-saclag-run-seed0/actor_0002000000.bin";
+  const std::vector<Json> log =
+      RunViewer("PointPush1", "0 set speed 20\n", 51, "--seed 1013 --policy " + baseline);
+  const Json* end = nullptr;  // the frame at the episode's last step
+  for (const Json& line : log) {
+    EXPECT_EQ(line.Get("method").AsString(), "sac-lagrangian");
+    EXPECT_EQ(line.Get("plans").AsNumber(), 0);
+    EXPECT_FALSE(line.Has("lambda"));
+    if (line.Get("sim_step").AsNumber() == 1000) end = &line;
+  }
+  ASSERT_NE(end, nullptr) << "the episode did not reach step 1000 in 51 frames";
+  const auto eval = testing::RunSemdp("eval PointPush1 --policy " + baseline +
+                                      " --seed 1013 --episodes 1 --json");
+  ASSERT_EQ(eval.exit_code, 0) << eval.err;
+  EXPECT_EQ(end->Get("episode_reward").AsNumber(),
+            Json::Parse(eval.out).Get("rewards")[0].AsNumber());
+  const auto refused =
+      testing::RunShell("xvfb-run -a " + std::string(SEMDP_VIEWER) +
+                        " PointPush1 --fresh --frames 2 --follower x --policy " + baseline);
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("--follower: a sac-lagrangian policy acts on raw actions"),
+            std::string::npos)
+      << refused.err;
 }
 
 TEST(Viewer, BadScriptIsAClearError) {

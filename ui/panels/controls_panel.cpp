@@ -105,7 +105,9 @@ void PolicySection(const PanelData& d, PanelRequests* out) {
   }
   if (!d.interactive) return;
   ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
-  ImGui::TextWrapped("or left-drag on the floor: the mouse picks");
+  ImGui::TextWrapped(d.raw_actions_method.empty()
+                         ? "or left-drag on the floor: the mouse picks"
+                         : "a baseline picks raw actions, not subgoals: nothing to drag");
   ImGui::PopStyleColor();
 }
 
@@ -181,8 +183,12 @@ void DrawControls(const PanelData& d, OverlaySet* overlays, PanelState* state, P
   if (ImGui::CollapsingHeader("Subgoal policy", open)) PolicySection(d, out);
   LoopSettings edited = d.settings;
   bool changed = false;
-  if (ImGui::CollapsingHeader("Planner settings", open)) changed |= PlannerSection(d, &edited, out);
-  if (ImGui::CollapsingHeader("Follower")) changed |= FollowerSection(d, &edited, state);
+  // A baseline has no planner or follower: their settings wait for an SE-MDP policy.
+  if (d.raw_actions_method.empty()) {
+    if (ImGui::CollapsingHeader("Planner settings", open))
+      changed |= PlannerSection(d, &edited, out);
+    if (ImGui::CollapsingHeader("Follower")) changed |= FollowerSection(d, &edited, state);
+  }
   if (ImGui::CollapsingHeader("Overlays", open)) OverlaySection(overlays);
   ImGui::PopItemWidth();
   if (changed) {

@@ -57,10 +57,18 @@ void DrawDockedPanels(const PanelData& d, const DockLayout& layout, OverlaySet* 
     const ImVec2 size = BeginDock("##planner", layout.right);
     if (size.x != layout.right.w) state->dock.right_w_px = size.x;
     const ImGuiTreeNodeFlags open = ImGuiTreeNodeFlags_DefaultOpen;
-    if (ImGui::CollapsingHeader("Planner", open)) DrawPlannerSection(d);
-    if (ImGui::CollapsingHeader("Lambda rounds", open)) DrawLambdaRounds(d, out);
-    if (ImGui::CollapsingHeader("Constraints", open)) DrawConstraints(d, out);
-    if (ImGui::CollapsingHeader("Solver comparison", open)) DrawSolverComparison(d, out);
+    if (!d.raw_actions_method.empty()) {
+      if (ImGui::CollapsingHeader("Planner", open))
+        ImGui::TextWrapped(
+            "none: a %s policy acts on the env's raw actions, with no subgoal, plan, lambda or "
+            "follower (no safety layer). Pick an SE-MDP policy to plan.",
+            d.raw_actions_method.c_str());
+    } else {
+      if (ImGui::CollapsingHeader("Planner", open)) DrawPlannerSection(d);
+      if (ImGui::CollapsingHeader("Lambda rounds", open)) DrawLambdaRounds(d, out);
+      if (ImGui::CollapsingHeader("Constraints", open)) DrawConstraints(d, out);
+      if (ImGui::CollapsingHeader("Solver comparison", open)) DrawSolverComparison(d, out);
+    }
     ImGui::End();
   }
   if (layout.bottom_shown) {

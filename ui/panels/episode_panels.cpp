@@ -5,14 +5,17 @@
 #include <algorithm>
 #include <cfloat>
 #include <cstdio>
+#include <span>
 
 namespace semdp::ui {
 
 void DrawTimeline(const PanelData& d, PanelRequests* out) {
   const int n = d.timeline_steps;
   const OverlayData* f = d.frame;
-  ImGui::Text("step %d  reward %.2f  cost %.0f  plans %d", d.current_step,
-              f ? f->episode_reward : 0.0, f ? f->episode_cost : 0.0, d.plans);
+  const bool loop = d.raw_actions_method.empty();  // a baseline makes no plans
+  ImGui::Text(
+      loop ? "step %d  reward %.2f  cost %.0f  plans %d" : "step %d  reward %.2f  cost %.0f",
+      d.current_step, f ? f->episode_reward : 0.0, f ? f->episode_cost : 0.0, d.plans);
   if (n == 0) return;
   ImGui::SameLine();
   ImGui::SetNextItemWidth(-FLT_MIN);
@@ -20,7 +23,8 @@ void DrawTimeline(const PanelData& d, PanelRequests* out) {
   if (ImGui::SliderInt("##step", &t, 0, n - 1, "scrub: step %d")) out->scrub_to = t;
   // Bookmarks: the previous and the next step with each mark.
   if (d.marks == nullptr) return;
-  for (int kind = 0; kind < kTimelineMarkCount; ++kind) {
+  static_assert(static_cast<int>(TimelineMark::kCost) == 0);
+  for (int kind = 0; kind < (loop ? kTimelineMarkCount : 1); ++kind) {
     const std::vector<int>& m = (*d.marks)[kind];
     int prev = -1, next = -1;
     for (int s : m) {
@@ -61,8 +65,10 @@ void DrawEpisodePlots(const PanelData& d) {
       std::max(avail - ImGui::GetTextLineHeightWithSpacing() - 2 * ImGui::GetStyle().CellPadding.y -
                    ImGui::GetStyle().ItemSpacing.y - 4,
                2 * ImGui::GetFontSize());
-  if (!ImGui::BeginTable("plots", 5, ImGuiTableFlags_SizingStretchSame)) return;
-  for (const Series& s : series) {
+  // A baseline has the first two only (the others are per plan).
+  const int shown = d.raw_actions_method.empty() ? 5 : 2;
+  if (!ImGui::BeginTable("plots", shown, ImGuiTableFlags_SizingStretchSame)) return;
+  for (const Series& s : std::span(series, shown)) {
     ImGui::TableNextColumn();
     char head[64];
     std::snprintf(head, sizeof(head), "%s  ", s.name);

@@ -22,4 +22,18 @@ PanelData PanelDataFromRunner(const SemdpRunner& runner, const OverlayData& fram
   return d;
 }
 
+PanelData PanelDataFromRawActions(const Env& env, const std::string& method,
+                                  const OverlayData& frame, const EpisodeHistory& history) {
+  PanelData d;
+  d.frame = &frame;
+  d.history = &history;
+  d.raw_actions_method = method;
+  d.robot = env.spec().robot;
+  d.follower_name = "none";
+  d.policy_name = frame.policy_name;
+  d.current_step = env.step_count();
+  d.timeline_steps = d.current_step + 1;
+  return d;
+}
+
 }  // namespace semdp::ui

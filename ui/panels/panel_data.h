@@ -21,6 +21,9 @@ namespace semdp::ui {
 struct PanelData {
   // The scene's record of this frame: env, policy, follower, step, reward, cost.
   const OverlayData* frame = nullptr;
+  // A baseline's method (sac, sac-lagrangian) when its actor drives the env on raw actions:
+  // no planner or follower to show or set. Empty: the SE-MDP loop.
+  std::string raw_actions_method;
   const EpisodeHistory* history = nullptr;
   LoopSettings settings;
   Robot robot = Robot::kPoint;  // which follower gains apply
@@ -75,5 +78,8 @@ struct PanelState {
 // `frame` and `history` must outlive the returned record.
 PanelData PanelDataFromRunner(const SemdpRunner& runner, const OverlayData& frame,
                               const EpisodeHistory& history);
+// The same for a baseline's actor (`method`) on `env`'s raw actions: no plan, no follower.
+PanelData PanelDataFromRawActions(const Env& env, const std::string& method,
+                                  const OverlayData& frame, const EpisodeHistory& history);
 
 }  // namespace semdp::ui

@@ -35,6 +35,17 @@ OverlayData OverlayDataFromEnv(const Env& env, const std::string& policy_name) {
   return d;
 }
 
+OverlayData OverlayDataFromRawActions(const Env& env, const std::string& policy_name,
+                                      double episode_reward, double episode_cost,
+                                      const std::deque<Vec2>& path) {
+  OverlayData d = OverlayDataFromEnv(env, policy_name);
+  d.solver_name = "raw actions, no safety layer";
+  d.episode_reward = episode_reward;
+  d.episode_cost = episode_cost;
+  d.path_world.assign(path.begin(), path.end());
+  return d;
+}
+
 OverlayData OverlayDataFrom(const SemdpRunner& runner, const std::string& policy_name) {
   const Env& env = runner.env();
   OverlayData d = OverlayDataFromEnv(env, policy_name);

@@ -2,6 +2,7 @@
 // world coordinates. The renderer never reaches into the engine beyond this record.
 #pragma once
 #include <array>
+#include <deque>
 #include <string>
 #include <vector>
 
@@ -64,5 +65,10 @@ std::vector<Vec2> EgoPathToWorld(const PlanProblem& problem, const std::vector<V
 OverlayData OverlayDataFrom(const SemdpRunner& runner, const std::string& policy_name);
 // An environment without the loop (no plan, no follower): the robot, its LiDAR and the HUD.
 OverlayData OverlayDataFromEnv(const Env& env, const std::string& policy_name);
+// A baseline's actor on the env's raw actions: the same, with its episode's reward, cost and
+// the robot's trail.
+OverlayData OverlayDataFromRawActions(const Env& env, const std::string& policy_name,
+                                      double episode_reward, double episode_cost,
+                                      const std::deque<Vec2>& path);
 
 }  // namespace semdp::ui

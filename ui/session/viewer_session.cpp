@@ -111,7 +111,7 @@ void ViewerSession::CancelPlan() {
 }
 
 void ViewerSession::CompareSolvers() {
-  if (!runner_->has_plan()) return;
+  if (raw_ || !runner_->has_plan()) return;
   // The frozen current state, both backends, the same problem, both from a cold start.
   PlannerSettings ps = loop_.planner;
   ps.init = InitMode::kCold;
@@ -137,12 +137,18 @@ void ViewerSession::PollComparison() {
 
 void ViewerSession::ResetEpisode() {
   DropPlan();
-  runner_->Reset(seed_);
   history_.Clear();
   drag_ = SubgoalDrag();
   mouse_policy_->has_target = false;
   timeline_.Clear();
+  raw_timeline_.Clear();
   queued_steps_ = 0;
+  if (raw_) {
+    raw_->Reset(seed_);
+    raw_timeline_.Record(*raw_);
+    return;
+  }
+  runner_->Reset(seed_);
   timeline_.Record(*runner_);
   RequestPlan(true);  // the first plan, shown before the robot moves
 }
@@ -155,17 +161,26 @@ void ViewerSession::SetSeed(uint64_t seed) {
 void ViewerSession::SwitchPolicy(const std::string& name) {
   // Built first and swapped in only when complete: a bad name or file changes nothing.
   std::unique_ptr<SubgoalPolicy> made;
+  std::unique_ptr<learn::RawActionRunner> raw;
   std::optional<Json> header;  // a checkpoint's, read once
   if (!IsBuiltinPolicy(name) && std::filesystem::is_regular_file(name)) {
     header = learn::ReadCheckpointHeader(name);
-    const std::string method = header->Get("method").AsString();
-    if (learn::IsBaselineMethod(method))
-      ThrowBadInput(name + " is a " + method +
-                    " policy on raw actions: the viewer shows the SE-MDP loop; semdp record "
-                    "and semdp screenshot show a baseline");
-    made = std::make_unique<learn::CheckpointSubgoalPolicy>(name, *header, env_->name());
+    if (learn::IsBaselineMethod(header->Get("method").AsString()))
+      raw = std::make_unique<learn::RawActionRunner>(env_.get(), name, *header);
+    else
+      made = std::make_unique<learn::CheckpointSubgoalPolicy>(name, *header, env_->name());
   } else if (name != "mouse") {
     made = learn::MakeAnySubgoalPolicy(name, seed_, env_->name());
+  }
+  const bool had = runner_ != nullptr, was_baseline = raw_ != nullptr;
+  if (raw) {
+    // The loop stays (unstepped, with its settings) for the next SE-MDP policy.
+    if (!had) runner_ = std::make_unique<SemdpRunner>(env_.get(), mouse_policy_.get(), loop_);
+    DropPlan();
+    raw_ = std::move(raw);
+    AdoptPolicyName(name);
+    if (had) ResetEpisode();
+    return;
   }
   // A trained policy acts as it was trained: with its recorded follower, unless the user chose
   // one.
@@ -174,13 +189,16 @@ void ViewerSession::SwitchPolicy(const std::string& name) {
     loop.follower_path = FollowerForPolicy(name, header ? &*header : nullptr, loop_.follower_path);
   auto runner =
       std::make_unique<SemdpRunner>(env_.get(), made ? made.get() : mouse_policy_.get(), loop);
-  const bool had = runner_ != nullptr;
   DropPlan();
   runner_ = std::move(runner);  // the old runner goes first: it points at the old policy
+  raw_.reset();
   loop_ = std::move(loop);
   if (made) policy_ = std::move(made);
   AdoptPolicyName(name);
-  if (had) RequestPlan(true);
+  if (had && was_baseline)
+    ResetEpisode();
+  else if (had)
+    RequestPlan(true);
 }
 
 void ViewerSession::AdoptPolicyName(const std::string& name) {
@@ -203,6 +221,7 @@ void ViewerSession::AdoptPolicyName(const std::string& name) {
 }
 
 std::string ViewerSession::policy_label() const {
+  if (raw_) return raw_->name();
   return checkpoint_.empty() || policy_name_ != checkpoint_ ? policy_name_ : policy_->name();
 }
 
@@ -212,7 +231,14 @@ ViewerSession::PreparedEnv ViewerSession::PrepareEnv(const std::string& name) co
   PreparedEnv p;
   p.env = std::make_unique<Env>(spec);
   p.policy_name = policy_name_;
-  if (p.policy_name != "mouse") {
+  if (raw_) {
+    try {  // the baseline again, if it is this environment's
+      p.raw = std::make_unique<learn::RawActionRunner>(p.env.get(), p.policy_name);
+    } catch (const Error&) {
+      p.policy_name = "scripted";
+    }
+  }
+  if (p.policy_name != "mouse" && !p.raw) {
     try {
       p.policy = learn::MakeAnySubgoalPolicy(p.policy_name, seed_, spec.Name());
     } catch (const Error&) {  // a checkpoint trained for another environment
@@ -229,6 +255,7 @@ ViewerSession::PreparedEnv ViewerSession::PrepareEnv(const std::string& name) co
 void ViewerSession::AdoptEnv(PreparedEnv p) {
   DropPlan();
   runner_ = std::move(p.runner);  // the old runner first: it points at the old env and policy
+  raw_ = std::move(p.raw);
   if (p.policy) policy_ = std::move(p.policy);
   env_ = std::move(p.env);
   AdoptPolicyName(p.policy_name);
@@ -247,6 +274,11 @@ void ViewerSession::SetSubgoal(const Vec2& world) {
 }
 
 void ViewerSession::BeginDrag(const Vec2& world) {
+  if (raw_) {
+    error_ =
+        "a " + raw_->method() + " policy picks raw actions, not subgoals: pick another to drag";
+    return;
+  }
   drag_.active = true;
   drag_.preview = paused_;
   drag_.had_plan = runner_->has_plan();
@@ -303,7 +335,7 @@ void ViewerSession::SetLoop(const LoopSettings& loop) {
   runner_->set_settings(next);  // throws for a bad follower: nothing changed
   if (next.follower_path != loop_.follower_path) follower_pinned_ = true;
   loop_ = std::move(next);
-  if (runner_->has_plan() || pending_id_ != 0) RequestPlan(false);
+  if (!raw_ && (runner_->has_plan() || pending_id_ != 0)) RequestPlan(false);
 }
 
 void ViewerSession::Set(const std::string& name, const std::string& value) {
@@ -361,7 +393,7 @@ void ViewerSession::Update(bool advance) {
       ResetEpisode();
       break;
     }
-    if (runner_->NeedsPlan()) {
+    if (!raw_ && runner_->NeedsPlan()) {
       RequestPlan(true, false);
       PollPlan();  // an lm plan is often done at once: no frame lost
       if (pending_id_ != 0) break;
@@ -373,18 +405,27 @@ void ViewerSession::Update(bool advance) {
 }
 
 void ViewerSession::StepOnce() {
+  if (raw_) {
+    raw_->Step();
+    history_.AppendStep(raw_->episode_reward(), raw_->episode_cost());
+    raw_timeline_.Record(*raw_);
+    return;
+  }
   runner_->Step();
   history_.Append(*runner_);
   timeline_.Record(*runner_);
 }
 
 void ViewerSession::ScrubTo(int step) {
-  if (timeline_.empty()) return;
-  step = std::clamp(step, 0, timeline_.size() - 1);
+  if (timeline_steps() == 0) return;
+  step = std::clamp(step, 0, timeline_steps() - 1);
   paused_ = true;
   DropPlan();
   queued_steps_ = 0;
-  runner_->Restore(timeline_.at(step));
+  if (raw_)
+    raw_->Restore(raw_timeline_.at(step));
+  else
+    runner_->Restore(timeline_.at(step));
   history_.TruncateSteps(static_cast<size_t>(step));
 }
 
@@ -393,7 +434,8 @@ Json ViewerSession::FrameLog() const {
   j.Set("sim_step", env_->step_count())
       .Set("paused", paused_ || drag_.preview)
       .Set("planning", pending_id_ != 0);
-  if (runner_->has_plan()) {
+  if (raw_) j.Set("method", raw_->method());
+  if (!raw_ && runner_->has_plan()) {
     const PlanResult& p = runner_->plan();
     j.Set("subgoal_world", Json(std::vector<double>{p.subgoal_world.x(), p.subgoal_world.y()}))
         .Set("eps", runner_->problem().eps_m)
@@ -404,10 +446,10 @@ Json ViewerSession::FrameLog() const {
         .Set("plan_ms", p.trace.ms_total)
         .Set("plan_stopped", p.trace.stopped);
   }
-  j.Set("plans", runner_->plans());
+  j.Set("plans", raw_ ? 0 : runner_->plans());
   const Point2 r = env_->robot_xy();
   j.Set("robot_xy", Json(std::vector<double>{r.x, r.y}))
-      .Set("episode_reward", runner_->episode_reward());
+      .Set("episode_reward", raw_ ? raw_->episode_reward() : runner_->episode_reward());
   if (mouse_policy_->has_target)
     j.Set("mouse_target",
           Json(std::vector<double>{mouse_policy_->target.x(), mouse_policy_->target.y()}));

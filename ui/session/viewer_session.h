@@ -1,8 +1,8 @@
-// The viewer's session without a window: the SE-MDP loop, run / pause / step, the subgoal
-// drag and its what-if preview, the episode timeline, the settings, plans on a worker thread
-// and the solver comparison. No GL, GLFW or ImGui: the window (ui/viewer) turns pointer
-// pixels into floor points and keys into ViewerKey, and draws what this holds; the unit tests
-// drive it directly.
+// The viewer's session without a window: the SE-MDP loop (or a baseline's actor on raw
+// actions), run / pause / step, the subgoal drag and its what-if preview, the episode timeline,
+// the settings, plans on a worker thread and the solver comparison. No GL, GLFW or ImGui: the
+// window (ui/viewer) turns pointer pixels into floor points and keys into ViewerKey, and draws what
+// this holds; the unit tests drive it directly.
 #pragma once
 #include <memory>
 #include <optional>
@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "engine/core/json.h"
+#include "engine/learn/raw_action_runner.h"
+#include "engine/learn/raw_action_timeline.h"
 #include "engine/loop/episode_history.h"
 #include "engine/loop/episode_timeline.h"
 #include "engine/loop/semdp_runner.h"
@@ -25,7 +27,7 @@ constexpr double kViewerPlanTimeLimitS = 2.0;
 struct SessionConfig {
   std::string env = "PointPush1";
   uint64_t seed = 0;
-  std::string policy = "scripted";  // mouse | scripted | random | a checkpoint
+  std::string policy = "scripted";  // mouse | scripted | random | a checkpoint (or a baseline's)
   LoopSettings loop;                // its load_follower is set by the session
   // loop.follower_path was chosen by the user (--follower): a checkpoint's recorded follower
   // does not replace it. Editing the follower in the panel pins it too.
@@ -69,6 +71,9 @@ class ViewerSession {
   void DragTo(const Vec2& world);
   void EndDrag();
   void SetSeed(uint64_t seed);  // and a new episode
+  // Another subgoal policy goes on from the current state. A baseline's checkpoint (sac,
+  // sac-lagrangian) drives the env on raw actions instead, with no planner; switching between
+  // it and the loop starts the episode again (their states differ).
   void SwitchPolicy(const std::string& name);
   void ScrubTo(int step);  // show (and continue from) a recorded step; pauses
   void ResetEpisode();
@@ -81,7 +86,8 @@ class ViewerSession {
     std::unique_ptr<Env> env;
     std::unique_ptr<SubgoalPolicy> policy;  // null: the mouse
     std::string policy_name;
-    std::unique_ptr<SemdpRunner> runner;  // on env and policy (last: destroyed first)
+    std::unique_ptr<learn::RawActionRunner> raw;  // the baseline on env, if one is picked
+    std::unique_ptr<SemdpRunner> runner;          // on env and policy (last: destroyed first)
   };
   // Throws semdp::Error and changes nothing when `name` cannot be built.
   PreparedEnv PrepareEnv(const std::string& name) const;
@@ -94,10 +100,18 @@ class ViewerSession {
 
   // ---- reading ----
   const Env& env() const { return *env_; }
+  // The loop; while a baseline drives the env it waits (unstepped) for an SE-MDP policy.
   const SemdpRunner& runner() const { return *runner_; }
+  // The baseline's actor driving the env on raw actions; null while the loop does.
+  const learn::RawActionRunner* baseline() const { return raw_.get(); }
   const LoopSettings& loop() const { return loop_; }
   const EpisodeHistory& history() const { return history_; }
-  const EpisodeTimeline& timeline() const { return timeline_; }
+  const EpisodeTimeline& timeline() const { return timeline_; }  // the loop's
+  // The steps recorded and the bookmarks of the episode, whichever drives it.
+  int timeline_steps() const { return raw_ ? raw_timeline_.size() : timeline_.size(); }
+  const TimelineMarks& timeline_marks() const {
+    return raw_ ? raw_timeline_.marks() : timeline_.marks();
+  }
   const SolverComparison& comparison() const { return compare_; }
   const SubgoalDrag& drag() const { return drag_; }
   bool paused() const { return paused_; }
@@ -138,6 +152,7 @@ class ViewerSession {
   std::unique_ptr<SubgoalPolicy> policy_;
   std::unique_ptr<MousePolicy> mouse_policy_;
   std::unique_ptr<SemdpRunner> runner_;
+  std::unique_ptr<learn::RawActionRunner> raw_;  // a baseline's actor, on env_
   LoopSettings loop_;
   bool follower_pinned_ = false;  // SessionConfig::follower_pinned, or set by a panel edit
   std::string policy_name_;
@@ -147,6 +162,7 @@ class ViewerSession {
   std::vector<std::string> shipped_policies_;  // assets/policies/*.bin
   EpisodeHistory history_;
   EpisodeTimeline timeline_;
+  learn::RawActionTimeline raw_timeline_;  // the baseline's episode
   SubgoalDrag drag_;
   bool paused_ = false;
   int speed_ = 1;  // env steps per frame

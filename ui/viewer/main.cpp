@@ -93,7 +93,9 @@ int Run(int argc, char** argv) {
   std::vector<cli::Option> options = {
       {"seed", "S", "reset seed", "0"},
       {"policy", "NAME|PATH",
-       "who picks subgoals: mouse|scripted|random or a train checkpoint (default: last used)", ""},
+       "who picks subgoals: mouse|scripted|random or a train checkpoint (a baseline's acts on "
+       "raw actions; default: last used)",
+       ""},
       {"size", "WxH", "window size, each side 16..8192 (default: last used, else 1280x720)", ""},
       {"script", "FILE", "replay timed input events (format in the README)", ""},
       {"frames", "N", "quit after N frames (1..1000000)", ""},
@@ -106,7 +108,8 @@ int Run(int argc, char** argv) {
   cli::Command cmd(
       "view",
       "The interactive viewer and planning debugger: the SE-MDP loop live, every overlay,\n"
-      "the planner's panels. Left-drag on the floor sets the subgoal; F1 lists the keys.",
+      "the planner's panels (or a baseline's actor on raw actions). Left-drag on the floor\n"
+      "sets the subgoal; F1 lists the keys.",
       {"ENV"}, options);
   if (!cmd.Parse(std::vector<std::string>(argv + 1, argv + argc))) return 0;
   ui::ViewerConfig config;
@@ -120,6 +123,8 @@ int Run(int argc, char** argv) {
   if (std::filesystem::is_regular_file(settings.policy)) {
     header = learn::ReadCheckpointHeader(settings.policy);
     app::NoteOtherPhysics(settings.policy, *header);
+    const std::string method = learn::PolicyMethodOf(&*header);
+    if (learn::IsBaselineMethod(method)) app::RefusePlannerOptions(cmd, "a " + method + " policy");
   }
   if (cmd.Has("camera")) settings.camera = cmd.Get("camera");
   config.quality = cmd.Has("quality");

@@ -218,6 +218,13 @@ void ViewerApp::SwitchEnv(const std::string& name) {
 
 void ViewerApp::Render() {
   LayOut();
+  if (const learn::RawActionRunner* raw = session_.baseline()) {
+    // A baseline: the robot, its LiDAR, its trail and the heads-up text; no plan to draw.
+    frame_data_ = OverlayDataFromRawActions(session_.env(), raw->name(), raw->episode_reward(),
+                                            raw->episode_cost(), raw->path());
+    renderer_->Render(session_.env().data(), frame_data_, overlays_);
+    return;
+  }
   const SemdpRunner& runner = session_.runner();
   OverlayData d = OverlayDataFrom(runner, session_.policy_label());
   if (runner.has_plan()) {
@@ -251,8 +258,10 @@ void ViewerApp::Render() {
 }
 
 void ViewerApp::BuildGui() {
-  const SemdpRunner& runner = session_.runner();
-  PanelData d = PanelDataFromRunner(runner, frame_data_, session_.history());
+  const learn::RawActionRunner* raw = session_.baseline();
+  PanelData d =
+      raw ? PanelDataFromRawActions(session_.env(), raw->method(), frame_data_, session_.history())
+          : PanelDataFromRunner(session_.runner(), frame_data_, session_.history());
   d.settings = session_.loop();
   d.interactive = true;
   d.paused = session_.paused();
@@ -268,8 +277,8 @@ void ViewerApp::BuildGui() {
   d.error = session_.error();
   d.selected_round = session_.selected_round();
   d.selected_iterate = session_.selected_iterate();
-  d.timeline_steps = session_.timeline().size();
-  d.marks = &session_.timeline().marks();
+  d.timeline_steps = session_.timeline_steps();
+  d.marks = &session_.timeline_marks();
   const SolverComparison& cmp = session_.comparison();
   if (cmp.valid) {
     d.compare_lm = &cmp.lm;
