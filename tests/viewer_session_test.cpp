@@ -107,6 +107,7 @@ TEST(ViewerSession, StepsWhilePausedFollowTheSameEpisodeAsThePlainLoop) {
   EXPECT_EQ(env.robot_xy().y, s.env().robot_xy().y);
   EXPECT_EQ(runner.episode_reward(), s.runner().episode_reward());
   EXPECT_EQ(runner.plans(), s.runner().plans());
+  EXPECT_EQ(s.FrameLog().Get("method").AsString(), "semdp");
   EXPECT_EQ(s.timeline().size(), 22);  // steps 0..21
   EXPECT_EQ(s.history().reward_sum.size(), 21u);
 }

@@ -434,7 +434,7 @@ Json ViewerSession::FrameLog() const {
   j.Set("sim_step", env_->step_count())
       .Set("paused", paused_ || drag_.preview)
       .Set("planning", pending_id_ != 0);
-  if (raw_) j.Set("method", raw_->method());
+  j.Set("method", raw_ ? raw_->method() : "semdp");  // what chose the actions, as in a sidecar
   if (!raw_ && runner_->has_plan()) {
     const PlanResult& p = runner_->plan();
     j.Set("subgoal_world", Json(std::vector<double>{p.subgoal_world.x(), p.subgoal_world.y()}))
