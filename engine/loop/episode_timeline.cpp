@@ -1,7 +1,5 @@
 #include "engine/loop/episode_timeline.h"
 
-#include <algorithm>
-
 namespace semdp {
 
 const char* TimelineMarkName(TimelineMark mark) {
@@ -16,28 +14,14 @@ const char* TimelineMarkName(TimelineMark mark) {
   return "?";
 }
 
-void TrimMarksFrom(TimelineMarks* marks, int step) {
-  for (std::vector<int>& m : *marks)
-    while (!m.empty() && m.back() >= step) m.pop_back();
-}
-
-void EpisodeTimeline::Clear() {
-  steps_.clear();
-  for (std::vector<int>& m : marks_) m.clear();
-}
-
 void EpisodeTimeline::Record(const SemdpRunner& runner) {
   const int t = runner.env().step_count();
-  steps_.resize(std::min(steps_.size(), static_cast<size_t>(t)));
-  steps_.resize(static_cast<size_t>(t) + 1);
-  steps_[static_cast<size_t>(t)] = runner.Snapshot();
-  TrimMarksFrom(&marks_, t);  // the marks of the replaced future go with it
-  const LoopState& s = steps_[static_cast<size_t>(t)].loop;
-  if (s.last.env.cost > 0) marks_[static_cast<int>(TimelineMark::kCost)].push_back(t);
+  Put(t, runner.Snapshot());
+  const LoopState& s = at(t).loop;
+  if (s.last.env.cost > 0) Mark(TimelineMark::kCost, t);
   if (!s.last.planned || !s.has_plan) return;
-  if (s.plan.lambda >= runner.settings().planner.lambda_max)
-    marks_[static_cast<int>(TimelineMark::kLambdaMax)].push_back(t);
-  if (!s.plan.feasible) marks_[static_cast<int>(TimelineMark::kInfeasible)].push_back(t);
+  if (s.plan.lambda >= runner.settings().planner.lambda_max) Mark(TimelineMark::kLambdaMax, t);
+  if (!s.plan.feasible) Mark(TimelineMark::kInfeasible, t);
 }
 
 }  // namespace semdp
