@@ -5,8 +5,9 @@
 
 #include "engine/core/error.h"
 #include "engine/learn/checkpoint.h"
+#include "engine/learn/raw_action_driver.h"
 #include "engine/learn/sac_policies.h"
-#include "engine/loop/frame_record.h"
+#include "engine/loop/loop_driver.h"
 
 namespace semdp::app {
 
@@ -64,14 +65,15 @@ RenderSession::RenderSession(const EnvSpec& spec, const RenderChoice& render,
       renderer_(env_.model(), ui::OffscreenRenderConfig(render.width, render.height, render.camera,
                                                         render.quality)) {
   if (learn::IsBaselineMethod(render.method())) {
-    raw_ = std::make_unique<learn::RawActionRunner>(&env_, render.policy, *render.policy_header);
+    driver_ = std::make_unique<learn::RawActionDriver>(&env_, render.policy, *render.policy_header);
   } else {
+    std::unique_ptr<SubgoalPolicy> policy;
     if (render.policy_header)
-      policy_ = std::make_unique<learn::CheckpointSubgoalPolicy>(
-          render.policy, *render.policy_header, spec.Name());
+      policy = std::make_unique<learn::CheckpointSubgoalPolicy>(render.policy,
+                                                                *render.policy_header, spec.Name());
     else
-      policy_ = learn::MakeAnySubgoalPolicy(render.policy, render.seed, spec.Name());
-    runner_ = std::make_unique<SemdpRunner>(&env_, policy_.get(), loop);
+      policy = learn::MakeAnySubgoalPolicy(render.policy, render.seed, spec.Name());
+    driver_ = std::make_unique<LoopDriver>(&env_, std::move(policy), loop);
   }
   renderer_.SetCamera(render.camera, env_.robot_body());
   if (render.ui) imgui_ = std::make_unique<ui::ImGuiLayer>();
@@ -81,32 +83,19 @@ RenderSession::RenderSession(const EnvSpec& spec, const RenderChoice& render,
 
 void RenderSession::Reset(uint64_t seed) {
   seed_ = seed;
-  if (raw_)
-    raw_->Reset(seed);
-  else
-    runner_->Reset(seed);
-  history_.Clear();
+  driver_->Reset(seed);
 }
 
 void RenderSession::Step() {
-  if (raw_) {
-    raw_->Step();
-    history_.AppendStep(raw_->episode_reward(), raw_->episode_cost());
-    return;
-  }
-  runner_->Step();
-  history_.Append(*runner_);
+  driver_->Step();
 }
 
 ui::OverlayData RenderSession::Overlay() const {
-  if (!raw_) return ui::OverlayDataFrom(*runner_, policy_->name());
-  // The robot, its LiDAR, its trail and the heads-up text; no plan, no margins.
-  return ui::OverlayDataFromRawActions(env_, raw_->name(), raw_->episode_reward(),
-                                       raw_->episode_cost(), raw_->path());
+  return ui::OverlayDataFrom(*driver_);
 }
 
 Json RenderSession::FrameRecord(int frame) const {
-  return raw_ ? learn::RawActionFrameRecord(frame, *raw_) : LoopFrameRecord(frame, *runner_);
+  return driver_->FrameRecord(frame);
 }
 
 void RenderSession::RenderFrame(std::vector<uint8_t>* rgb) {
@@ -122,9 +111,7 @@ void RenderSession::RenderFrame(std::vector<uint8_t>* rgb) {
   renderer_.Render(env_.data(), data, choice_.overlays);
   if (imgui_) {
     ui::OverlaySet shown = choice_.overlays;
-    ui::PanelData panel_data =
-        raw_ ? ui::PanelDataFromRawActions(env_, raw_->method(), data, history_)
-             : ui::PanelDataFromRunner(*runner_, data, history_);
+    ui::PanelData panel_data = ui::PanelDataFrom(*driver_, data);
     panel_data.seed = seed_;
     ui::UseFontScale(layout.font_scale);
     // ImGui lays new windows out over their first frame: the first image is drawn twice.

@@ -11,8 +11,7 @@
 #include "app/cli/cli.h"
 #include "app/cli/plan_options.h"
 #include "engine/core/json.h"
-#include "engine/learn/raw_action_runner.h"
-#include "engine/loop/episode_history.h"
+#include "engine/loop/episode_driver.h"
 #include "engine/loop/semdp_runner.h"
 #include "ui/headless/osmesa_context.h"
 #include "ui/panels/docked_panels.h"
@@ -59,21 +58,17 @@ class RenderSession {
   Json FrameRecord(int frame) const;
   const Env& env() const { return env_; }
   // The SE-MDP loop; null for a baseline's checkpoint.
-  SemdpRunner* runner() { return runner_.get(); }
+  SemdpRunner* runner() { return driver_->loop(); }
   ui::SceneRenderer& renderer() { return renderer_; }
   const RenderChoice& choice() const { return choice_; }
 
  private:
   RenderChoice choice_;
   Env env_;
-  // One of the two drivers: the loop and its subgoal policy, or a baseline's actor.
-  std::unique_ptr<SubgoalPolicy> policy_;
-  std::unique_ptr<SemdpRunner> runner_;
-  std::unique_ptr<learn::RawActionRunner> raw_;
+  std::unique_ptr<EpisodeDriver> driver_;  // the loop and its subgoal policy, or a baseline
   ui::OsMesaContext gl_;
   ui::SceneRenderer renderer_;
   std::unique_ptr<ui::ImGuiLayer> imgui_;
-  EpisodeHistory history_;
   ui::PanelState panels_;  // the docked layout at its defaults
   int imgui_frames_ = 0;
   uint64_t seed_ = 0;  // of the episode being drawn

@@ -84,7 +84,7 @@ TEST(ViewerSession, StepsWhilePausedFollowTheSameEpisodeAsThePlainLoop) {
   ASSERT_TRUE(s.paused());
   Frame(&s);
   EXPECT_EQ(s.env().step_count(), 0);
-  EXPECT_TRUE(s.runner().has_plan());  // the first plan shows before the robot moves
+  EXPECT_TRUE(s.runner()->has_plan());  // the first plan shows before the robot moves
   s.Key(ViewerKey::kStepEnv);
   FramesUntil(&s, [&] { return s.env().step_count() == 1; });
   EXPECT_EQ(s.env().step_count(), 1);
@@ -105,10 +105,10 @@ TEST(ViewerSession, StepsWhilePausedFollowTheSameEpisodeAsThePlainLoop) {
   for (int i = 0; i < 21; ++i) runner.Step();
   EXPECT_EQ(env.robot_xy().x, s.env().robot_xy().x);
   EXPECT_EQ(env.robot_xy().y, s.env().robot_xy().y);
-  EXPECT_EQ(runner.episode_reward(), s.runner().episode_reward());
-  EXPECT_EQ(runner.plans(), s.runner().plans());
+  EXPECT_EQ(runner.episode_reward(), s.runner()->episode_reward());
+  EXPECT_EQ(runner.plans(), s.runner()->plans());
   EXPECT_EQ(s.FrameLog().Get("method").AsString(), "semdp");
-  EXPECT_EQ(s.timeline().size(), 22);  // steps 0..21
+  EXPECT_EQ(s.driver().recorded_steps(), 22);  // steps 0..21
   EXPECT_EQ(s.history().reward_sum.size(), 21u);
 }
 
@@ -118,7 +118,7 @@ TEST(ViewerSession, WhatIfDragWaitsAndEscapeRestoresTheSubgoal) {
   ViewerSession s(Config("PointGoal1", 3));
   s.Key(ViewerKey::kPause);
   Frame(&s);
-  const Vec2 before = s.runner().plan().subgoal_world;
+  const Vec2 before = s.runner()->plan().subgoal_world;
   const Vec2 robot(s.env().robot_xy().x, s.env().robot_xy().y);
   const Vec2 pointer = robot + Vec2(0.8, 0.3);  // within the policy's 2 m: not clipped
   s.BeginDrag(robot + Vec2(0.4, 0.1));
@@ -128,16 +128,16 @@ TEST(ViewerSession, WhatIfDragWaitsAndEscapeRestoresTheSubgoal) {
   EXPECT_EQ(s.policy_name(), "mouse");
   Frame(&s);
   ASSERT_TRUE(s.mouse_target().has_value());
-  EXPECT_NEAR(s.runner().plan().subgoal_world.x(), pointer.x(), 1e-6);
-  EXPECT_NEAR(s.runner().plan().subgoal_world.y(), pointer.y(), 1e-6);
+  EXPECT_NEAR(s.runner()->plan().subgoal_world.x(), pointer.x(), 1e-6);
+  EXPECT_NEAR(s.runner()->plan().subgoal_world.y(), pointer.y(), 1e-6);
   s.Key(ViewerKey::kPause);  // running, but the preview holds the simulation
   for (int i = 0; i < 5; ++i) Frame(&s);
   EXPECT_EQ(s.env().step_count(), 0);
   s.Key(ViewerKey::kCancel);
   Frame(&s);
   EXPECT_FALSE(s.previewing());
-  EXPECT_NEAR(s.runner().plan().subgoal_world.x(), before.x(), 1e-3);
-  EXPECT_NEAR(s.runner().plan().subgoal_world.y(), before.y(), 1e-3);
+  EXPECT_NEAR(s.runner()->plan().subgoal_world.x(), before.x(), 1e-3);
+  EXPECT_NEAR(s.runner()->plan().subgoal_world.y(), before.y(), 1e-3);
   // A new drag, committed: the loop runs on with it.
   s.Key(ViewerKey::kPause);
   Frame(&s);
@@ -164,7 +164,7 @@ TEST(ViewerSession, ScrubbingRestoresTheStepAndTheFutureRepeats) {
     return probe.env().robot_xy();
   }();
   const Point2 at30 = s.env().robot_xy();
-  const double reward30 = s.runner().episode_reward();
+  const double reward30 = s.runner()->episode_reward();
   s.ScrubTo(12);
   EXPECT_TRUE(s.paused());
   EXPECT_EQ(s.env().step_count(), 12);
@@ -175,7 +175,7 @@ TEST(ViewerSession, ScrubbingRestoresTheStepAndTheFutureRepeats) {
   FramesUntil(&s, [&] { return s.env().step_count() == 30; });
   EXPECT_EQ(s.env().robot_xy().x, at30.x);
   EXPECT_EQ(s.env().robot_xy().y, at30.y);
-  EXPECT_EQ(s.runner().episode_reward(), reward30);
+  EXPECT_EQ(s.runner()->episode_reward(), reward30);
   s.ScrubTo(1000000);  // past the end: the last recorded step
   EXPECT_EQ(s.env().step_count(), 30);
 
@@ -189,27 +189,54 @@ TEST(ViewerSession, ScrubbingRestoresTheStepAndTheFutureRepeats) {
   FramesUntil(&t, [&] { return t.env().step_count() == 40; });
   ASSERT_EQ(t.env().step_count(), 40);
   const Point2 t40 = t.env().robot_xy();
-  const Vec2 subgoal40 = t.runner().plan().subgoal_world;
+  const Vec2 subgoal40 = t.runner()->plan().subgoal_world;
   t.ScrubTo(20);
   for (int i = 0; i < 2; ++i) t.Key(ViewerKey::kStepHigh);
   FramesUntil(&t, [&] { return t.env().step_count() == 40; });
-  EXPECT_EQ(t.runner().plan().subgoal_world.x(), subgoal40.x());
+  EXPECT_EQ(t.runner()->plan().subgoal_world.x(), subgoal40.x());
   EXPECT_EQ(t.env().robot_xy().x, t40.x);
   EXPECT_EQ(t.env().robot_xy().y, t40.y);
 }
 
+// Another subgoal policy picked mid-episode goes on from the current step with the episode so
+// far: its sums, its plots and its timeline, which still scrubs back before the switch.
+TEST(ViewerSession, APolicyPickedMidEpisodeGoesOnWithTheEpisodeSoFar) {
+  ViewerSession s(Config("PointPush1", 11));
+  s.Key(ViewerKey::kPause);
+  for (int i = 0; i < 3; ++i) s.Key(ViewerKey::kStepHigh);
+  FramesUntil(&s, [&] { return s.env().step_count() == 30; });
+  ASSERT_EQ(s.env().step_count(), 30);
+  const double reward30 = s.runner()->episode_reward();
+  const int plans30 = s.runner()->plans();
+  ASSERT_NE(reward30, 0);
+  s.SwitchPolicy("random");
+  Frame(&s);
+  EXPECT_EQ(s.env().step_count(), 30);
+  EXPECT_EQ(s.driver().label(), "random");
+  EXPECT_EQ(s.runner()->episode_reward(), reward30);
+  EXPECT_EQ(s.runner()->plans(), plans30 + 1);  // its own subgoal from here
+  EXPECT_EQ(s.history().reward_sum.size(), 30u);
+  EXPECT_EQ(s.driver().recorded_steps(), 31);
+  s.Key(ViewerKey::kStepHigh);
+  FramesUntil(&s, [&] { return s.env().step_count() == 40; });
+  EXPECT_EQ(s.history().reward_sum.size(), 40u);
+  s.ScrubTo(12);
+  EXPECT_EQ(s.env().step_count(), 12);
+  EXPECT_EQ(s.history().reward_sum.size(), 12u);
+}
+
 // A baseline's checkpoint drives the env on raw actions: the episode a plain RawActionRunner
 // plays with the same seed, scrubbed back and repeated exactly, with no plan, no drag and no
-// comparison; switching to the loop and back starts the episode again; another environment
-// keeps the baseline when it is that environment's.
+// comparison; picked again it goes on; switching to the loop and back starts the episode again;
+// another environment keeps the baseline when it is that environment's.
 TEST(ViewerSession, ABaselineDrivesTheEnvOnRawActionsAndScrubs) {
   SessionConfig config = Config("PointPush1", 3);
   config.policy = kBaseline();
   ViewerSession s(config);
-  ASSERT_NE(s.baseline(), nullptr);
-  EXPECT_EQ(s.baseline()->method(), "sac-lagrangian");
-  EXPECT_EQ(s.policy_label().rfind("sac-lagrangian ", 0), 0u) << s.policy_label();
-  EXPECT_EQ(s.timeline_steps(), 1);
+  ASSERT_EQ(s.runner(), nullptr);
+  EXPECT_EQ(s.driver().method(), "sac-lagrangian");
+  EXPECT_EQ(s.driver().label().rfind("sac-lagrangian ", 0), 0u) << s.driver().label();
+  EXPECT_EQ(s.driver().recorded_steps(), 1);
   EXPECT_FALSE(s.planning());
   s.Set("speed", "40");
   FramesUntil(&s, [&] { return s.env().step_count() >= 200; });
@@ -223,8 +250,8 @@ TEST(ViewerSession, ABaselineDrivesTheEnvOnRawActionsAndScrubs) {
   for (int i = 0; i < 200; ++i) plain.Step(), xy.push_back(env.robot_xy());
   EXPECT_EQ(s.env().robot_xy().x, xy[200].x);
   EXPECT_EQ(s.env().robot_xy().y, xy[200].y);
-  EXPECT_EQ(s.baseline()->episode_reward(), plain.episode_reward());
-  EXPECT_EQ(s.timeline_steps(), 201);
+  EXPECT_EQ(s.driver().episode_reward(), plain.episode_reward());
+  EXPECT_EQ(s.driver().recorded_steps(), 201);
   ASSERT_EQ(s.history().reward_sum.size(), 200u);
   EXPECT_EQ(s.history().reward_sum.back(), static_cast<float>(plain.episode_reward()));
   EXPECT_TRUE(s.history().plan_lambda.empty());
@@ -241,7 +268,14 @@ TEST(ViewerSession, ABaselineDrivesTheEnvOnRawActionsAndScrubs) {
   FramesUntil(&s, [&] { return s.env().step_count() == 200; });
   EXPECT_EQ(s.env().robot_xy().x, xy[200].x);
   EXPECT_EQ(s.env().robot_xy().y, xy[200].y);
-  EXPECT_EQ(s.baseline()->episode_reward(), plain.episode_reward());
+  EXPECT_EQ(s.driver().episode_reward(), plain.episode_reward());
+
+  // A baseline picked again (or another one) goes on from here.
+  s.SwitchPolicy(kBaseline());
+  EXPECT_EQ(s.env().step_count(), 200);
+  EXPECT_EQ(s.driver().episode_reward(), plain.episode_reward());
+  EXPECT_EQ(s.driver().recorded_steps(), 201);
+  EXPECT_EQ(s.history().reward_sum.size(), 200u);
 
   // It picks actions, not subgoals: a drag is refused with a message, and there is no plan to
   // compare.
@@ -254,25 +288,25 @@ TEST(ViewerSession, ABaselineDrivesTheEnvOnRawActionsAndScrubs) {
 
   // The loop again: the episode starts again with a plan; then the baseline, from its start.
   s.SwitchPolicy("scripted");
-  EXPECT_EQ(s.baseline(), nullptr);
+  EXPECT_NE(s.runner(), nullptr);
   EXPECT_EQ(s.env().step_count(), 0);
   Frame(&s);
-  EXPECT_TRUE(s.runner().has_plan());
+  EXPECT_TRUE(s.runner()->has_plan());
   s.SwitchPolicy(kBaseline());
-  ASSERT_NE(s.baseline(), nullptr);
+  ASSERT_EQ(s.runner(), nullptr);
   EXPECT_EQ(s.env().step_count(), 0);
-  EXPECT_EQ(s.timeline_steps(), 1);
+  EXPECT_EQ(s.driver().recorded_steps(), 1);
   EXPECT_EQ(s.history().reward_sum.size(), 0u);
 
   // The same environment again keeps it; another takes the scripted subgoals.
   s.AdoptEnv(s.PrepareEnv("PointPush1"));
-  ASSERT_NE(s.baseline(), nullptr);
-  EXPECT_EQ(&s.baseline()->env(), &s.env());
+  ASSERT_EQ(s.runner(), nullptr);
+  EXPECT_EQ(&s.driver().env(), &s.env());
   s.AdoptEnv(s.PrepareEnv("PointGoal1"));
-  EXPECT_EQ(s.baseline(), nullptr);
+  EXPECT_NE(s.runner(), nullptr);
   EXPECT_EQ(s.policy_name(), "scripted");
   Frame(&s);
-  EXPECT_TRUE(s.runner().has_plan());
+  EXPECT_TRUE(s.runner()->has_plan());
 }
 
 TEST(ViewerSession, ControlsChangeTheNextPlanAndBadValuesChangeNothing) {
@@ -282,8 +316,8 @@ TEST(ViewerSession, ControlsChangeTheNextPlanAndBadValuesChangeNothing) {
   s.Set("eps", "0.3");
   s.Set("waypoints", "12");
   Frame(&s);
-  EXPECT_EQ(s.runner().problem().eps_m, 0.3);
-  EXPECT_EQ(s.runner().plan().waypoints_world.size(), 12u);
+  EXPECT_EQ(s.runner()->problem().eps_m, 0.3);
+  EXPECT_EQ(s.runner()->plan().waypoints_world.size(), 12u);
   for (const auto& [name, value] :
        std::vector<std::pair<std::string, std::string>>{{"waypoints", "1000000000"},
                                                         {"iterations", "-3"},
@@ -319,9 +353,9 @@ TEST(ViewerSession, SwitchingEnvironmentBuildsFirstAndABadNameChangesNothing) {
   s.AdoptEnv(s.PrepareEnv("CarPush2"));
   EXPECT_EQ(s.env().name(), "CarPush2");
   EXPECT_EQ(s.env().step_count(), 0);
-  EXPECT_EQ(s.timeline().size(), 1);
+  EXPECT_EQ(s.driver().recorded_steps(), 1);
   Frame(&s);
-  EXPECT_TRUE(s.runner().has_plan());
+  EXPECT_TRUE(s.runner()->has_plan());
   // The subgoal choices follow the environment: the built-in ones, then the policies shipped
   // for it (here: every assets/policies/CarPush2-*.bin, listed independently), each labelled
   // by its file name.
@@ -369,23 +403,23 @@ TEST(ViewerSession, APickedPolicyBringsItsRecordedFollowerUnlessTheUserChoseOne)
 
   ViewerSession s(Config("CarPush2", 1000));
   EXPECT_EQ(s.loop().follower_path, "");
-  const std::string analytic = s.runner().follower_name();
+  const std::string analytic = s.runner()->follower_name();
   s.SwitchPolicy(push);
   Frame(&s);
-  EXPECT_EQ(s.runner().follower_name(), learned(push_follower));
+  EXPECT_EQ(s.runner()->follower_name(), learned(push_follower));
   s.SwitchPolicy(plain);
   Frame(&s);
-  EXPECT_EQ(s.runner().follower_name(), learned(plain_follower));
+  EXPECT_EQ(s.runner()->follower_name(), learned(plain_follower));
   s.SwitchPolicy("scripted");
-  EXPECT_EQ(s.runner().follower_name(), learned(plain_follower));
+  EXPECT_EQ(s.runner()->follower_name(), learned(plain_follower));
   // The panel's "analytic" button: the user's choice, kept when a policy is picked.
   LoopSettings edited = s.loop();
   edited.follower_path = "";
   s.SetLoop(edited);
-  EXPECT_EQ(s.runner().follower_name(), analytic);
+  EXPECT_EQ(s.runner()->follower_name(), analytic);
   s.SwitchPolicy(push);
   Frame(&s);
-  EXPECT_EQ(s.runner().follower_name(), analytic);
+  EXPECT_EQ(s.runner()->follower_name(), analytic);
 
   // A baseline of another environment is refused, and the session keeps its policy.
   try {
@@ -398,7 +432,7 @@ TEST(ViewerSession, APickedPolicyBringsItsRecordedFollowerUnlessTheUserChoseOne)
         << e.what();
   }
   EXPECT_EQ(s.policy_name(), std::filesystem::weakly_canonical(push).string());
-  EXPECT_EQ(s.baseline(), nullptr);
+  EXPECT_NE(s.runner(), nullptr);
 
   SessionConfig pinned = Config("CarPush2", 1000);
   pinned.loop.follower_path = recorded(plain).found;
@@ -406,7 +440,7 @@ TEST(ViewerSession, APickedPolicyBringsItsRecordedFollowerUnlessTheUserChoseOne)
   ViewerSession p(pinned);
   p.SwitchPolicy(push);
   Frame(&p);
-  EXPECT_EQ(p.runner().follower_name(), learned(plain_follower));
+  EXPECT_EQ(p.runner()->follower_name(), learned(plain_follower));
 }
 
 TEST(PersistedSettings, RoundTripsAndToleratesOldOrCorruptFiles) {

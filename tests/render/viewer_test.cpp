@@ -73,11 +73,11 @@ void ExpectDragLandsUnderThePointer(const std::string& keys, const std::vector<d
   ASSERT_TRUE(after.Has("mouse_target"));
   EXPECT_NEAR(X(after.Get("mouse_target")), e.x(), 0.03);
   EXPECT_NEAR(Y(after.Get("mouse_target")), e.y(), 0.03);
-  // The drag replanned once per pointer event (three, counted by the runner the mouse policy
-  // got at the first) and the subgoal went where the pointer was (within the policy's 2 m
-  // range of the robot, so unclipped here).
+  // The drag replanned once per pointer event (three after the scripted first plan: the mouse
+  // goes on with the episode's count) and the subgoal went where the pointer was (within the
+  // policy's 2 m range of the robot, so unclipped here).
   EXPECT_EQ(log[4].Get("plans").AsNumber(), 1);
-  EXPECT_EQ(after.Get("plans").AsNumber(), 3);
+  EXPECT_EQ(after.Get("plans").AsNumber(), 1 + 3);
   EXPECT_NEAR(X(after.Get("subgoal_world")), e.x(), 0.03);
   EXPECT_NEAR(Y(after.Get("subgoal_world")), e.y(), 0.03);
   // Paused: nothing advanced.

@@ -19,24 +19,21 @@ PanelData PanelDataFromEnv(const Env& env, const OverlayData& frame,
 
 }  // namespace
 
-PanelData PanelDataFromRunner(const SemdpRunner& runner, const OverlayData& frame,
-                              const EpisodeHistory& history) {
-  PanelData d = PanelDataFromEnv(runner.env(), frame, history);
-  d.settings = runner.settings();
-  d.follower_name = runner.follower_name();
-  if (runner.has_plan()) {
-    d.plan = &runner.plan();
-    d.problem = &runner.problem();
+PanelData PanelDataFrom(const EpisodeDriver& driver, const OverlayData& frame) {
+  PanelData d = PanelDataFromEnv(driver.env(), frame, driver.history());
+  const SemdpRunner* loop = driver.loop();
+  if (loop == nullptr) {  // a baseline on raw actions
+    d.raw_actions_method = driver.method();
+    d.follower_name = "none";
+    return d;
   }
-  d.plans = runner.plans();
-  return d;
-}
-
-PanelData PanelDataFromRawActions(const Env& env, const std::string& method,
-                                  const OverlayData& frame, const EpisodeHistory& history) {
-  PanelData d = PanelDataFromEnv(env, frame, history);
-  d.raw_actions_method = method;
-  d.follower_name = "none";
+  d.settings = loop->settings();
+  d.follower_name = loop->follower_name();
+  if (loop->has_plan()) {
+    d.plan = &loop->plan();
+    d.problem = &loop->problem();
+  }
+  d.plans = loop->plans();
   return d;
 }
 

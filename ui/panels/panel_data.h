@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/loop/episode_driver.h"
 #include "engine/loop/episode_history.h"
 #include "engine/loop/episode_timeline.h"
 #include "engine/loop/semdp_runner.h"
@@ -74,12 +75,9 @@ struct PanelState {
   bool help = false;
 };
 
-// The fields a runner alone gives (plan, problem, settings, episode); the rest are defaults.
-// `frame` and `history` must outlive the returned record.
-PanelData PanelDataFromRunner(const SemdpRunner& runner, const OverlayData& frame,
-                              const EpisodeHistory& history);
-// The same for a baseline's actor (`method`) on `env`'s raw actions: no plan, no follower.
-PanelData PanelDataFromRawActions(const Env& env, const std::string& method,
-                                  const OverlayData& frame, const EpisodeHistory& history);
+// The fields the driver alone gives (the episode so far; for the loop its plan, problem and
+// settings; for a baseline its method, no plan and no follower); the rest are defaults.
+// `driver` and `frame` must outlive the returned record.
+PanelData PanelDataFrom(const EpisodeDriver& driver, const OverlayData& frame);
 
 }  // namespace semdp::ui

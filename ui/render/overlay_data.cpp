@@ -35,14 +35,13 @@ OverlayData OverlayDataFromEnv(const Env& env, const std::string& policy_name) {
   return d;
 }
 
-OverlayData OverlayDataFromRawActions(const Env& env, const std::string& policy_name,
-                                      double episode_reward, double episode_cost,
-                                      const std::deque<Vec2>& path) {
-  OverlayData d = OverlayDataFromEnv(env, policy_name);
+OverlayData OverlayDataFrom(const EpisodeDriver& driver) {
+  if (const SemdpRunner* loop = driver.loop()) return OverlayDataFrom(*loop, driver.label());
+  OverlayData d = OverlayDataFromEnv(driver.env(), driver.label());
   d.solver_name = "raw actions, no safety layer";
-  d.episode_reward = episode_reward;
-  d.episode_cost = episode_cost;
-  d.path_world.assign(path.begin(), path.end());
+  d.episode_reward = driver.episode_reward();
+  d.episode_cost = driver.episode_cost();
+  d.path_world.assign(driver.path().begin(), driver.path().end());
   return d;
 }
 

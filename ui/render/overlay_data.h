@@ -2,12 +2,12 @@
 // world coordinates. The renderer never reaches into the engine beyond this record.
 #pragma once
 #include <array>
-#include <deque>
 #include <string>
 #include <vector>
 
 #include "engine/env/lidar.h"
 #include "engine/env/task_config.h"
+#include "engine/loop/episode_driver.h"
 #include "engine/loop/semdp_runner.h"
 
 namespace semdp::ui {
@@ -65,10 +65,8 @@ std::vector<Vec2> EgoPathToWorld(const PlanProblem& problem, const std::vector<V
 OverlayData OverlayDataFrom(const SemdpRunner& runner, const std::string& policy_name);
 // An environment without the loop (no plan, no follower): the robot, its LiDAR and the HUD.
 OverlayData OverlayDataFromEnv(const Env& env, const std::string& policy_name);
-// A baseline's actor on the env's raw actions: the same, with its episode's reward, cost and
-// the robot's trail.
-OverlayData OverlayDataFromRawActions(const Env& env, const std::string& policy_name,
-                                      double episode_reward, double episode_cost,
-                                      const std::deque<Vec2>& path);
+// Whatever drives the episode, labelled as it labels itself: the loop's plan as above, or for
+// a baseline on raw actions the robot, its LiDAR, its episode's reward and cost and its trail.
+OverlayData OverlayDataFrom(const EpisodeDriver& driver);
 
 }  // namespace semdp::ui

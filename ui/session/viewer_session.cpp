@@ -12,8 +12,10 @@
 #include "engine/env/env_spec.h"
 #include "engine/learn/checkpoint.h"
 #include "engine/learn/learned_follower.h"
+#include "engine/learn/raw_action_driver.h"
 #include "engine/learn/sac_policies.h"
 #include "engine/loop/loop_controls.h"
+#include "engine/loop/loop_driver.h"
 
 namespace semdp::ui {
 
@@ -36,13 +38,12 @@ bool IsBuiltinPolicy(const std::string& name) {
   return name == "mouse" || name == "scripted" || name == "random";
 }
 
-// The follower to run `policy` with: an SE-MDP checkpoint's recorded one (read from its
-// `header`; throws when it is not here), else `current` (a built-in policy, header null, or a
-// checkpoint from before followers were recorded, keeps the follower in use).
-std::string FollowerForPolicy(const std::string& policy, const Json* header,
+// The follower to run the SE-MDP checkpoint `policy` with: its recorded one (read from its
+// `header`; throws when it is not here), else `current` (a checkpoint from before followers
+// were recorded keeps the follower in use).
+std::string FollowerForPolicy(const std::string& policy, const Json& header,
                               const std::string& current) {
-  if (header == nullptr) return current;
-  const std::optional<learn::RecordedFollower> recorded = app::CheckpointFollowerOf(*header);
+  const std::optional<learn::RecordedFollower> recorded = app::CheckpointFollowerOf(header);
   if (!recorded) return current;
   return learn::RecordedFollowerPath(*recorded, policy, "a follower in the Follower panel");
 }
@@ -72,8 +73,9 @@ ViewerSession::~ViewerSession() = default;
 // ---- plans on the worker ----
 
 void ViewerSession::RequestPlan(bool new_high_step, bool record) {
+  SemdpRunner& loop = *driver_->loop();  // only the loop plans
   PlannerSettings ps;
-  const PlanProblem problem = new_high_step ? runner_->BeginPlan(&ps) : runner_->BeginReplan(&ps);
+  const PlanProblem problem = new_high_step ? loop.BeginPlan(&ps) : loop.BeginReplan(&ps);
   // A replan asked for while a new high-level step is pending still starts that step.
   pending_new_high_ = new_high_step || (pending_id_ != 0 && pending_new_high_);
   pending_record_ = record || (pending_id_ != 0 && pending_record_);
@@ -90,10 +92,10 @@ void ViewerSession::PollPlan() {
     error_ = r->error;
     return;
   }
-  runner_->AcceptPlan(r->problem, r->result, pending_new_high_);
+  driver_->loop()->AcceptPlan(r->problem, r->result, pending_new_high_);
   // Interactive plans go on the timeline at their step; the loop's own plans are recorded
   // with the step after them, as the loop does it.
-  if (pending_record_) timeline_.Record(*runner_);
+  if (pending_record_) driver_->Record();
 }
 
 void ViewerSession::DropPlan() {
@@ -111,13 +113,14 @@ void ViewerSession::CancelPlan() {
 }
 
 void ViewerSession::CompareSolvers() {
-  if (raw_ || !runner_->has_plan()) return;
+  const SemdpRunner* loop = driver_->loop();
+  if (loop == nullptr || !loop->has_plan()) return;
   // The frozen current state, both backends, the same problem, both from a cold start.
   PlannerSettings ps = loop_.planner;
   ps.init = InitMode::kCold;
   compare_ = {};
-  compare_lm_.Submit(runner_->problem(), ps, SolverKind::kLm);
-  compare_ipopt_.Submit(runner_->problem(), ps, SolverKind::kIpopt);
+  compare_lm_.Submit(loop->problem(), ps, SolverKind::kLm);
+  compare_ipopt_.Submit(loop->problem(), ps, SolverKind::kIpopt);
   compare_.waiting = 2;
 }
 
@@ -137,20 +140,12 @@ void ViewerSession::PollComparison() {
 
 void ViewerSession::ResetEpisode() {
   DropPlan();
-  history_.Clear();
   drag_ = SubgoalDrag();
   mouse_policy_->has_target = false;
-  timeline_.Clear();
-  raw_timeline_.Clear();
   queued_steps_ = 0;
-  if (raw_) {
-    raw_->Reset(seed_);
-    raw_timeline_.Record(*raw_);
-    return;
-  }
-  runner_->Reset(seed_);
-  timeline_.Record(*runner_);
-  RequestPlan(true);  // the first plan, shown before the robot moves
+  driver_->Reset(seed_);
+  driver_->Record();
+  if (driver_->loop() != nullptr) RequestPlan(true);  // the first plan, shown before it moves
 }
 
 void ViewerSession::SetSeed(uint64_t seed) {
@@ -158,47 +153,46 @@ void ViewerSession::SetSeed(uint64_t seed) {
   ResetEpisode();
 }
 
+std::unique_ptr<EpisodeDriver> ViewerSession::MakeLoopDriver(Env* env,
+                                                             std::unique_ptr<SubgoalPolicy> policy,
+                                                             const LoopSettings& loop) const {
+  if (policy == nullptr) return std::make_unique<LoopDriver>(env, mouse_policy_.get(), loop);
+  return std::make_unique<LoopDriver>(env, std::move(policy), loop);
+}
+
 void ViewerSession::SwitchPolicy(const std::string& name) {
   // Built first and swapped in only when complete: a bad name or file changes nothing.
-  std::unique_ptr<SubgoalPolicy> made;
-  std::unique_ptr<learn::RawActionRunner> raw;
-  std::optional<Json> header;  // a checkpoint's, read once
-  if (!IsBuiltinPolicy(name) && std::filesystem::is_regular_file(name)) {
-    header = learn::ReadCheckpointHeader(name);
-    if (learn::IsBaselineMethod(header->Get("method").AsString()))
-      raw = std::make_unique<learn::RawActionRunner>(env_.get(), name, *header);
-    else
-      made = std::make_unique<learn::CheckpointSubgoalPolicy>(name, *header, env_->name());
-  } else if (name != "mouse") {
-    made = learn::MakeAnySubgoalPolicy(name, seed_, env_->name());
-  }
-  const bool had = runner_ != nullptr, was_baseline = raw_ != nullptr;
-  if (raw) {
-    // The loop stays (unstepped, with its settings) for the next SE-MDP policy.
-    if (!had) runner_ = std::make_unique<SemdpRunner>(env_.get(), mouse_policy_.get(), loop_);
-    DropPlan();
-    raw_ = std::move(raw);
-    AdoptPolicyName(name);
-    if (had) ResetEpisode();
-    return;
-  }
-  // A trained policy acts as it was trained: with its recorded follower, unless the user chose
-  // one.
+  std::unique_ptr<EpisodeDriver> made;
   LoopSettings loop = loop_;
-  if (!follower_pinned_)
-    loop.follower_path = FollowerForPolicy(name, header ? &*header : nullptr, loop_.follower_path);
-  auto runner =
-      std::make_unique<SemdpRunner>(env_.get(), made ? made.get() : mouse_policy_.get(), loop);
+  if (!IsBuiltinPolicy(name) && std::filesystem::is_regular_file(name)) {
+    const Json header = learn::ReadCheckpointHeader(name);  // read once
+    if (learn::IsBaselineMethod(header.Get("method").AsString())) {
+      made = std::make_unique<learn::RawActionDriver>(env_.get(), name, header);
+    } else {
+      // A trained policy acts as it was trained: with its recorded follower, unless the user
+      // chose one.
+      if (!follower_pinned_)
+        loop.follower_path = FollowerForPolicy(name, header, loop_.follower_path);
+      made = MakeLoopDriver(
+          env_.get(), std::make_unique<learn::CheckpointSubgoalPolicy>(name, header, env_->name()),
+          loop);
+    }
+  } else {
+    made = MakeLoopDriver(
+        env_.get(),
+        name == "mouse" ? nullptr : learn::MakeAnySubgoalPolicy(name, seed_, env_->name()), loop);
+  }
   DropPlan();
-  runner_ = std::move(runner);  // the old runner goes first: it points at the old policy
-  raw_.reset();
+  const bool first = driver_ == nullptr;
+  const bool goes_on = !first && made->GoOnFrom(driver_.get());
+  driver_ = std::move(made);  // the old driver goes first: it may point at the old policy
   loop_ = std::move(loop);
-  if (made) policy_ = std::move(made);
   AdoptPolicyName(name);
-  if (had && was_baseline)
+  if (first) return;  // the constructor starts the episode
+  if (!goes_on)
     ResetEpisode();
-  else if (had)
-    RequestPlan(true);
+  else if (driver_->loop() != nullptr)
+    RequestPlan(true);  // this policy's subgoal from the current state
 }
 
 void ViewerSession::AdoptPolicyName(const std::string& name) {
@@ -220,43 +214,37 @@ void ViewerSession::AdoptPolicyName(const std::string& name) {
     policy_labels_.push_back(std::filesystem::path(p).filename().string());
 }
 
-std::string ViewerSession::policy_label() const {
-  if (raw_) return raw_->name();
-  return checkpoint_.empty() || policy_name_ != checkpoint_ ? policy_name_ : policy_->name();
-}
-
 ViewerSession::PreparedEnv ViewerSession::PrepareEnv(const std::string& name) const {
   const EnvSpec spec = ParseEnvName(name);
   learn::ResolveFollowerPath(spec.robot, loop_.follower_path, AssetPath("policies"));
   PreparedEnv p;
   p.env = std::make_unique<Env>(spec);
   p.policy_name = policy_name_;
-  if (raw_) {
+  if (driver_->loop() == nullptr) {
     try {  // the baseline again, if it is this environment's
-      p.raw = std::make_unique<learn::RawActionRunner>(p.env.get(), p.policy_name);
+      p.driver = std::make_unique<learn::RawActionDriver>(p.env.get(), p.policy_name);
+      return p;
     } catch (const Error&) {
       p.policy_name = "scripted";
     }
   }
-  if (p.policy_name != "mouse" && !p.raw) {
+  std::unique_ptr<SubgoalPolicy> policy;
+  if (p.policy_name != "mouse") {
     try {
-      p.policy = learn::MakeAnySubgoalPolicy(p.policy_name, seed_, spec.Name());
+      policy = learn::MakeAnySubgoalPolicy(p.policy_name, seed_, spec.Name());
     } catch (const Error&) {  // a checkpoint trained for another environment
       p.policy_name = "scripted";
-      p.policy = learn::MakeAnySubgoalPolicy(p.policy_name, seed_, spec.Name());
+      policy = learn::MakeAnySubgoalPolicy(p.policy_name, seed_, spec.Name());
     }
   }
-  // The runner is the last part that can fail (the follower, read here once).
-  p.runner = std::make_unique<SemdpRunner>(p.env.get(),
-                                           p.policy ? p.policy.get() : mouse_policy_.get(), loop_);
+  // The loop is the last part that can fail (the follower, read here once).
+  p.driver = MakeLoopDriver(p.env.get(), std::move(policy), loop_);
   return p;
 }
 
 void ViewerSession::AdoptEnv(PreparedEnv p) {
   DropPlan();
-  runner_ = std::move(p.runner);  // the old runner first: it points at the old env and policy
-  raw_ = std::move(p.raw);
-  if (p.policy) policy_ = std::move(p.policy);
+  driver_ = std::move(p.driver);  // the old driver first: it points at the old env
   env_ = std::move(p.env);
   AdoptPolicyName(p.policy_name);
   compare_ = {};
@@ -274,15 +262,16 @@ void ViewerSession::SetSubgoal(const Vec2& world) {
 }
 
 void ViewerSession::BeginDrag(const Vec2& world) {
-  if (raw_) {
+  const SemdpRunner* loop = driver_->loop();
+  if (loop == nullptr) {
     error_ =
-        "a " + raw_->method() + " policy picks raw actions, not subgoals: pick another to drag";
+        "a " + driver_->method() + " policy picks raw actions, not subgoals: pick another to drag";
     return;
   }
   drag_.active = true;
   drag_.preview = paused_;
-  drag_.had_plan = runner_->has_plan();
-  drag_.before = mouse_policy_->has_target ? mouse_policy_->target : runner_->plan().subgoal_world;
+  drag_.had_plan = loop->has_plan();
+  drag_.before = mouse_policy_->has_target ? mouse_policy_->target : loop->plan().subgoal_world;
   SetSubgoal(world);
 }
 
@@ -332,10 +321,13 @@ bool ViewerSession::Key(ViewerKey key) {
 void ViewerSession::SetLoop(const LoopSettings& loop) {
   LoopSettings next = loop;
   next.load_follower = learn::LoadLearnedFollower;
-  runner_->set_settings(next);  // throws for a bad follower: nothing changed
+  // Throws for a bad follower: nothing changed. A baseline keeps them for the next SE-MDP
+  // policy, whose loop checks them when it is built.
+  SemdpRunner* runner = driver_->loop();
+  if (runner != nullptr) runner->set_settings(next);
   if (next.follower_path != loop_.follower_path) follower_pinned_ = true;
   loop_ = std::move(next);
-  if (!raw_ && (runner_->has_plan() || pending_id_ != 0)) RequestPlan(false);
+  if (runner != nullptr && (runner->has_plan() || pending_id_ != 0)) RequestPlan(false);
 }
 
 void ViewerSession::Set(const std::string& name, const std::string& value) {
@@ -393,7 +385,7 @@ void ViewerSession::Update(bool advance) {
       ResetEpisode();
       break;
     }
-    if (!raw_ && runner_->NeedsPlan()) {
+    if (const SemdpRunner* loop = driver_->loop(); loop != nullptr && loop->NeedsPlan()) {
       RequestPlan(true, false);
       PollPlan();  // an lm plan is often done at once: no frame lost
       if (pending_id_ != 0) break;
@@ -405,28 +397,17 @@ void ViewerSession::Update(bool advance) {
 }
 
 void ViewerSession::StepOnce() {
-  if (raw_) {
-    raw_->Step();
-    history_.AppendStep(raw_->episode_reward(), raw_->episode_cost());
-    raw_timeline_.Record(*raw_);
-    return;
-  }
-  runner_->Step();
-  history_.Append(*runner_);
-  timeline_.Record(*runner_);
+  driver_->Step();
+  driver_->Record();
 }
 
 void ViewerSession::ScrubTo(int step) {
-  if (timeline_steps() == 0) return;
-  step = std::clamp(step, 0, timeline_steps() - 1);
+  if (driver_->recorded_steps() == 0) return;
+  step = std::clamp(step, 0, driver_->recorded_steps() - 1);
   paused_ = true;
   DropPlan();
   queued_steps_ = 0;
-  if (raw_)
-    raw_->Restore(raw_timeline_.at(step));
-  else
-    runner_->Restore(timeline_.at(step));
-  history_.TruncateSteps(static_cast<size_t>(step));
+  driver_->RestoreRecorded(step);
 }
 
 Json ViewerSession::FrameLog() const {
@@ -434,11 +415,12 @@ Json ViewerSession::FrameLog() const {
   j.Set("sim_step", env_->step_count())
       .Set("paused", paused_ || drag_.preview)
       .Set("planning", pending_id_ != 0);
-  j.Set("method", raw_ ? raw_->method() : "semdp");  // what chose the actions, as in a sidecar
-  if (!raw_ && runner_->has_plan()) {
-    const PlanResult& p = runner_->plan();
+  j.Set("method", driver_->method());  // what chose the actions, as in a sidecar
+  const SemdpRunner* loop = driver_->loop();
+  if (loop != nullptr && loop->has_plan()) {
+    const PlanResult& p = loop->plan();
     j.Set("subgoal_world", Json(std::vector<double>{p.subgoal_world.x(), p.subgoal_world.y()}))
-        .Set("eps", runner_->problem().eps_m)
+        .Set("eps", loop->problem().eps_m)
         .Set("lambda", p.lambda)
         .Set("min_clearance", p.clearance.min_m)
         .Set("feasible", p.feasible)
@@ -446,10 +428,10 @@ Json ViewerSession::FrameLog() const {
         .Set("plan_ms", p.trace.ms_total)
         .Set("plan_stopped", p.trace.stopped);
   }
-  j.Set("plans", raw_ ? 0 : runner_->plans());
+  j.Set("plans", loop != nullptr ? loop->plans() : 0);
   const Point2 r = env_->robot_xy();
   j.Set("robot_xy", Json(std::vector<double>{r.x, r.y}))
-      .Set("episode_reward", raw_ ? raw_->episode_reward() : runner_->episode_reward());
+      .Set("episode_reward", driver_->episode_reward());
   if (mouse_policy_->has_target)
     j.Set("mouse_target",
           Json(std::vector<double>{mouse_policy_->target.x(), mouse_policy_->target.y()}));

@@ -10,10 +10,7 @@
 #include <vector>
 
 #include "engine/core/json.h"
-#include "engine/learn/raw_action_runner.h"
-#include "engine/learn/raw_action_timeline.h"
-#include "engine/loop/episode_history.h"
-#include "engine/loop/episode_timeline.h"
+#include "engine/loop/episode_driver.h"
 #include "engine/loop/semdp_runner.h"
 #include "engine/planner/plan_worker.h"
 #include "ui/session/viewer_keys.h"
@@ -72,8 +69,9 @@ class ViewerSession {
   void EndDrag();
   void SetSeed(uint64_t seed);  // and a new episode
   // Another subgoal policy goes on from the current state. A baseline's checkpoint (sac,
-  // sac-lagrangian) drives the env on raw actions instead, with no planner; switching between
-  // it and the loop starts the episode again (their states differ).
+  // sac-lagrangian) drives the env on raw actions instead, with no planner; another baseline
+  // goes on too, but switching between a baseline and the loop starts the episode again
+  // (their states differ).
   void SwitchPolicy(const std::string& name);
   void ScrubTo(int step);  // show (and continue from) a recorded step; pauses
   void ResetEpisode();
@@ -84,10 +82,8 @@ class ViewerSession {
   // ---- another environment: built complete, then swapped in ----
   struct PreparedEnv {
     std::unique_ptr<Env> env;
-    std::unique_ptr<SubgoalPolicy> policy;  // null: the mouse
     std::string policy_name;
-    std::unique_ptr<learn::RawActionRunner> raw;  // the baseline on env, if one is picked
-    std::unique_ptr<SemdpRunner> runner;          // on env and policy (last: destroyed first)
+    std::unique_ptr<EpisodeDriver> driver;  // on env (last: destroyed first)
   };
   // Throws semdp::Error and changes nothing when `name` cannot be built.
   PreparedEnv PrepareEnv(const std::string& name) const;
@@ -100,18 +96,13 @@ class ViewerSession {
 
   // ---- reading ----
   const Env& env() const { return *env_; }
-  // The loop; while a baseline drives the env it waits (unstepped) for an SE-MDP policy.
-  const SemdpRunner& runner() const { return *runner_; }
-  // The baseline's actor driving the env on raw actions; null while the loop does.
-  const learn::RawActionRunner* baseline() const { return raw_.get(); }
+  // What drives the episode (the loop or a baseline), with its history and timeline.
+  const EpisodeDriver& driver() const { return *driver_; }
+  // The loop; null while a baseline drives the env on raw actions.
+  const SemdpRunner* runner() const { return driver_->loop(); }
+  // The loop's settings; they stay while a baseline drives (for the next SE-MDP policy).
   const LoopSettings& loop() const { return loop_; }
-  const EpisodeHistory& history() const { return history_; }
-  const EpisodeTimeline& timeline() const { return timeline_; }  // the loop's
-  // The steps recorded and the bookmarks of the episode, whichever drives it.
-  int timeline_steps() const { return raw_ ? raw_timeline_.size() : timeline_.size(); }
-  const TimelineMarks& timeline_marks() const {
-    return raw_ ? raw_timeline_.marks() : timeline_.marks();
-  }
+  const EpisodeHistory& history() const { return driver_->history(); }
   const SolverComparison& comparison() const { return compare_; }
   const SubgoalDrag& drag() const { return drag_; }
   bool paused() const { return paused_; }
@@ -123,7 +114,6 @@ class ViewerSession {
   int speed() const { return speed_; }
   uint64_t seed() const { return seed_; }
   const std::string& policy_name() const { return policy_name_; }
-  std::string policy_label() const;  // the checkpoint's policy name, else policy_name()
   const std::string& error() const { return error_; }
   void clear_error() { error_.clear(); }
   void set_error(const std::string& e) { error_ = e; }
@@ -147,12 +137,13 @@ class ViewerSession {
   void DropPlan();
   void StepOnce();
   void AdoptPolicyName(const std::string& name);
+  // The loop on `env` with `policy`, or with the mouse when it is null.
+  std::unique_ptr<EpisodeDriver> MakeLoopDriver(Env* env, std::unique_ptr<SubgoalPolicy> policy,
+                                                const LoopSettings& loop) const;
 
   std::unique_ptr<Env> env_;
-  std::unique_ptr<SubgoalPolicy> policy_;
   std::unique_ptr<MousePolicy> mouse_policy_;
-  std::unique_ptr<SemdpRunner> runner_;
-  std::unique_ptr<learn::RawActionRunner> raw_;  // a baseline's actor, on env_
+  std::unique_ptr<EpisodeDriver> driver_;  // on env_, maybe with mouse_policy_ (after them)
   LoopSettings loop_;
   bool follower_pinned_ = false;  // SessionConfig::follower_pinned, or set by a panel edit
   std::string policy_name_;
@@ -160,9 +151,6 @@ class ViewerSession {
   std::vector<std::string> policy_choices_;    // updated by AdoptPolicyName
   std::vector<std::string> policy_labels_;     // one per choice
   std::vector<std::string> shipped_policies_;  // assets/policies/*.bin
-  EpisodeHistory history_;
-  EpisodeTimeline timeline_;
-  learn::RawActionTimeline raw_timeline_;  // the baseline's episode
   SubgoalDrag drag_;
   bool paused_ = false;
   int speed_ = 1;  // env steps per frame

@@ -218,24 +218,17 @@ void ViewerApp::SwitchEnv(const std::string& name) {
 
 void ViewerApp::Render() {
   LayOut();
-  if (const learn::RawActionRunner* raw = session_.baseline()) {
-    // A baseline: the robot, its LiDAR, its trail and the heads-up text; no plan to draw.
-    frame_data_ = OverlayDataFromRawActions(session_.env(), raw->name(), raw->episode_reward(),
-                                            raw->episode_cost(), raw->path());
-    renderer_->Render(session_.env().data(), frame_data_, overlays_);
-    return;
-  }
-  const SemdpRunner& runner = session_.runner();
-  OverlayData d = OverlayDataFrom(runner, session_.policy_label());
-  if (runner.has_plan()) {
-    const PlanResult& plan = runner.plan();
+  // A baseline has no plan: its robot, LiDAR, trail and heads-up text only.
+  OverlayData d = OverlayDataFrom(session_.driver());
+  if (const SemdpRunner* runner = session_.runner(); runner != nullptr && runner->has_plan()) {
+    const PlanResult& plan = runner->plan();
     const int round = session_.selected_round(), iterate = session_.selected_iterate();
     if (round >= 0 && round < static_cast<int>(plan.trace.rounds.size())) {
       const PlanRound& r = plan.trace.rounds[round];
       if (iterate >= 0 && iterate < static_cast<int>(r.iterates.size()))
-        d.selected_iterate_world = EgoPathToWorld(runner.problem(), r.iterates[iterate].waypoints);
+        d.selected_iterate_world = EgoPathToWorld(runner->problem(), r.iterates[iterate].waypoints);
       else
-        d.selected_iterate_world = EgoPathToWorld(runner.problem(), r.waypoints);
+        d.selected_iterate_world = EgoPathToWorld(runner->problem(), r.waypoints);
     }
     if (hover_waypoint_ >= 0 && hover_waypoint_ < static_cast<int>(plan.waypoints_world.size()) &&
         hover_obstacle_ >= 0 && hover_obstacle_ < static_cast<int>(d.obstacles.size())) {
@@ -258,10 +251,7 @@ void ViewerApp::Render() {
 }
 
 void ViewerApp::BuildGui() {
-  const learn::RawActionRunner* raw = session_.baseline();
-  PanelData d =
-      raw ? PanelDataFromRawActions(session_.env(), raw->method(), frame_data_, session_.history())
-          : PanelDataFromRunner(session_.runner(), frame_data_, session_.history());
+  PanelData d = PanelDataFrom(session_.driver(), frame_data_);
   d.settings = session_.loop();
   d.interactive = true;
   d.paused = session_.paused();
@@ -277,8 +267,8 @@ void ViewerApp::BuildGui() {
   d.error = session_.error();
   d.selected_round = session_.selected_round();
   d.selected_iterate = session_.selected_iterate();
-  d.timeline_steps = session_.timeline_steps();
-  d.marks = &session_.timeline_marks();
+  d.timeline_steps = session_.driver().recorded_steps();
+  d.marks = &session_.driver().marks();
   const SolverComparison& cmp = session_.comparison();
   if (cmp.valid) {
     d.compare_lm = &cmp.lm;
