@@ -247,6 +247,11 @@ TEST(EpisodeTimeline, MarksFollowTheRecordedStepsAndANewFutureReplacesThem) {
   for (int i = 0; i < 300; ++i) step();
   EXPECT_EQ(timeline.marks(), expected);
   EXPECT_FALSE(expected[static_cast<int>(TimelineMark::kCost)].empty());
+  // The snapshots of the steps that track one plan share it (planned at step 11, the step after
+  // env step 10); the next plan is another.
+  const InstalledPlan* plan11 = timeline.at(11).loop.installed.get();
+  for (int t = 12; t <= 20; ++t) EXPECT_EQ(timeline.at(t).loop.installed.get(), plan11) << t;
+  EXPECT_NE(timeline.at(21).loop.installed.get(), plan11);
   EXPECT_FALSE(expected[static_cast<int>(TimelineMark::kLambdaMax)].empty());
   const size_t costs_before = expected[static_cast<int>(TimelineMark::kCost)].size();
 

@@ -20,8 +20,9 @@ void EpisodeTimeline::Record(const SemdpRunner& runner) {
   const LoopState& s = at(t).loop;
   if (s.last.env.cost > 0) Mark(TimelineMark::kCost, t);
   if (!s.last.planned || !s.has_plan) return;
-  if (s.plan.lambda >= runner.settings().planner.lambda_max) Mark(TimelineMark::kLambdaMax, t);
-  if (!s.plan.feasible) Mark(TimelineMark::kInfeasible, t);
+  const PlanResult& plan = s.installed->result;
+  if (plan.lambda >= runner.settings().planner.lambda_max) Mark(TimelineMark::kLambdaMax, t);
+  if (!plan.feasible) Mark(TimelineMark::kInfeasible, t);
 }
 
 }  // namespace semdp

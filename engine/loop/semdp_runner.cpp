@@ -56,7 +56,7 @@ PlanProblem SemdpRunner::ProblemFromHere(PlannerSettings* settings,
     // Warm start from the previous plan, moved into the new ego frame; cold on the first plan.
     if (s_.has_plan) {
       const Point2 r = env_->robot_xy();
-      for (const Vec2& w : s_.plan.waypoints_world) {
+      for (const Vec2& w : plan().waypoints_world) {
         const Point2 e = WorldToEgo(r, env_->robot_yaw(), {w.x(), w.y()});
         problem.warm_start.emplace_back(e.x, e.y);
       }
@@ -71,9 +71,8 @@ PlanProblem SemdpRunner::ProblemFromHere(PlannerSettings* settings,
 
 void SemdpRunner::InstallPlan(const PlanProblem& problem, const PlanResult& plan,
                               std::vector<ObstaclePoint> points) {
-  s_.points = std::move(points);
-  s_.problem = problem;
-  s_.plan = plan;
+  s_.installed =
+      std::make_shared<const InstalledPlan>(InstalledPlan{problem, plan, std::move(points)});
   s_.has_plan = true;
   tracking_.Reset();
 }
@@ -121,7 +120,7 @@ void SemdpRunner::AcceptPlan(const PlanProblem& problem, const PlanResult& plan,
   InstallPlan(problem, plan, pending_points_);
   if (!new_high_step) return;
   ++s_.plans;
-  s_.plan_ms.push_back(s_.plan.trace.ms_total);
+  s_.plan_ms.push_back(plan.trace.ms_total);
   s_.steps_in_high = 0;
   s_.fresh_plan = true;
 }
@@ -142,7 +141,7 @@ const LoopStep& SemdpRunner::Step() {
     step.planned = true;
   }
   const Point2 r = env_->robot_xy();
-  step.target = tracking_.Update({r.x, r.y}, s_.plan.waypoints_world);
+  step.target = tracking_.Update({r.x, r.y}, plan().waypoints_world);
   step.action = follower_->Act(*env_, step.target);
   step.env = env_->step(step.action);
   s_.episode_reward += step.env.reward;

@@ -45,12 +45,21 @@ struct LoopStep {
   TrackingTarget target;
 };
 
+// A plan with the problem it solved and the obstacle points it saw (ego frame). Immutable once
+// installed, so the snapshots of the env steps that track it share one copy: its trace, with
+// every iterate of every lambda round, is most of a snapshot (ipopt at 300 waypoints: about
+// 0.28 MB).
+struct InstalledPlan {
+  PlanProblem problem;
+  PlanResult result;
+  std::vector<ObstaclePoint> points;
+};
+
 // The loop's own state (besides the environment's): what a snapshot keeps.
 struct LoopState {
   bool has_plan = false;
-  PlanProblem problem;
-  PlanResult plan;
-  std::vector<ObstaclePoint> points;  // ego frame
+  // Never null: empty before the first plan.
+  std::shared_ptr<const InstalledPlan> installed = std::make_shared<const InstalledPlan>();
   Vec2 subgoal_ego = Vec2::Zero();
   LoopStep last;
   std::deque<Vec2> path;
@@ -104,9 +113,10 @@ class SemdpRunner {
   std::string follower_name() const { return follower_ ? follower_->name() : "none"; }
   void set_settings(const LoopSettings& s);
   bool has_plan() const { return s_.has_plan; }
-  const PlanResult& plan() const { return s_.plan; }
-  const PlanProblem& problem() const { return s_.problem; }
-  const std::vector<ObstaclePoint>& obstacle_points() const { return s_.points; }  // ego frame
+  const PlanResult& plan() const { return s_.installed->result; }
+  const PlanProblem& problem() const { return s_.installed->problem; }
+  // Ego frame.
+  const std::vector<ObstaclePoint>& obstacle_points() const { return s_.installed->points; }
   Vec2 subgoal_ego() const { return s_.subgoal_ego; }
   const LoopStep& last_step() const { return s_.last; }
   const std::deque<Vec2>& path() const { return s_.path; }
