@@ -40,6 +40,14 @@ void FramesUntil(ViewerSession* s, Done done, int limit = 500) {
   for (int i = 0; i < limit && !done(); ++i) Frame(s);
 }
 
+// High-level steps (k = 10 env steps each) while paused, until env step `step`.
+void StepHighTo(ViewerSession* s, int step) {
+  for (int i = s->env().step_count(); i < step; i += kEnvStepsPerHighStep)
+    s->Key(ViewerKey::kStepHigh);
+  FramesUntil(s, [&] { return s->env().step_count() == step; });
+  ASSERT_EQ(s->env().step_count(), step);
+}
+
 SessionConfig Config(const std::string& env, uint64_t seed) {
   SessionConfig c;
   c.env = env;
@@ -153,9 +161,7 @@ TEST(ViewerSession, WhatIfDragWaitsAndEscapeRestoresTheSubgoal) {
 TEST(ViewerSession, ScrubbingRestoresTheStepAndTheFutureRepeats) {
   ViewerSession s(Config("PointPush1", 11));
   s.Key(ViewerKey::kPause);
-  for (int i = 0; i < 3; ++i) s.Key(ViewerKey::kStepHigh);
-  FramesUntil(&s, [&] { return s.env().step_count() == 30; });
-  ASSERT_EQ(s.env().step_count(), 30);
+  StepHighTo(&s, 30);
   const Point2 at12 = [&] {
     ViewerSession probe(Config("PointPush1", 11));  // the same episode, stopped at step 12
     probe.Key(ViewerKey::kPause);
@@ -185,14 +191,11 @@ TEST(ViewerSession, ScrubbingRestoresTheStepAndTheFutureRepeats) {
   trained.policy = AssetPath("policies/PointPush1-semdp-9M-seed0.bin");
   ViewerSession t(trained);
   t.Key(ViewerKey::kPause);
-  for (int i = 0; i < 4; ++i) t.Key(ViewerKey::kStepHigh);
-  FramesUntil(&t, [&] { return t.env().step_count() == 40; });
-  ASSERT_EQ(t.env().step_count(), 40);
+  StepHighTo(&t, 40);
   const Point2 t40 = t.env().robot_xy();
   const Vec2 subgoal40 = t.runner()->plan().subgoal_world;
   t.ScrubTo(20);
-  for (int i = 0; i < 2; ++i) t.Key(ViewerKey::kStepHigh);
-  FramesUntil(&t, [&] { return t.env().step_count() == 40; });
+  StepHighTo(&t, 40);
   EXPECT_EQ(t.runner()->plan().subgoal_world.x(), subgoal40.x());
   EXPECT_EQ(t.env().robot_xy().x, t40.x);
   EXPECT_EQ(t.env().robot_xy().y, t40.y);
@@ -203,9 +206,7 @@ TEST(ViewerSession, ScrubbingRestoresTheStepAndTheFutureRepeats) {
 TEST(ViewerSession, APolicyPickedMidEpisodeGoesOnWithTheEpisodeSoFar) {
   ViewerSession s(Config("PointPush1", 11));
   s.Key(ViewerKey::kPause);
-  for (int i = 0; i < 3; ++i) s.Key(ViewerKey::kStepHigh);
-  FramesUntil(&s, [&] { return s.env().step_count() == 30; });
-  ASSERT_EQ(s.env().step_count(), 30);
+  StepHighTo(&s, 30);
   const double reward30 = s.runner()->episode_reward();
   const int plans30 = s.runner()->plans();
   ASSERT_NE(reward30, 0);
@@ -217,8 +218,7 @@ TEST(ViewerSession, APolicyPickedMidEpisodeGoesOnWithTheEpisodeSoFar) {
   EXPECT_EQ(s.runner()->plans(), plans30 + 1);  // its own subgoal from here
   EXPECT_EQ(s.history().reward_sum.size(), 30u);
   EXPECT_EQ(s.driver().recorded_steps(), 31);
-  s.Key(ViewerKey::kStepHigh);
-  FramesUntil(&s, [&] { return s.env().step_count() == 40; });
+  StepHighTo(&s, 40);
   EXPECT_EQ(s.history().reward_sum.size(), 40u);
   s.ScrubTo(12);
   EXPECT_EQ(s.env().step_count(), 12);

@@ -9,35 +9,22 @@
 
 namespace semdp::learn {
 
-class RawActionDriver : public EpisodeDriver {
+class RawActionDriver : public RunnerDriver<RawActionRunner, RawActionTimeline> {
  public:
   // The actor of the baseline checkpoint at `path` (its header already read) on `env`, which
   // outlives the driver. Throws semdp::Error as RawActionRunner does.
-  RawActionDriver(Env* env, const std::string& path, const Json& header);
+  RawActionDriver(Env* env, const std::string& path, const Json& header)
+      : RunnerDriver(env, path, header) {}
   // The same, reading the header.
-  RawActionDriver(Env* env, const std::string& path);
+  RawActionDriver(Env* env, const std::string& path) : RunnerDriver(env, path) {}
 
-  void Reset(uint64_t seed) override;
-  void Step() override;
-  void Record() override { timeline_.Record(runner_); }
-  void RestoreRecorded(int step) override;
-  int recorded_steps() const override { return timeline_.size(); }
-  const TimelineMarks& marks() const override { return timeline_.marks(); }
-  bool GoOnFrom(EpisodeDriver* before) override;
-
-  const Env& env() const override { return runner_.env(); }
+  void Step() override {
+    runner_.Step();
+    history_.AppendStep(runner_.episode_reward(), runner_.episode_cost());
+  }
   std::string method() const override { return runner_.method(); }
   std::string label() const override { return runner_.name(); }
-  double episode_reward() const override { return runner_.episode_reward(); }
-  double episode_cost() const override { return runner_.episode_cost(); }
-  const std::deque<Vec2>& path() const override { return runner_.path(); }
   Json FrameRecord(int frame) const override { return RawActionFrameRecord(frame, runner_); }
-
-  const RawActionRunner& runner() const { return runner_; }
-
- private:
-  RawActionRunner runner_;
-  RawActionTimeline timeline_;
 };
 
 }  // namespace semdp::learn

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <deque>
 #include <string>
+#include <utility>
 
 #include "engine/core/json.h"
 #include "engine/env/env.h"
@@ -55,6 +56,49 @@ class EpisodeDriver {
 
  protected:
   EpisodeHistory history_;
+};
+
+// What both drivers share: a runner with Reset, Snapshot and Restore on an env, and a timeline
+// of its snapshots (StepTimeline's Record(runner)). A driver of this kind goes on only from
+// another of the same Runner and Timeline. Derived classes add Step and what they are called.
+template <typename Runner, typename Timeline>
+class RunnerDriver : public EpisodeDriver {
+ public:
+  template <typename... Args>
+  explicit RunnerDriver(Args&&... runner_args) : runner_(std::forward<Args>(runner_args)...) {}
+
+  void Reset(uint64_t seed) override {
+    runner_.Reset(seed);
+    history_.Clear();
+    timeline_.Clear();
+  }
+  void Record() override { timeline_.Record(runner_); }
+  void RestoreRecorded(int step) override {
+    runner_.Restore(timeline_.at(step));
+    history_.TruncateSteps(static_cast<size_t>(step));
+  }
+  int recorded_steps() const override { return timeline_.size(); }
+  const TimelineMarks& marks() const override { return timeline_.marks(); }
+  bool GoOnFrom(EpisodeDriver* before) override {
+    auto* other = dynamic_cast<RunnerDriver*>(before);
+    if (other == nullptr || &other->env() != &env()) return false;
+    // The runner's own state (the plan, the trail, the episode's sums), then the records.
+    runner_.Restore(other->runner_.Snapshot());
+    history_ = std::move(other->history_);
+    timeline_ = std::move(other->timeline_);
+    return true;
+  }
+
+  const Env& env() const override { return runner_.env(); }
+  double episode_reward() const override { return runner_.episode_reward(); }
+  double episode_cost() const override { return runner_.episode_cost(); }
+  const std::deque<Vec2>& path() const override { return runner_.path(); }
+  const Runner& runner() const { return runner_; }
+  const Timeline& timeline() const { return timeline_; }
+
+ protected:
+  Runner runner_;
+  Timeline timeline_;
 };
 
 }  // namespace semdp

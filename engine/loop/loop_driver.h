@@ -8,7 +8,13 @@
 
 namespace semdp {
 
-class LoopDriver : public EpisodeDriver {
+// The policy a LoopDriver owns, if any: a base, so that it is built before the runner that
+// points at it and destroyed after it.
+struct OwnedSubgoalPolicy {
+  std::unique_ptr<SubgoalPolicy> owned_policy;
+};
+
+class LoopDriver : private OwnedSubgoalPolicy, public RunnerDriver<SemdpRunner, EpisodeTimeline> {
  public:
   // The loop on `env` with `policy` (not owned; both outlive the driver). Throws semdp::Error
   // as SemdpRunner does (a bad follower).
@@ -16,31 +22,15 @@ class LoopDriver : public EpisodeDriver {
   // The same, owning the policy.
   LoopDriver(Env* env, std::unique_ptr<SubgoalPolicy> policy, const LoopSettings& settings);
 
-  void Reset(uint64_t seed) override;
   void Step() override;
-  void Record() override;
-  void RestoreRecorded(int step) override;
-  int recorded_steps() const override { return timeline_.size(); }
-  const TimelineMarks& marks() const override { return timeline_.marks(); }
-  bool GoOnFrom(EpisodeDriver* before) override;
-
-  const Env& env() const override { return runner_.env(); }
   std::string method() const override { return "semdp"; }
   std::string label() const override { return policy_->name(); }
-  double episode_reward() const override { return runner_.episode_reward(); }
-  double episode_cost() const override { return runner_.episode_cost(); }
-  const std::deque<Vec2>& path() const override { return runner_.path(); }
   Json FrameRecord(int frame) const override;
-
   SemdpRunner* loop() override { return &runner_; }
   const SemdpRunner* loop() const override { return &runner_; }
-  const EpisodeTimeline& timeline() const { return timeline_; }
 
  private:
-  std::unique_ptr<SubgoalPolicy> owned_;
   SubgoalPolicy* policy_;
-  SemdpRunner runner_;  // after the policy it points at
-  EpisodeTimeline timeline_;
 };
 
 }  // namespace semdp
