@@ -6,6 +6,11 @@
 
 namespace semdp {
 
+const std::shared_ptr<const InstalledPlan>& NoInstalledPlan() {
+  static const std::shared_ptr<const InstalledPlan> none = std::make_shared<const InstalledPlan>();
+  return none;
+}
+
 SemdpRunner::SemdpRunner(Env* env, SubgoalPolicy* policy, const LoopSettings& settings)
     : env_(env), policy_(policy), tracking_(settings.tracking_min_dist_m) {
   set_settings(settings);

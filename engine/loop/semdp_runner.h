@@ -55,11 +55,14 @@ struct InstalledPlan {
   std::vector<ObstaclePoint> points;
 };
 
+// One empty plan shared by every state before its first plan (no allocation per snapshot).
+const std::shared_ptr<const InstalledPlan>& NoInstalledPlan();
+
 // The loop's own state (besides the environment's): what a snapshot keeps.
 struct LoopState {
   bool has_plan = false;
   // Never null: empty before the first plan.
-  std::shared_ptr<const InstalledPlan> installed = std::make_shared<const InstalledPlan>();
+  std::shared_ptr<const InstalledPlan> installed = NoInstalledPlan();
   Vec2 subgoal_ego = Vec2::Zero();
   LoopStep last;
   std::deque<Vec2> path;
