@@ -9,5 +9,6 @@ int BenchPlan(const Args& args);
 int BenchPython(const Args& args);
 int BenchRender(const Args& args);
 int BenchSac(const Args& args);
+int BenchTimeline(const Args& args);
 
 }  // namespace semdp::app

@@ -1,4 +1,4 @@
-// `semdp bench env|plan`: speed measurements. Each reports medians over repeats and a baseline
+// `semdp bench env|plan|...`: speed measurements. Each reports medians over repeats and a baseline
 // measured in the same run, and can print JSON.
 #include <cstdio>
 
@@ -90,12 +90,13 @@ int BenchEnv(const Args& args) {
 int RunBench(const Args& args) {
   if (args.empty() || args[0] == "--help" || args[0] == "-h") {
     std::printf(
-        "usage: semdp bench env|plan|python|render|sac [options]\n\n"
+        "usage: semdp bench env|plan|python|render|sac|timeline [options]\n\n"
         "  env    env steps per second per robot on Push1\n"
         "  plan   planner time per plan, rounds and feasibility, lm and ipopt\n"
         "  python steps per second from Python against the C++ loop\n"
         "  render headless frames per second with every overlay\n"
-        "  sac    SAC updates per second at batch 256, hidden 256\n\n"
+        "  sac    SAC updates per second at batch 256, hidden 256\n"
+        "  timeline  the viewer's timeline: step time and heap per recorded step\n\n"
         "`semdp bench WHAT --help` describes the options.\n");
     return args.empty() ? 2 : 0;
   }
@@ -105,7 +106,9 @@ int RunBench(const Args& args) {
   if (args[0] == "python") return BenchPython(rest);
   if (args[0] == "render") return BenchRender(rest);
   if (args[0] == "sac") return BenchSac(rest);
-  ThrowBadInput("unknown benchmark '" + args[0] + "' (valid: env, plan, python, render, sac)");
+  if (args[0] == "timeline") return BenchTimeline(rest);
+  ThrowBadInput("unknown benchmark '" + args[0] +
+                "' (valid: env, plan, python, render, sac, timeline)");
 }
 
 }  // namespace semdp::app

@@ -204,7 +204,8 @@ TEST_F(Hostile, OversizedAndMalformedNumbersAreOneLineErrors) {
            "screenshot PointGoal0 --size 100000x100000 --out " + Dir() + "/big.png",
            "record PointGoal0 --frames 4294967296 --out " + Dir() + "/f.mp4",
            "train PointGoal0 --hidden 1000000000 --out " + Dir() + "/h",
-           "inspect PointGoal0 --steps 1e9", "bench env --steps 0"}) {
+           "inspect PointGoal0 --steps 1e9", "bench env --steps 0",
+           "bench timeline --waypoints 99999999999", "bench timeline --solver nope"}) {
     RunCase({args, args, 2, ""});
   }
   EXPECT_FALSE(fs::exists(Dir() + "/big.png"));
