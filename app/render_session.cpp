@@ -5,9 +5,7 @@
 
 #include "engine/core/error.h"
 #include "engine/learn/checkpoint.h"
-#include "engine/learn/raw_action_driver.h"
-#include "engine/learn/sac_policies.h"
-#include "engine/loop/loop_driver.h"
+#include "engine/learn/make_episode_driver.h"
 
 namespace semdp::app {
 
@@ -64,17 +62,9 @@ RenderSession::RenderSession(const EnvSpec& spec, const RenderChoice& render,
       gl_(render.width, render.height),
       renderer_(env_.model(), ui::OffscreenRenderConfig(render.width, render.height, render.camera,
                                                         render.quality)) {
-  if (learn::IsBaselineMethod(render.method())) {
-    driver_ = std::make_unique<learn::RawActionDriver>(&env_, render.policy, *render.policy_header);
-  } else {
-    std::unique_ptr<SubgoalPolicy> policy;
-    if (render.policy_header)
-      policy = std::make_unique<learn::CheckpointSubgoalPolicy>(render.policy,
-                                                                *render.policy_header, spec.Name());
-    else
-      policy = learn::MakeAnySubgoalPolicy(render.policy, render.seed, spec.Name());
-    driver_ = std::make_unique<LoopDriver>(&env_, std::move(policy), loop);
-  }
+  driver_ = learn::MakeEpisodeDriver(&env_, render.policy,
+                                     render.policy_header ? &*render.policy_header : nullptr,
+                                     render.seed, loop);
   renderer_.SetCamera(render.camera, env_.robot_body());
   if (render.ui) imgui_ = std::make_unique<ui::ImGuiLayer>();
   std::snprintf(panels_.env_field.data(), panels_.env_field.size(), "%s", spec.Name().c_str());

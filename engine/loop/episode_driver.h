@@ -94,7 +94,6 @@ class RunnerDriver : public EpisodeDriver {
   double episode_cost() const override { return runner_.episode_cost(); }
   const std::deque<Vec2>& path() const override { return runner_.path(); }
   const Runner& runner() const { return runner_; }
-  const Timeline& timeline() const { return timeline_; }
 
  protected:
   Runner runner_;

@@ -12,8 +12,7 @@
 #include "engine/env/env_spec.h"
 #include "engine/learn/checkpoint.h"
 #include "engine/learn/learned_follower.h"
-#include "engine/learn/raw_action_driver.h"
-#include "engine/learn/sac_policies.h"
+#include "engine/learn/make_episode_driver.h"
 #include "engine/loop/loop_controls.h"
 #include "engine/loop/loop_driver.h"
 
@@ -153,35 +152,26 @@ void ViewerSession::SetSeed(uint64_t seed) {
   ResetEpisode();
 }
 
-std::unique_ptr<EpisodeDriver> ViewerSession::MakeLoopDriver(Env* env,
-                                                             std::unique_ptr<SubgoalPolicy> policy,
-                                                             const LoopSettings& loop) const {
-  if (policy == nullptr) return std::make_unique<LoopDriver>(env, mouse_policy_.get(), loop);
-  return std::make_unique<LoopDriver>(env, std::move(policy), loop);
+std::unique_ptr<EpisodeDriver> ViewerSession::MakeMouseDriver(Env* env,
+                                                              const LoopSettings& loop) const {
+  return std::make_unique<LoopDriver>(env, mouse_policy_.get(), loop);
 }
 
 void ViewerSession::SwitchPolicy(const std::string& name) {
   // Built first and swapped in only when complete: a bad name or file changes nothing.
-  std::unique_ptr<EpisodeDriver> made;
   LoopSettings loop = loop_;
+  std::optional<Json> header;  // a checkpoint's, read once
   if (!IsBuiltinPolicy(name) && std::filesystem::is_regular_file(name)) {
-    const Json header = learn::ReadCheckpointHeader(name);  // read once
-    if (learn::IsBaselineMethod(header.Get("method").AsString())) {
-      made = std::make_unique<learn::RawActionDriver>(env_.get(), name, header);
-    } else {
-      // A trained policy acts as it was trained: with its recorded follower, unless the user
-      // chose one.
-      if (!follower_pinned_)
-        loop.follower_path = FollowerForPolicy(name, header, loop_.follower_path);
-      made = MakeLoopDriver(
-          env_.get(), std::make_unique<learn::CheckpointSubgoalPolicy>(name, header, env_->name()),
-          loop);
-    }
-  } else {
-    made = MakeLoopDriver(
-        env_.get(),
-        name == "mouse" ? nullptr : learn::MakeAnySubgoalPolicy(name, seed_, env_->name()), loop);
+    header = learn::ReadCheckpointHeader(name);
+    // A trained policy acts as it was trained: with its recorded follower (a baseline records
+    // none), unless the user chose one.
+    if (!follower_pinned_)
+      loop.follower_path = FollowerForPolicy(name, *header, loop_.follower_path);
   }
+  std::unique_ptr<EpisodeDriver> made =
+      name == "mouse"
+          ? MakeMouseDriver(env_.get(), loop)
+          : learn::MakeEpisodeDriver(env_.get(), name, header ? &*header : nullptr, seed_, loop);
   DropPlan();
   const bool first = driver_ == nullptr;
   const bool goes_on = !first && made->GoOnFrom(driver_.get());
@@ -220,25 +210,17 @@ ViewerSession::PreparedEnv ViewerSession::PrepareEnv(const std::string& name) co
   PreparedEnv p;
   p.env = std::make_unique<Env>(spec);
   p.policy_name = policy_name_;
-  if (driver_->loop() == nullptr) {
-    try {  // the baseline again, if it is this environment's
-      p.driver = std::make_unique<learn::RawActionDriver>(p.env.get(), p.policy_name);
-      return p;
-    } catch (const Error&) {
-      p.policy_name = "scripted";
-    }
+  if (p.policy_name == "mouse") {
+    p.driver = MakeMouseDriver(p.env.get(), loop_);
+    return p;
   }
-  std::unique_ptr<SubgoalPolicy> policy;
-  if (p.policy_name != "mouse") {
-    try {
-      policy = learn::MakeAnySubgoalPolicy(p.policy_name, seed_, spec.Name());
-    } catch (const Error&) {  // a checkpoint trained for another environment
-      p.policy_name = "scripted";
-      policy = learn::MakeAnySubgoalPolicy(p.policy_name, seed_, spec.Name());
-    }
+  try {  // the same policy (a baseline's too), if it is this environment's
+    p.driver = learn::MakeEpisodeDriver(p.env.get(), p.policy_name, nullptr, seed_, loop_);
+  } catch (const Error&) {  // a checkpoint trained for another environment
+    p.policy_name = "scripted";
+    // A bad follower fails here again, and is the error the caller gets.
+    p.driver = learn::MakeEpisodeDriver(p.env.get(), p.policy_name, nullptr, seed_, loop_);
   }
-  // The loop is the last part that can fail (the follower, read here once).
-  p.driver = MakeLoopDriver(p.env.get(), std::move(policy), loop_);
   return p;
 }
 

@@ -137,9 +137,8 @@ class ViewerSession {
   void DropPlan();
   void StepOnce();
   void AdoptPolicyName(const std::string& name);
-  // The loop on `env` with `policy`, or with the mouse when it is null.
-  std::unique_ptr<EpisodeDriver> MakeLoopDriver(Env* env, std::unique_ptr<SubgoalPolicy> policy,
-                                                const LoopSettings& loop) const;
+  // The loop on `env` with the mouse as its subgoal policy.
+  std::unique_ptr<EpisodeDriver> MakeMouseDriver(Env* env, const LoopSettings& loop) const;
 
   std::unique_ptr<Env> env_;
   std::unique_ptr<MousePolicy> mouse_policy_;
