@@ -58,7 +58,7 @@ TEST(EpisodeDriver, TheLoopDriverIsThePlainLoopWithAHistoryAndATimeline) {
   EXPECT_EQ(driver.history().plan_lambda.size(), static_cast<size_t>(plain.plans()));
   EXPECT_EQ(driver.episode_reward(), plain.episode_reward());
   EXPECT_EQ(driver.episode_cost(), plain.episode_cost());
-  EXPECT_EQ(driver.path().size(), 60u);
+  EXPECT_EQ(driver.path().size(), 60);
   Json line = driver.FrameRecord(59), plain_line = LoopFrameRecord(59, plain);
   line.Set("plan_ms", 0), plain_line.Set("plan_ms", 0);  // wall time, the one field that differs
   EXPECT_EQ(line.Dump(), plain_line.Dump());
@@ -134,7 +134,7 @@ TEST(EpisodeDriver, GoingOnTakesTheEpisodeOnlyFromTheSameKindOnTheSameEnv) {
   EXPECT_EQ(env.step_count(), 35);
   EXPECT_EQ(random.episode_reward(), reward35);
   EXPECT_EQ(random.loop()->plans(), plans35);
-  EXPECT_EQ(random.path().size(), 35u);
+  EXPECT_EQ(random.path().size(), 35);
   EXPECT_EQ(random.history().reward_sum.size(), 35u);
   EXPECT_EQ(random.recorded_steps(), 36);
   // It tracks the scripted plan to the end of its high-level step; then it plans its own.

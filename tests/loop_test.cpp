@@ -92,7 +92,7 @@ TEST(SemdpRunner, PlansEveryTenStepsAndTracksThePlan) {
     EXPECT_EQ(runner.plan().waypoints_world.size(), 30u);
   }
   EXPECT_EQ(runner.plans(), 4);
-  EXPECT_EQ(runner.path().size(), 35u);
+  EXPECT_EQ(runner.path().size(), 35);
   // The subgoal is the scripted one: 2 a', pointing at the goal.
   const Point2 g = env.goal_xy();
   const Point2 ge = WorldToEgo({runner.problem().start_world.x_m, runner.problem().start_world.y_m},

@@ -54,7 +54,7 @@ TEST(RawActionRunner, StepsTheMeanActionAsAHandLoopDoes) {
     EXPECT_EQ(steps, 1000);
     EXPECT_EQ(runner.episode_reward(), reward);
     EXPECT_EQ(runner.episode_cost(), cost);
-    EXPECT_EQ(runner.path().size(), static_cast<size_t>(kPathHistorySteps));
+    EXPECT_EQ(runner.path().size(), kPathHistorySteps);
     // Its sidecar line: the step's reward and the totals, the action, no plan.
     const Json line = RawActionFrameRecord(999, runner);
     EXPECT_EQ(line.Get("step").AsNumber(), 1000);
@@ -77,7 +77,7 @@ TEST(RawActionRunner, StepsTheMeanActionAsAHandLoopDoes) {
   runner.Step();
   runner.Restore(at300);
   EXPECT_EQ(env.step_count(), 300);
-  EXPECT_EQ(runner.path().size(), 300u);
+  EXPECT_EQ(runner.path().size(), 300);
   for (int i = 0; i < 200; ++i) {
     runner.Step();
     ASSERT_EQ(runner.last_step().reward, rewards[i]) << i;

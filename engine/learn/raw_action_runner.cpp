@@ -30,7 +30,7 @@ void RawActionRunner::Reset(uint64_t seed) {
   env_->reset(seed);
   last_ = StepResult();
   action_.clear();
-  path_.clear();
+  path_.Clear();
   episode_reward_ = episode_cost_ = 0;
 }
 
@@ -40,8 +40,7 @@ void RawActionRunner::Step() {
   episode_reward_ += last_.reward;
   episode_cost_ += last_.cost;
   const Point2 at = env_->robot_xy();
-  path_.emplace_back(at.x, at.y);
-  if (static_cast<int>(path_.size()) > kPathHistorySteps) path_.pop_front();
+  path_.Push(Vec2(at.x, at.y));
 }
 
 RawActionSnapshot RawActionRunner::Snapshot() const {

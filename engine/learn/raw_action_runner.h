@@ -3,7 +3,6 @@
 // reset), steppable so that a recorder can draw each step. No planner, no follower.
 #pragma once
 #include <cstdint>
-#include <deque>
 #include <memory>
 #include <string>
 #include <vector>
@@ -11,6 +10,7 @@
 #include "engine/core/json.h"
 #include "engine/env/env.h"
 #include "engine/learn/sac.h"
+#include "engine/loop/robot_trail.h"
 #include "engine/planner/plan_problem.h"  // Vec2
 
 namespace semdp::learn {
@@ -20,7 +20,7 @@ struct RawActionSnapshot {
   EnvState env;
   StepResult last;
   std::vector<double> action;
-  std::deque<Vec2> path;
+  RobotTrail path;
   double episode_reward = 0, episode_cost = 0;
 };
 
@@ -45,7 +45,7 @@ class RawActionRunner {
   const std::string& method() const { return method_; }  // the checkpoint's, else "sac"
   const StepResult& last_step() const { return last_; }  // zeros before the first step
   const std::vector<double>& last_action() const { return action_; }
-  const std::deque<Vec2>& path() const { return path_; }  // the robot's last positions
+  const RobotTrail& path() const { return path_; }  // the robot's last positions
   double episode_reward() const { return episode_reward_; }
   double episode_cost() const { return episode_cost_; }
 
@@ -57,7 +57,7 @@ class RawActionRunner {
   std::string method_ = "sac";
   StepResult last_;
   std::vector<double> action_;
-  std::deque<Vec2> path_;
+  RobotTrail path_;
   double episode_reward_ = 0, episode_cost_ = 0;
 };
 

@@ -5,7 +5,6 @@
 // through loop(), which a baseline does not have.
 #pragma once
 #include <cstdint>
-#include <deque>
 #include <string>
 #include <utility>
 
@@ -13,6 +12,7 @@
 #include "engine/env/env.h"
 #include "engine/loop/episode_history.h"
 #include "engine/loop/episode_timeline.h"
+#include "engine/loop/robot_trail.h"
 #include "engine/loop/semdp_runner.h"
 
 namespace semdp {
@@ -45,7 +45,7 @@ class EpisodeDriver {
   virtual std::string label() const = 0;   // what picks the actions, for the heads-up text
   virtual double episode_reward() const = 0;
   virtual double episode_cost() const = 0;
-  virtual const std::deque<Vec2>& path() const = 0;  // the robot's last positions
+  virtual const RobotTrail& path() const = 0;  // the robot's last positions
   const EpisodeHistory& history() const { return history_; }
   // The sidecar line of this frame (LoopFrameRecord or learn::RawActionFrameRecord).
   virtual Json FrameRecord(int frame) const = 0;
@@ -92,7 +92,7 @@ class RunnerDriver : public EpisodeDriver {
   const Env& env() const override { return runner_.env(); }
   double episode_reward() const override { return runner_.episode_reward(); }
   double episode_cost() const override { return runner_.episode_cost(); }
-  const std::deque<Vec2>& path() const override { return runner_.path(); }
+  const RobotTrail& path() const override { return runner_.path(); }
   const Runner& runner() const { return runner_; }
 
  protected:

@@ -44,7 +44,7 @@ void SemdpRunner::Reset(uint64_t seed) {
   policy_->Reset(seed);
   tracking_.Reset();
   s_.has_plan = false;
-  s_.path.clear();
+  s_.path.Clear();
   s_.episode_reward = s_.episode_cost = 0;
   s_.plans = s_.steps_in_high = 0;
   s_.fresh_plan = false;
@@ -152,8 +152,7 @@ const LoopStep& SemdpRunner::Step() {
   s_.episode_reward += step.env.reward;
   s_.episode_cost += step.env.cost;
   const Point2 after = env_->robot_xy();
-  s_.path.emplace_back(after.x, after.y);
-  if (static_cast<int>(s_.path.size()) > kPathHistorySteps) s_.path.pop_front();
+  s_.path.Push(Vec2(after.x, after.y));
   s_.steps_in_high = (s_.steps_in_high + 1) % settings_.env_steps_per_high_step;
   s_.last = std::move(step);
   return s_.last;

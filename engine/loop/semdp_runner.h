@@ -6,13 +6,13 @@
 // Sections: settings | per-step record | SemdpRunner.
 #pragma once
 #include <cstdint>
-#include <deque>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "engine/env/env.h"
 #include "engine/loop/follower.h"
+#include "engine/loop/robot_trail.h"
 #include "engine/loop/subgoal_policy.h"
 #include "engine/loop/tracking_point.h"
 #include "engine/planner/obstacle_points.h"
@@ -21,7 +21,6 @@
 namespace semdp {
 
 constexpr int kEnvStepsPerHighStep = 10;  // k
-constexpr int kPathHistorySteps = 400;    // robot positions kept for the path overlay
 
 struct LoopSettings {
   SolverKind solver = SolverKind::kLm;
@@ -65,7 +64,7 @@ struct LoopState {
   std::shared_ptr<const InstalledPlan> installed = NoInstalledPlan();
   Vec2 subgoal_ego = Vec2::Zero();
   LoopStep last;
-  std::deque<Vec2> path;
+  RobotTrail path;
   double episode_reward = 0, episode_cost = 0;
   int plans = 0, steps_in_high = 0, tracking_index = 0;
   bool fresh_plan = false;  // PlanNow() planned; the next Step() uses it
@@ -122,7 +121,7 @@ class SemdpRunner {
   const std::vector<ObstaclePoint>& obstacle_points() const { return s_.installed->points; }
   Vec2 subgoal_ego() const { return s_.subgoal_ego; }
   const LoopStep& last_step() const { return s_.last; }
-  const std::deque<Vec2>& path() const { return s_.path; }
+  const RobotTrail& path() const { return s_.path; }
   double episode_reward() const { return s_.episode_reward; }
   double episode_cost() const { return s_.episode_cost; }
   int plans() const { return s_.plans; }

@@ -54,7 +54,7 @@ OverlayData OverlayDataFrom(const SemdpRunner& runner, const std::string& policy
   d.follower_name = runner.follower_name();
   d.episode_reward = runner.episode_reward();
   d.episode_cost = runner.episode_cost();
-  for (const Vec2& p : runner.path()) d.path_world.push_back(p);
+  d.path_world.assign(runner.path().begin(), runner.path().end());
   if (!runner.has_plan()) return d;
 
   const PlanProblem& problem = runner.problem();
