@@ -81,4 +81,11 @@ printf '0 set speed 20\n15 key space\n' > "$script"
 view 1600x900 PointPush1 --seed 1013 --camera follow --size 1280x720 --frames 18 \
   --policy results/PointPush1-saclag-run-seed0/actor_0002000000.bin \
   --screenshot "$out/viewer_baseline.png"
+# An early end: the shipped AntPush1 policy's Ant falls at step 95 of episode 0, and the run
+# pauses there (the default rule at an episode's end) with what ended it in the Run section and
+# the heads-up text.
+printf '0 set speed 20\n' > "$script"
+view 1600x900 AntPush1 --seed 0 --camera follow --size 1280x720 --frames 40 \
+  --policy assets/policies/AntPush1-semdp-push-flipnotterm-9M-seed0.bin \
+  --screenshot "$out/viewer_episode_end.png"
 rm -f "$script"

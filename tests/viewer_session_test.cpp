@@ -14,6 +14,7 @@
 #include "engine/core/files.h"
 #include "engine/learn/checkpoint.h"
 #include "engine/learn/learned_follower.h"
+#include "engine/learn/make_episode_driver.h"
 #include "engine/learn/raw_action_runner.h"
 #include "engine/learn/sac_policies.h"
 #include "test_util.h"
@@ -443,6 +444,99 @@ TEST(ViewerSession, APickedPolicyBringsItsRecordedFollowerUnlessTheUserChoseOne)
   EXPECT_EQ(p.runner()->follower_name(), learned(plain_follower));
 }
 
+// A running episode that ends early (an Ant flip) pauses on its last step under the default
+// rule, at the step where the plain loop with the same seed, policy and follower ends; Space
+// then starts the next seed. Scrubbed back and run again, it pauses at the end again; scrubbed
+// to the end, one Space goes on. "next" never pauses, and "pause" stops at the time limit too.
+TEST(ViewerSession, ARunPausesAtAnEarlyEndAndGoesOnToTheNextSeed) {
+  const std::string policy = AssetPath("policies/AntPush1-semdp-push-flipnotterm-9M-seed0.bin");
+  LoopSettings loop;
+  loop.load_follower = learn::LoadLearnedFollower;
+  loop.follower_path = learn::RecordedFollowerOf(learn::ReadCheckpointHeader(policy)).found;
+  // The reference: the first seed whose episode the plain loop ends by a flip, and where.
+  Env env(ParseEnvName("AntPush1"));
+  uint64_t seed = 0;
+  int flip_step = -1;
+  for (; seed < 10; ++seed) {
+    std::unique_ptr<EpisodeDriver> plain =
+        learn::MakeEpisodeDriver(&env, policy, nullptr, seed, loop);
+    plain->Reset(seed);
+    while (!env.done()) plain->Step();
+    if (EpisodeEndOf(plain->last_result()) == EpisodeEnd::kFlipped) {
+      flip_step = env.step_count();
+      break;
+    }
+  }
+  ASSERT_GT(flip_step, 0) << "no flip in seeds 0-9: pick another early end";
+  ASSERT_LT(flip_step, kEpisodeSteps);
+
+  SessionConfig c = Config("AntPush1", seed);
+  c.policy = policy;
+  ASSERT_EQ(c.at_end, AtEpisodeEnd::kPauseIfEarly);  // the default
+  ViewerSession s(c);
+  s.Set("speed", "20");
+  FramesUntil(
+      &s, [&] { return s.paused(); }, 2000);
+  ASSERT_TRUE(s.paused());
+  EXPECT_EQ(s.env().step_count(), flip_step);
+  EXPECT_EQ(s.seed(), seed);
+  EXPECT_EQ(s.episode_end(), EpisodeEnd::kFlipped);
+  EXPECT_EQ(s.FrameLog().Get("episode_end").AsString(), "flipped");
+  for (int i = 0; i < 3; ++i) Frame(&s);  // it stays
+  EXPECT_EQ(s.env().step_count(), flip_step);
+  s.Key(ViewerKey::kPause);  // Space: go on
+  Frame(&s);
+  EXPECT_EQ(s.seed(), seed + 1);
+  EXPECT_EQ(s.env().step_count(), 0);
+  EXPECT_EQ(s.episode_end(), EpisodeEnd::kNotEnded);
+  EXPECT_FALSE(s.FrameLog().Has("episode_end"));
+
+  ViewerSession again(c);
+  again.Set("speed", "20");
+  FramesUntil(
+      &again, [&] { return again.paused(); }, 2000);
+  ASSERT_EQ(again.env().step_count(), flip_step);
+  again.ScrubTo(flip_step - 15);
+  EXPECT_EQ(again.episode_end(), EpisodeEnd::kNotEnded);
+  again.Key(ViewerKey::kPause);
+  FramesUntil(
+      &again, [&] { return again.paused(); }, 200);
+  EXPECT_EQ(again.env().step_count(), flip_step);
+  EXPECT_EQ(again.seed(), seed);
+  again.ScrubTo(1000000);  // the last recorded step: the end
+  EXPECT_EQ(again.episode_end(), EpisodeEnd::kFlipped);
+  again.Key(ViewerKey::kPause);
+  Frame(&again);
+  EXPECT_EQ(again.seed(), seed + 1);
+
+  SessionConfig next = c;
+  next.at_end = AtEpisodeEnd::kNextEpisode;
+  ViewerSession n(next);
+  n.Set("speed", "20");
+  FramesUntil(
+      &n, [&] { return n.seed() != seed || n.paused(); }, 2000);
+  EXPECT_FALSE(n.paused());
+  EXPECT_EQ(n.seed(), seed + 1);
+
+  // The time limit: "pause" stops there, the default goes on.
+  ViewerSession point(Config("PointPush1", 3));
+  point.Set("at_end", "pause");
+  EXPECT_EQ(point.at_end(), AtEpisodeEnd::kPause);
+  point.Set("speed", "20");
+  FramesUntil(
+      &point, [&] { return point.paused(); }, 2000);
+  EXPECT_EQ(point.env().step_count(), kEpisodeSteps);
+  EXPECT_EQ(point.episode_end(), EpisodeEnd::kTimeLimit);
+  point.Set("at_end", "pause-early");
+  point.Key(ViewerKey::kPause);
+  FramesUntil(
+      &point, [&] { return point.seed() != 3 || point.paused(); }, 200);
+  EXPECT_EQ(point.seed(), 4u);
+  EXPECT_FALSE(point.paused());
+  EXPECT_THROW(point.Set("at_end", "sometimes"), Error);
+  EXPECT_EQ(point.at_end(), AtEpisodeEnd::kPauseIfEarly);
+}
+
 TEST(PersistedSettings, RoundTripsAndToleratesOldOrCorruptFiles) {
   const std::string dir = testing::FreshTempDir("settings");
   const char* old = std::getenv("XDG_CONFIG_HOME");
@@ -456,6 +550,7 @@ TEST(PersistedSettings, RoundTripsAndToleratesOldOrCorruptFiles) {
   s.right_width_px = 410;
   s.window_w = 1920;
   s.window_h = 1080;
+  s.at_end = "pause";
   s.Save();
   PersistedSettings back = PersistedSettings::Load();
   EXPECT_EQ(back.eps_m, 0.35);
@@ -464,15 +559,19 @@ TEST(PersistedSettings, RoundTripsAndToleratesOldOrCorruptFiles) {
   EXPECT_TRUE(back.right_column);
   EXPECT_EQ(back.right_width_px, 410);
   EXPECT_EQ(back.window_w, 1920);
-  // A file of an older viewer (no column keys), with an absurd window: defaults for those.
+  EXPECT_EQ(back.at_end, "pause");
+  // A file of an older viewer (no column keys), with an absurd window and an unknown rule at
+  // an episode's end: defaults for those.
   WriteFileAtomic(PersistedSettings::Path(),
-                  R"({"eps": 0.6, "window_w": 1e9, "window_h": 700, "right_width_px": -5})");
+                  R"({"eps": 0.6, "window_w": 1e9, "window_h": 700, "right_width_px": -5,
+                      "at_end": "sometimes"})");
   back = PersistedSettings::Load();
   EXPECT_EQ(back.eps_m, 0.6);
   EXPECT_EQ(back.window_w, 1280);
   EXPECT_EQ(back.window_h, 720);
   EXPECT_TRUE(back.left_column);
   EXPECT_EQ(back.right_width_px, 0);
+  EXPECT_EQ(back.at_end, "pause-early");
   WriteFileAtomic(PersistedSettings::Path(), "{not json");
   back = PersistedSettings::Load();  // a warning, and the defaults
   EXPECT_EQ(back.eps_m, PersistedSettings().eps_m);

@@ -25,6 +25,7 @@ class RawActionDriver : public RunnerDriver<RawActionRunner, RawActionTimeline> 
   std::string method() const override { return runner_.method(); }
   std::string label() const override { return runner_.name(); }
   Json FrameRecord(int frame) const override { return RawActionFrameRecord(frame, runner_); }
+  const StepResult& last_result() const override { return runner_.last_step(); }
 };
 
 }  // namespace semdp::learn

@@ -46,6 +46,9 @@ class EpisodeDriver {
   virtual double episode_reward() const = 0;
   virtual double episode_cost() const = 0;
   virtual const RobotTrail& path() const = 0;  // the robot's last positions
+  // The env's result of the last step (a default one before the first): whether and why the
+  // episode ended (EpisodeEndOf).
+  virtual const StepResult& last_result() const = 0;
   const EpisodeHistory& history() const { return history_; }
   // The sidecar line of this frame (LoopFrameRecord or learn::RawActionFrameRecord).
   virtual Json FrameRecord(int frame) const = 0;

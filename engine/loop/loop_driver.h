@@ -26,6 +26,7 @@ class LoopDriver : private OwnedSubgoalPolicy, public RunnerDriver<SemdpRunner, 
   std::string method() const override { return "semdp"; }
   std::string label() const override { return policy_->name(); }
   Json FrameRecord(int frame) const override;
+  const StepResult& last_result() const override { return runner_.last_step().env; }
   SemdpRunner* loop() override { return &runner_; }
   const SemdpRunner* loop() const override { return &runner_; }
 

@@ -273,8 +273,8 @@ TEST(Viewer, BadScriptIsAClearError) {
 
 // Hostile scripts and signals: a press on frame 0 (before any frame drew a camera), an absurd
 // pointer, frame numbers past the limit, a directory or nothing as the script, oversized
-// settings; each is one line and exit 2 (or a clean run), with no --log left behind. SIGTERM
-// ends the viewer with exit 130 and neither a log nor a .partial.
+// settings, an unknown rule at an episode's end; each is one line and exit 2 (or a clean run), with
+// no --log left behind. SIGTERM ends the viewer with exit 130 and neither a log nor a .partial.
 TEST(Viewer, HostileScriptsAndSignalsLeaveNothingHalfWritten) {
   const std::string script = testing::TempPath("view_hostile.txt"),
                     log = testing::TempPath("view_hostile.jsonl");
@@ -286,7 +286,8 @@ TEST(Viewer, HostileScriptsAndSignalsLeaveNothingHalfWritten) {
   std::remove(log.c_str());
   for (const std::string& bad :
        {std::string("0 move 1e308 5\n"), std::string("4294967296 key space\n"),
-        std::string("1 set waypoints 1000000000\n"), std::string("1 set iterations -3\n")}) {
+        std::string("1 set waypoints 1000000000\n"), std::string("1 set iterations -3\n"),
+        std::string("1 set at_end sometimes\n")}) {
     WriteFileAtomic(script, bad);
     r = testing::RunShell(viewer + "--frames 4 --script " + script + " --log " + log);
     EXPECT_EQ(r.exit_code, 2) << bad << r.err;
@@ -294,6 +295,9 @@ TEST(Viewer, HostileScriptsAndSignalsLeaveNothingHalfWritten) {
     EXPECT_FALSE(std::filesystem::exists(log)) << bad;
     EXPECT_FALSE(std::filesystem::exists(log + ".partial")) << bad;
   }
+  r = testing::RunShell(viewer + "--frames 2 --at-end sometimes");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("unknown episode-end rule 'sometimes'"), std::string::npos) << r.err;
   for (const std::string& path : {testing::TempPath("view_missing.txt"), std::string("/tmp")}) {
     r = testing::RunShell(viewer + "--frames 2 --script " + path);
     EXPECT_EQ(r.exit_code, 2) << path << r.err;

@@ -6,6 +6,7 @@
 #include <cfloat>
 #include <cstdio>
 #include <filesystem>
+#include <iterator>
 
 #include "engine/core/error.h"
 #include "engine/loop/loop_controls.h"
@@ -47,10 +48,18 @@ bool ControlSliders(ControlGroup group, Robot robot, LoopSettings* s) {
   return changed;
 }
 
+// An early end (a flip) stands out; the time limit is the usual end.
+ImVec4 EndColor(EpisodeEnd end) {
+  return EndedEarly(end) ? kBusy : ImGui::GetStyleColorVec4(ImGuiCol_Text);
+}
+
 void RunSection(const PanelData& d, PanelRequests* out) {
   if (!d.interactive) {  // a recorded frame: its place in the episode, no buttons to press
     ImGui::Text("step %d of the episode, seed %llu", d.current_step,
                 static_cast<unsigned long long>(d.seed));
+    if (d.episode_end != EpisodeEnd::kNotEnded)
+      ImGui::TextColored(EndColor(d.episode_end), "ended:\n%s",
+                         EpisodeEndText(d.episode_end).c_str());
     return;
   }
   const float w = ImGui::GetContentRegionAvail().x;
@@ -67,6 +76,15 @@ void RunSection(const PanelData& d, PanelRequests* out) {
     ImGui::Text("%.0f frames/s   step %d", d.frames_per_s, d.current_step);
   else
     ImGui::Text("step %d", d.current_step);
+  // What a run does at an episode's end: an early end (a flip) is easily missed at speed.
+  int at_end = static_cast<int>(d.at_end);
+  const char* at_end_labels[] = {"next episode", "pause if early", "pause"};
+  static_assert(std::size(at_end_labels) == std::size(kAtEpisodeEnds));
+  if (ImGui::Combo("at end", &at_end, at_end_labels, static_cast<int>(std::size(at_end_labels))))
+    out->at_end = kAtEpisodeEnds[at_end];
+  if (d.episode_end != EpisodeEnd::kNotEnded)  // in lines: the column is narrow
+    ImGui::TextColored(EndColor(d.episode_end), "ended at step %d:\n%s\nspace: the next seed",
+                       d.current_step, EpisodeEndText(d.episode_end).c_str());
   if (d.previewing) ImGui::TextColored(kBusy, "what-if: Enter commits, Esc cancels");
 }
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/env/episode_end.h"
 #include "engine/loop/episode_driver.h"
 #include "engine/loop/episode_history.h"
 #include "engine/loop/episode_timeline.h"
@@ -39,6 +40,9 @@ struct PanelData {
   double planning_ms = 0, frames_per_s = 0;
   int speed = 1;
   uint64_t seed = 0;
+  // Whether and why the shown episode ended, and what a running viewer does at an end.
+  EpisodeEnd episode_end = EpisodeEnd::kNotEnded;
+  AtEpisodeEnd at_end = AtEpisodeEnd::kPauseIfEarly;
   // The subgoal sources to pick from and their labels (a checkpoint's file name); kept by the
   // caller. Empty: the panel shows policy_name only.
   std::span<const std::string> policy_choices, policy_labels;
@@ -60,6 +64,7 @@ struct PanelRequests {
   bool compare = false, clear_compare = false, cancel_plan = false;
   std::optional<int> scrub_to, speed;
   std::optional<uint64_t> seed;
+  std::optional<AtEpisodeEnd> at_end;
   std::optional<std::string> env, policy;
   std::optional<LoopSettings> settings;      // the edited settings, when any slider moved
   std::optional<std::array<int, 2>> select;  // round, iterate

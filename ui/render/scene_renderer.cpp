@@ -137,6 +137,7 @@ void SceneRenderer::DrawHud(const OverlayData& d) {
       labels += "\nplanning";
       values += text;
     }
+    if (!d.episode_end.empty()) labels += "\nended", values += "\n" + d.episode_end;
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport(), labels.c_str(), values.c_str(), &con_);
     return;
   }
@@ -165,6 +166,7 @@ void SceneRenderer::DrawHud(const OverlayData& d) {
     labels += "\nplanning";
     text += line;
   }
+  if (!d.episode_end.empty()) labels += "\nended", text += "\n" + d.episode_end;
   mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport(), labels.c_str(), text.c_str(), &con_);
 }
 

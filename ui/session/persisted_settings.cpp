@@ -8,6 +8,7 @@
 #include "engine/core/error.h"
 #include "engine/core/files.h"
 #include "engine/core/json.h"
+#include "engine/env/episode_end.h"
 
 namespace semdp::ui {
 
@@ -38,6 +39,7 @@ PersistedSettings PersistedSettings::Load() {
     text("policy", &s.policy);
     number("eps", &s.eps_m);
     text("solver", &s.solver);
+    text("at_end", &s.at_end);
     number("window_w", &s.window_w);
     number("window_h", &s.window_h);
     flag("left_column", &s.left_column);
@@ -50,6 +52,11 @@ PersistedSettings PersistedSettings::Load() {
       s.window_w = 1280, s.window_h = 720;
     for (float* px : {&s.left_width_px, &s.right_width_px, &s.bottom_height_px})
       if (!(*px >= 0 && *px <= 8192)) *px = 0;
+    try {
+      ParseAtEpisodeEnd(s.at_end);
+    } catch (const Error&) {
+      s.at_end = PersistedSettings().at_end;  // a hand-edited name that is none of them
+    }
     if (s.policy != "mouse" && s.policy != "scripted" && s.policy != "random" &&
         !std::filesystem::exists(s.policy))
       s.policy = "scripted";  // the remembered checkpoint is gone
@@ -69,6 +76,7 @@ void PersistedSettings::Save() const {
       .Set("policy", policy)
       .Set("eps", eps_m)
       .Set("solver", solver)
+      .Set("at_end", at_end)
       .Set("window_w", window_w)
       .Set("window_h", window_h)
       .Set("left_column", left_column)

@@ -54,6 +54,7 @@ ViewerSession::ViewerSession(const SessionConfig& config)
       mouse_policy_(std::make_unique<MousePolicy>()),
       loop_(config.loop),
       follower_pinned_(config.follower_pinned),
+      at_end_(config.at_end),
       seed_(config.seed) {
   loop_.load_follower = learn::LoadLearnedFollower;
   // The Ant has no analytic follower: refuse it at once when none is shipped either.
@@ -142,6 +143,7 @@ void ViewerSession::ResetEpisode() {
   drag_ = SubgoalDrag();
   mouse_policy_->has_target = false;
   queued_steps_ = 0;
+  paused_at_end_ = false;
   driver_->Reset(seed_);
   driver_->Record();
   if (driver_->loop() != nullptr) RequestPlan(true);  // the first plan, shown before it moves
@@ -344,6 +346,8 @@ void ViewerSession::Set(const std::string& name, const std::string& value) {
     ScrubTo(integer(0, 1000000));
   } else if (name == "compare") {
     CompareSolvers();
+  } else if (name == "at_end") {
+    at_end_ = ParseAtEpisodeEnd(value);
   } else {
     ThrowBadInput("unknown control '" + name + "'");
   }
@@ -363,6 +367,10 @@ void ViewerSession::Update(bool advance) {
     if (env_->done()) {
       queued_steps_ = 0;
       if (!running) break;
+      if (!paused_at_end_ && PausesAt(at_end_, episode_end())) {
+        paused_ = paused_at_end_ = true;  // on the last step; Space goes on to the next seed
+        break;
+      }
       ++seed_;
       ResetEpisode();
       break;
@@ -390,6 +398,8 @@ void ViewerSession::ScrubTo(int step) {
   DropPlan();
   queued_steps_ = 0;
   driver_->RestoreRecorded(step);
+  // At the last step going on starts the next seed; from before it, the end pauses again.
+  paused_at_end_ = env_->done();
 }
 
 Json ViewerSession::FrameLog() const {
@@ -397,6 +407,8 @@ Json ViewerSession::FrameLog() const {
   j.Set("sim_step", env_->step_count())
       .Set("paused", paused_ || drag_.preview)
       .Set("planning", pending_id_ != 0);
+  if (const EpisodeEnd end = episode_end(); end != EpisodeEnd::kNotEnded)
+    j.Set("episode_end", EpisodeEndName(end));
   j.Set("method", driver_->method());  // what chose the actions, as in a sidecar
   const SemdpRunner* loop = driver_->loop();
   if (loop != nullptr && loop->has_plan()) {

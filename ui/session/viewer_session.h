@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "engine/core/json.h"
+#include "engine/env/episode_end.h"
 #include "engine/loop/episode_driver.h"
 #include "engine/loop/semdp_runner.h"
 #include "engine/planner/plan_worker.h"
@@ -29,6 +30,7 @@ struct SessionConfig {
   // loop.follower_path was chosen by the user (--follower): a checkpoint's recorded follower
   // does not replace it. Editing the follower in the panel pins it too.
   bool follower_pinned = false;
+  AtEpisodeEnd at_end = AtEpisodeEnd::kPauseIfEarly;
 };
 
 // What a mouse drag on the floor is doing.
@@ -58,8 +60,8 @@ class ViewerSession {
   // Session keys (pause, steps, reset, commit, cancel); false for the view's own keys.
   bool Key(ViewerKey key);
   // A named control (eps, lambda0, lambda_max, escalation, margin, iterations, waypoints,
-  // speed, solver, time_limit, cancel, policy, round, iterate, scrub, compare); `env` is the
-  // window's (it needs a renderer). Throws semdp::Error (bad input) on bad names and values.
+  // speed, solver, time_limit, cancel, policy, round, iterate, scrub, compare, at_end); `env` is
+  // the window's (it needs a renderer). Throws semdp::Error (bad input) on bad names and values.
   void Set(const std::string& name, const std::string& value);
   // New loop settings (a panel's edits): replans the current step with them.
   void SetLoop(const LoopSettings& loop);
@@ -106,6 +108,11 @@ class ViewerSession {
   const SolverComparison& comparison() const { return compare_; }
   const SubgoalDrag& drag() const { return drag_; }
   bool paused() const { return paused_; }
+  AtEpisodeEnd at_end() const { return at_end_; }
+  void set_at_end(AtEpisodeEnd at_end) { at_end_ = at_end; }
+  // Whether and why the shown episode ended (kNotEnded while it runs, and at a step scrubbed
+  // back to).
+  EpisodeEnd episode_end() const { return EpisodeEndOf(driver_->last_result()); }
   bool previewing() const { return drag_.preview; }
   // A plan is being made on a worker thread (the scene shows the last finished one).
   bool planning() const { return pending_id_ != 0 || compare_.waiting > 0; }
@@ -152,7 +159,9 @@ class ViewerSession {
   std::vector<std::string> shipped_policies_;  // assets/policies/*.bin
   SubgoalDrag drag_;
   bool paused_ = false;
-  int speed_ = 1;  // env steps per frame
+  AtEpisodeEnd at_end_ = AtEpisodeEnd::kPauseIfEarly;
+  bool paused_at_end_ = false;  // this episode's end paused the run; going on starts the next
+  int speed_ = 1;               // env steps per frame
   uint64_t seed_ = 0;
   int sel_round_ = -1, sel_iter_ = -1;
   std::string error_;

@@ -17,6 +17,7 @@
 #include "engine/core/error.h"
 #include "engine/core/files.h"
 #include "engine/env/env_spec.h"
+#include "engine/env/episode_end.h"
 #include "engine/learn/checkpoint.h"
 #include "engine/learn/learned_follower.h"
 #include "ui/io/image_io.h"
@@ -102,6 +103,10 @@ int Run(int argc, char** argv) {
       {"screenshot", "OUT.png", "write the last frame as a PNG", ""},
       {"log", "FILE", "one JSON line per frame (subgoal, eps, lambda, clearance, plans)", ""},
       {"camera", "NAME", "follow|fixednear|fixedfar|top (default: last used)", ""},
+      {"at-end", "RULE",
+       "at an episode's end: next (the next seed at once), pause-early (pause on an early end, "
+       "such as an Ant flip) or pause (default: last used, else pause-early)",
+       ""},
       {"quality", "", "shadows, reflections and MSAA (slow without a GPU)", ""},
       {"fresh", "", "ignore and do not save the persisted settings", ""}};
   for (const cli::Option& o : app::LoopOptions()) options.push_back(o);  // --follower, --d-min
@@ -127,6 +132,7 @@ int Run(int argc, char** argv) {
     if (learn::IsBaselineMethod(method)) app::RefusePlannerOptions(cmd, "a " + method + " policy");
   }
   if (cmd.Has("camera")) settings.camera = cmd.Get("camera");
+  if (cmd.Has("at-end")) settings.at_end = AtEpisodeEndName(ParseAtEpisodeEnd(cmd.Get("at-end")));
   config.quality = cmd.Has("quality");
   app::ParseLoopOptions(cmd, &config.session.loop);
   if (header) app::UseCheckpointFollower(settings.policy, *header, &config.session.loop);

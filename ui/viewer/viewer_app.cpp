@@ -14,12 +14,13 @@ namespace semdp::ui {
 
 namespace {
 
-// The session as the persisted settings left it (eps', solver, policy) unless given.
+// The session as the persisted settings left it (eps', solver, policy, at an end) unless given.
 SessionConfig WithSettings(SessionConfig c, const PersistedSettings& s) {
   c.loop.eps_m = s.eps_m;
   c.loop.solver = ParseSolverName(s.solver);
   c.loop.planner.time_limit_s = kViewerPlanTimeLimitS;
   c.policy = s.policy;
+  c.at_end = ParseAtEpisodeEnd(s.at_end);
   return c;
 }
 
@@ -84,6 +85,7 @@ PersistedSettings ViewerApp::settings() const {
   s.policy = session_.policy_name();
   s.eps_m = session_.loop().eps_m;
   s.solver = SolverName(session_.loop().solver);
+  s.at_end = AtEpisodeEndName(session_.at_end());
   s.window_w = width_;
   s.window_h = height_;
   s.left_column = panels_.dock.left_shown;
@@ -261,6 +263,7 @@ void ViewerApp::BuildGui() {
   d.frames_per_s = ImGui::GetIO().Framerate;
   d.speed = session_.speed();
   d.seed = session_.seed();
+  d.at_end = session_.at_end();
   d.policy_choices = session_.policy_choices();
   d.policy_labels = session_.policy_labels();
   d.policy_name = session_.policy_name();
@@ -290,6 +293,7 @@ void ViewerApp::ApplyRequests(const PanelRequests& r) {
     if (r.reset) session_.Key(ViewerKey::kReset);
     if (r.speed) session_.Set("speed", std::to_string(*r.speed));
     if (r.seed) session_.SetSeed(*r.seed);
+    if (r.at_end) session_.set_at_end(*r.at_end);
     if (r.cancel_plan) session_.CancelPlan();
     if (r.compare) session_.CompareSolvers();
     if (r.clear_compare) session_.ClearComparison();
