@@ -53,13 +53,16 @@ ImVec4 EndColor(EpisodeEnd end) {
   return EndedEarly(end) ? kBusy : ImGui::GetStyleColorVec4(ImGuiCol_Text);
 }
 
+EpisodeEnd EndOf(const PanelData& d) {
+  return d.frame != nullptr ? d.frame->episode_end : EpisodeEnd::kNotEnded;
+}
+
 void RunSection(const PanelData& d, PanelRequests* out) {
   if (!d.interactive) {  // a recorded frame: its place in the episode, no buttons to press
     ImGui::Text("step %d of the episode, seed %llu", d.current_step,
                 static_cast<unsigned long long>(d.seed));
-    if (d.episode_end != EpisodeEnd::kNotEnded)
-      ImGui::TextColored(EndColor(d.episode_end), "ended:\n%s",
-                         EpisodeEndText(d.episode_end).c_str());
+    if (const EpisodeEnd end = EndOf(d); end != EpisodeEnd::kNotEnded)
+      ImGui::TextColored(EndColor(end), "ended:\n%s", EpisodeEndText(end).c_str());
     return;
   }
   const float w = ImGui::GetContentRegionAvail().x;
@@ -82,9 +85,9 @@ void RunSection(const PanelData& d, PanelRequests* out) {
   static_assert(std::size(at_end_labels) == std::size(kAtEpisodeEnds));
   if (ImGui::Combo("at end", &at_end, at_end_labels, static_cast<int>(std::size(at_end_labels))))
     out->at_end = kAtEpisodeEnds[at_end];
-  if (d.episode_end != EpisodeEnd::kNotEnded)  // in lines: the column is narrow
-    ImGui::TextColored(EndColor(d.episode_end), "ended at step %d:\n%s\nspace: the next seed",
-                       d.current_step, EpisodeEndText(d.episode_end).c_str());
+  if (const EpisodeEnd end = EndOf(d); end != EpisodeEnd::kNotEnded)  // in lines: narrow column
+    ImGui::TextColored(EndColor(end), "ended at step %d:\n%s\nspace: the next seed", d.current_step,
+                       EpisodeEndText(end).c_str());
   if (d.previewing) ImGui::TextColored(kBusy, "what-if: Enter commits, Esc cancels");
 }
 

@@ -21,7 +21,6 @@ PanelData PanelDataFromEnv(const Env& env, const OverlayData& frame,
 
 PanelData PanelDataFrom(const EpisodeDriver& driver, const OverlayData& frame) {
   PanelData d = PanelDataFromEnv(driver.env(), frame, driver.history());
-  d.episode_end = EpisodeEndOf(driver.last_result());
   const SemdpRunner* loop = driver.loop();
   if (loop == nullptr) {  // a baseline on raw actions
     d.raw_actions_method = driver.method();

@@ -9,7 +9,6 @@
 #include <string>
 #include <vector>
 
-#include "engine/env/episode_end.h"
 #include "engine/loop/episode_driver.h"
 #include "engine/loop/episode_history.h"
 #include "engine/loop/episode_timeline.h"
@@ -40,8 +39,7 @@ struct PanelData {
   double planning_ms = 0, frames_per_s = 0;
   int speed = 1;
   uint64_t seed = 0;
-  // Whether and why the shown episode ended, and what a running viewer does at an end.
-  EpisodeEnd episode_end = EpisodeEnd::kNotEnded;
+  // What a running viewer does at an episode's end (whether and why it ended: frame).
   AtEpisodeEnd at_end = AtEpisodeEnd::kPauseIfEarly;
   // The subgoal sources to pick from and their labels (a checkpoint's file name); kept by the
   // caller. Empty: the panel shows policy_name only.

@@ -1,6 +1,5 @@
 #include "ui/render/overlay_data.h"
 
-#include "engine/env/episode_end.h"
 #include "engine/planner/least_squares.h"
 #include "engine/planner/plan_from_env.h"
 
@@ -11,11 +10,6 @@ Vec2 ToWorld(const PlanProblem& p, const Vec2& ego) {
   const Point2 w =
       EgoToWorld({p.start_world.x_m, p.start_world.y_m}, p.start_world.yaw_rad, {ego.x(), ego.y()});
   return {w.x, w.y};
-}
-
-std::string EndLine(const StepResult& last) {
-  const EpisodeEnd end = EpisodeEndOf(last);
-  return end == EpisodeEnd::kNotEnded ? "" : EpisodeEndText(end);
 }
 
 }  // namespace
@@ -48,7 +42,7 @@ OverlayData OverlayDataFrom(const EpisodeDriver& driver) {
   d.episode_reward = driver.episode_reward();
   d.episode_cost = driver.episode_cost();
   d.path_world.assign(driver.path().begin(), driver.path().end());
-  d.episode_end = EndLine(driver.last_result());
+  d.episode_end = EpisodeEndOf(driver.last_result());
   return d;
 }
 
@@ -62,7 +56,7 @@ OverlayData OverlayDataFrom(const SemdpRunner& runner, const std::string& policy
   d.episode_reward = runner.episode_reward();
   d.episode_cost = runner.episode_cost();
   d.path_world.assign(runner.path().begin(), runner.path().end());
-  d.episode_end = EndLine(runner.last_step().env);
+  d.episode_end = EpisodeEndOf(runner.last_step().env);
   if (!runner.has_plan()) return d;
 
   const PlanProblem& problem = runner.problem();

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/env/episode_end.h"
 #include "engine/env/lidar.h"
 #include "engine/env/task_config.h"
 #include "engine/loop/episode_driver.h"
@@ -47,7 +48,7 @@ struct OverlayData {
   std::string env_name, policy_name, solver_name, follower_name;
   int step = 0;
   double episode_reward = 0, episode_cost = 0;
-  std::string episode_end;  // what ended the episode (EpisodeEndText); empty while it runs
+  EpisodeEnd episode_end = EpisodeEnd::kNotEnded;  // whether and why the episode ended
   double plan_lambda = 0, plan_ms = 0, min_clearance_m = 0;
   int plan_rounds = 0;
   bool plan_feasible = false;

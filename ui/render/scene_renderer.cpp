@@ -137,7 +137,8 @@ void SceneRenderer::DrawHud(const OverlayData& d) {
       labels += "\nplanning";
       values += text;
     }
-    if (!d.episode_end.empty()) labels += "\nended", values += "\n" + d.episode_end;
+    if (d.episode_end != EpisodeEnd::kNotEnded)
+      labels += "\nended", values += "\n" + EpisodeEndText(d.episode_end);
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport(), labels.c_str(), values.c_str(), &con_);
     return;
   }
@@ -166,7 +167,8 @@ void SceneRenderer::DrawHud(const OverlayData& d) {
     labels += "\nplanning";
     text += line;
   }
-  if (!d.episode_end.empty()) labels += "\nended", text += "\n" + d.episode_end;
+  if (d.episode_end != EpisodeEnd::kNotEnded)
+    labels += "\nended", text += "\n" + EpisodeEndText(d.episode_end);
   mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport(), labels.c_str(), text.c_str(), &con_);
 }
 
