@@ -7,7 +7,9 @@
 #include <thread>
 
 #include "engine/core/error.h"
+#include "engine/env/env_spec.h"
 #include "engine/learn/rollouts.h"
+#include "engine/loop/subgoal_policy.h"
 
 namespace semdp::learn {
 namespace {
@@ -61,6 +63,26 @@ TEST(RunEpisodes, DeliversInOrderAndPassesErrorsOn) {
 
 // By hand: {1, 2, 6} has mean 3, squared deviations 4 + 1 + 9 = 14, sample variance 7, so the
 // standard error is sqrt(7 / 3); the population std is sqrt(14 / 3).
+// An episode's plan times are collected as it runs, one per high-level step (a plan every
+// env_steps_per_high_step env steps), and the last is the installed plan's.
+TEST(LoopEpisode, CollectsOnePlanTimePerHighLevelStep) {
+  EnvOptions options;
+  options.max_steps = 47;  // not a multiple of the high-level step: a last, short one
+  Env env(ParseEnvName("PointPush1"), options);
+  ScriptedSubgoalPolicy policy;
+  LoopSettings settings;
+  settings.env_steps_per_high_step = 10;
+  SemdpRunner runner(&env, &policy, settings);
+  for (uint64_t seed : {3u, 4u}) {
+    const EvalEpisode e = LoopEpisode(&runner, env, seed);
+    EXPECT_EQ(e.steps, 47);
+    ASSERT_EQ(e.plan_ms.size(), 5u);  // steps 0, 10, 20, 30, 40
+    EXPECT_EQ(runner.plans(), 5);
+    for (double ms : e.plan_ms) EXPECT_GT(ms, 0);
+    EXPECT_EQ(e.plan_ms.back(), runner.plan().trace.ms_total);
+  }
+}
+
 TEST(EvalStatistics, StandardErrorUsesTheSampleVariance) {
   EXPECT_NEAR(StandardError({1, 2, 6}), std::sqrt(7.0 / 3.0), 1e-12);
   double mean, std_dev;

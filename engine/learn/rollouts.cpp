@@ -21,10 +21,12 @@ namespace semdp::learn {
 
 EvalEpisode LoopEpisode(SemdpRunner* runner, const Env& env, uint64_t seed) {
   runner->Reset(seed);
-  while (!env.done()) runner->Step();
+  std::vector<double> plan_ms;  // collected here, not kept in the loop's (snapshotted) state
+  while (!env.done())
+    if (runner->Step().planned) plan_ms.push_back(runner->plan().trace.ms_total);
   return {runner->episode_reward(), runner->episode_cost(), env.goals_reached() > 0,
           env.goals_reached(),      env.step_count(),       runner->last_step().env.info.flipped,
-          runner->plan_ms()};
+          std::move(plan_ms)};
 }
 
 void MeanStd(const std::vector<double>& v, double* mean, double* std_dev) {

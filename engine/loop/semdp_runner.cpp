@@ -48,7 +48,6 @@ void SemdpRunner::Reset(uint64_t seed) {
   s_.episode_reward = s_.episode_cost = 0;
   s_.plans = s_.steps_in_high = 0;
   s_.fresh_plan = false;
-  s_.plan_ms.clear();
   s_.last = LoopStep{};
 }
 
@@ -125,7 +124,6 @@ void SemdpRunner::AcceptPlan(const PlanProblem& problem, const PlanResult& plan,
   InstallPlan(problem, plan, pending_points_);
   if (!new_high_step) return;
   ++s_.plans;
-  s_.plan_ms.push_back(plan.trace.ms_total);
   s_.steps_in_high = 0;
   s_.fresh_plan = true;
 }

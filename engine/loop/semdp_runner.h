@@ -68,7 +68,6 @@ struct LoopState {
   double episode_reward = 0, episode_cost = 0;
   int plans = 0, steps_in_high = 0, tracking_index = 0;
   bool fresh_plan = false;  // PlanNow() planned; the next Step() uses it
-  std::vector<double> plan_ms;
 };
 
 // Everything needed to put the loop back exactly at an earlier step (timeline scrubbing).
@@ -125,7 +124,6 @@ class SemdpRunner {
   double episode_reward() const { return s_.episode_reward; }
   double episode_cost() const { return s_.episode_cost; }
   int plans() const { return s_.plans; }
-  const std::vector<double>& plan_ms() const { return s_.plan_ms; }  // per plan this episode
 
  private:
   void PlanFromHere();
