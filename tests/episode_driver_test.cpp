@@ -63,16 +63,24 @@ TEST(EpisodeDriver, TheLoopDriverIsThePlainLoopWithAHistoryAndATimeline) {
   line.Set("plan_ms", 0), plain_line.Set("plan_ms", 0);  // wall time, the one field that differs
   EXPECT_EQ(line.Dump(), plain_line.Dump());
 
-  // Back to step 25 (mid high-level step): the history is cut there, the rest repeats.
+  // Back to step 25 (mid high-level step): the history is cut there, the plans made for
+  // steps 0, 10 and 20 with it; the rest repeats, plans and all.
+  const EpisodeHistory first = driver.history();
+  ASSERT_EQ(first.plan_step, (std::vector<int>{0, 10, 20, 30, 40, 50}));
   driver.RestoreRecorded(25);
   EXPECT_EQ(env.step_count(), 25);
   EXPECT_EQ(env.robot_xy().x, xy[24].x);
   EXPECT_EQ(driver.history().reward_sum.size(), 25u);
+  EXPECT_EQ(driver.history().plan_lambda.size(), 3u);
   for (int i = 25; i < 60; ++i) driver.Step(), driver.Record();
   EXPECT_EQ(env.robot_xy().x, xy[59].x);
   EXPECT_EQ(env.robot_xy().y, xy[59].y);
   EXPECT_EQ(driver.episode_reward(), plain.episode_reward());
   EXPECT_EQ(driver.recorded_steps(), 61);
+  EXPECT_EQ(driver.history().reward_sum, first.reward_sum);
+  EXPECT_EQ(driver.history().plan_step, first.plan_step);
+  EXPECT_EQ(driver.history().plan_lambda, first.plan_lambda);
+  EXPECT_EQ(driver.history().clearance, first.clearance);
 
   // A reset starts the history and the timeline again.
   driver.Reset(6);
