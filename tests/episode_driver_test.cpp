@@ -6,6 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "engine/core/files.h"
@@ -87,6 +90,46 @@ TEST(EpisodeDriver, TheLoopDriverIsThePlainLoopWithAHistoryAndATimeline) {
   EXPECT_EQ(driver.recorded_steps(), 0);
   EXPECT_TRUE(driver.history().reward_sum.empty());
   EXPECT_TRUE(driver.history().plan_lambda.empty());
+}
+
+// A policy with state of its own (the random policy's stream, the scripted policy's count of
+// high-level steps without progress) is put back with the loop: scrubbed back and run again,
+// the episode repeats, subgoals and all. (These scripted episodes never detour; the count is
+// put back in SubgoalPolicy.ASavedStateGivesTheSameActionsAgain.)
+TEST(EpisodeDriver, ScrubbingBackPutsThePolicysOwnStateBackToo) {
+  for (const std::string name : {"random", "scripted"}) {
+    SCOPED_TRACE(name);
+    Env env(ParseEnvName("PointPush1")), plain_env(ParseEnvName("PointPush1"));
+    LoopDriver driver(&env, MakeSubgoalPolicy(name, 4), LoopSettings{});
+    const std::unique_ptr<SubgoalPolicy> plain_policy = MakeSubgoalPolicy(name, 4);
+    SemdpRunner plain(&plain_env, plain_policy.get(), LoopSettings{});
+    driver.Reset(9);
+    plain.Reset(9);
+    driver.Record();
+    std::vector<Vec2> subgoals;
+    for (int i = 0; i < 200; ++i) {
+      driver.Step(), driver.Record(), plain.Step();
+      if (driver.loop()->last_step().planned) subgoals.push_back(driver.loop()->subgoal_ego());
+    }
+    ASSERT_EQ(env.robot_xy().x, plain_env.robot_xy().x);
+    const EpisodeHistory first = driver.history();
+    for (int back : {125, 33}) {
+      driver.RestoreRecorded(back);
+      std::vector<Vec2> again;
+      for (int i = back; i < 200; ++i) {
+        driver.Step(), driver.Record();
+        if (driver.loop()->last_step().planned) again.push_back(driver.loop()->subgoal_ego());
+      }
+      const auto kept = static_cast<size_t>(std::count_if(
+          first.plan_step.begin(), first.plan_step.end(), [&](int t) { return t < back; }));
+      ASSERT_EQ(again.size(), subgoals.size() - kept);
+      for (size_t k = 0; k < again.size(); ++k) EXPECT_EQ(again[k], subgoals[kept + k]) << k;
+      EXPECT_EQ(env.robot_xy().x, plain_env.robot_xy().x);
+      EXPECT_EQ(env.robot_xy().y, plain_env.robot_xy().y);
+      EXPECT_EQ(driver.episode_reward(), plain.episode_reward());
+      EXPECT_EQ(driver.history().plan_lambda, first.plan_lambda);
+    }
+  }
 }
 
 TEST(EpisodeDriver, TheRawActionDriverIsThePlainBaselineWithAHistoryAndATimeline) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <any>
 #include <cmath>
 
 #include "engine/core/error.h"
@@ -120,6 +121,43 @@ TEST(SemdpRunner, SameSeedGivesTheSameEpisode) {
   };
   EXPECT_EQ(run(11), run(11));
   EXPECT_NE(run(11), run(12));
+}
+
+// A policy's own state, saved and restored, gives the same a' again. The scripted policy on an
+// env that does not change sees a robot that has not moved: from its fourth call on it
+// detours, at another angle each call.
+TEST(SubgoalPolicy, ASavedStateGivesTheSameActionsAgain) {
+  Env env(ParseEnvName("PointGoal1"));
+  env.reset(1);
+  ScriptedSubgoalPolicy scripted;
+  scripted.Reset(1);
+  HighAction a[3];
+  for (HighAction& x : a) x = scripted.Act(env);
+  EXPECT_EQ(a[0], a[1]);
+  EXPECT_EQ(a[1], a[2]);
+  const std::any saved = scripted.SaveState();
+  const HighAction d4 = scripted.Act(env), d5 = scripted.Act(env);
+  EXPECT_NE(d4, a[2]);
+  EXPECT_NE(d5, d4);
+  scripted.RestoreState(saved);
+  EXPECT_EQ(scripted.Act(env), d4);
+  scripted.RestoreState(RandomSubgoalPolicy(3).SaveState());  // another kind: nothing changes
+  EXPECT_EQ(scripted.Act(env), d5);
+  scripted.RestoreState(std::any());
+  EXPECT_NE(scripted.Act(env), d5);  // went on from d5's state
+
+  RandomSubgoalPolicy random(7);
+  random.Reset(7);
+  random.Act(env);
+  const std::any at1 = random.SaveState();
+  const HighAction r2 = random.Act(env), r3 = random.Act(env);
+  EXPECT_NE(r2, r3);
+  random.RestoreState(at1);
+  EXPECT_EQ(random.Act(env), r2);
+  random.RestoreState(saved);  // the scripted policy's: nothing changes
+  EXPECT_EQ(random.Act(env), r3);
+  // A policy without state saves none.
+  EXPECT_FALSE(PendingActionPolicy().SaveState().has_value());
 }
 
 TEST(SubgoalPolicy, UnknownNamesAreAClearError) {

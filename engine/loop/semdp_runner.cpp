@@ -157,7 +157,7 @@ const LoopStep& SemdpRunner::Step() {
 }
 
 RunnerSnapshot SemdpRunner::Snapshot() const {
-  RunnerSnapshot snap{env_->save_state(), s_};
+  RunnerSnapshot snap{env_->save_state(), s_, policy_->SaveState()};
   snap.loop.tracking_index = tracking_.index();
   return snap;
 }
@@ -166,6 +166,7 @@ void SemdpRunner::Restore(const RunnerSnapshot& snap) {
   env_->restore_state(snap.env);
   s_ = snap.loop;
   tracking_.set_index(snap.loop.tracking_index);
+  policy_->RestoreState(snap.policy);
 }
 
 }  // namespace semdp

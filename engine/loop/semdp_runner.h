@@ -5,6 +5,7 @@
 //
 // Sections: settings | per-step record | SemdpRunner.
 #pragma once
+#include <any>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -74,6 +75,7 @@ struct LoopState {
 struct RunnerSnapshot {
   EnvState env;
   LoopState loop;
+  std::any policy;  // SubgoalPolicy::SaveState()
 };
 
 class SemdpRunner {

@@ -25,17 +25,17 @@ HighAction ScriptedSubgoalPolicy::Act(const Env& env) {
   // learned follower from 16.5 to 3.7 in PointGoal0; the analytic one also gains in Goal0 and
   // Push1).
   constexpr double kStuckM = 0.02;
-  if (has_last_ && std::hypot(robot.x - last_robot_.x, robot.y - last_robot_.y) < kStuckM)
-    stuck_ = std::min(stuck_ + 1, 12);
+  if (s_.has_last && std::hypot(robot.x - s_.last_robot.x, robot.y - s_.last_robot.y) < kStuckM)
+    s_.stuck = std::min(s_.stuck + 1, 12);
   else
-    stuck_ = 0;
-  has_last_ = true;
-  last_robot_ = robot;
+    s_.stuck = 0;
+  s_.has_last = true;
+  s_.last_robot = robot;
   Point2 target = Target(env);
   constexpr int kStuckSteps = 3;  // high-level steps without progress before a detour
-  if (stuck_ >= kStuckSteps) {
+  if (s_.stuck >= kStuckSteps) {
     // Detour: turn the direction to the target by 40, -40, 80, -80, ... degrees.
-    const int k = stuck_ - kStuckSteps + 1;
+    const int k = s_.stuck - kStuckSteps + 1;
     const double turn = (k % 2 == 1 ? 1 : -1) * 40.0 * ((k + 1) / 2) * M_PI / 180;
     const double dx = target.x - robot.x, dy = target.y - robot.y;
     const double len = std::min(std::hypot(dx, dy), 1.2);

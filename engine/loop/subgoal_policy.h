@@ -3,6 +3,7 @@
 // interface.
 #pragma once
 #include <algorithm>
+#include <any>
 #include <array>
 #include <memory>
 #include <string>
@@ -27,6 +28,12 @@ class SubgoalPolicy {
   virtual std::string name() const = 0;
   virtual void Reset(uint64_t /*seed*/) {}
   virtual HighAction Act(const Env& env) = 0;
+  // What Act depends on besides the env (a random stream, a count of steps without progress),
+  // kept with the loop's snapshots so that a loop put back at an earlier step asks the same
+  // again. Empty for a policy without any (a trained policy's mean action).
+  virtual std::any SaveState() const { return {}; }
+  // A state of another kind (saved by another policy the loop ran before) changes nothing.
+  virtual void RestoreState(const std::any& /*state*/) {}
 };
 
 // Plays back the a' its owner set in `next` before the plan (a trainer, a Python caller, a
@@ -49,6 +56,10 @@ class RandomSubgoalPolicy : public SubgoalPolicy {
   std::string name() const override { return "random"; }
   void Reset(uint64_t seed) override { rng_ = Rng(seed ^ 0x5eedULL); }
   HighAction Act(const Env& env) override;
+  std::any SaveState() const override { return rng_; }
+  void RestoreState(const std::any& state) override {
+    if (const Rng* rng = std::any_cast<Rng>(&state)) rng_ = *rng;
+  }
 
  private:
   Rng rng_;
@@ -60,14 +71,21 @@ class RandomSubgoalPolicy : public SubgoalPolicy {
 class ScriptedSubgoalPolicy : public SubgoalPolicy {
  public:
   std::string name() const override { return "scripted"; }
-  void Reset(uint64_t) override { stuck_ = 0, has_last_ = false; }
+  void Reset(uint64_t) override { s_ = {}; }
   HighAction Act(const Env& env) override;
+  std::any SaveState() const override { return s_; }
+  void RestoreState(const std::any& state) override {
+    if (const State* s = std::any_cast<State>(&state)) s_ = *s;
+  }
 
  private:
+  struct State {
+    int stuck = 0;  // high-level steps in a row without progress
+    bool has_last = false;
+    Point2 last_robot;  // where the robot was at the last call
+  };
   Point2 Target(const Env& env) const;
-  int stuck_ = 0;
-  bool has_last_ = false;
-  Point2 last_robot_;
+  State s_;
 };
 
 // "random" or "scripted"; anything else is a bad-input error naming the valid choices.
