@@ -54,9 +54,12 @@ std::string EpisodeEndText(EpisodeEnd end) {
 }
 
 AtEpisodeEnd ParseAtEpisodeEnd(const std::string& name) {
-  for (AtEpisodeEnd a : kAtEpisodeEnds)
+  std::string valid;  // from the table, so that the message cannot drift from it
+  for (AtEpisodeEnd a : kAtEpisodeEnds) {
     if (name == AtEpisodeEndName(a)) return a;
-  ThrowBadInput("unknown episode-end rule '" + name + "' (valid: next, pause-early, pause)");
+    valid += (valid.empty() ? "" : ", ") + std::string(AtEpisodeEndName(a));
+  }
+  ThrowBadInput("unknown episode-end rule '" + name + "' (valid: " + valid + ")");
 }
 
 const char* AtEpisodeEndName(AtEpisodeEnd at_end) {
