@@ -1,6 +1,8 @@
 // The program's commands end to end: output formats, exit codes and one-line errors.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "engine/core/files.h"
 #include "engine/core/json.h"
 #include "test_util.h"
@@ -76,6 +78,18 @@ TEST(Cli, BadInputGivesOneLineAndExitCode2) {
   ExpectBadInput("screenshot PointPush1 --camera side --out /tmp/semdp-cli-side.png",
                  "--camera: unknown camera 'side' (valid: follow, fixednear, fixedfar, top)");
   ExpectBadInput("frobnicate", "unknown command");
+}
+
+// eval's options that belong to --checkpoints or --eps-sweep are refused without them, and the
+// two modes together, rather than ignored.
+TEST(Cli, EvalRefusesOptionsWithoutTheirMode) {
+  std::filesystem::remove_all("/tmp/semdp-cli-eval-out");
+  ExpectBadInput("eval PointPush1 --out /tmp/semdp-cli-eval-out", "--out needs --checkpoints");
+  ExpectBadInput("eval PointPush1 --resume", "--resume needs --checkpoints or --eps-sweep");
+  ExpectBadInput("eval PointPush1 --every 5", "--every needs --checkpoints");
+  ExpectBadInput("eval PointPush1 --eps-sweep 0.5 --every 5", "--every needs --checkpoints");
+  ExpectBadInput("eval PointPush1 --eps-sweep 0.5 --checkpoints /tmp", "give one of them");
+  EXPECT_FALSE(std::filesystem::exists("/tmp/semdp-cli-eval-out"));
 }
 
 // A shipped policy (and its learned follower) acts the same under two OpenBLAS kernel sets
