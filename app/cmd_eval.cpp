@@ -513,8 +513,9 @@ int RunEval(const Args& args) {
     // A plain eval writes no files: an --out given to it would be silently ignored.
     if (cmd.Has("resume")) ThrowBadInput("--resume needs --checkpoints or --eps-sweep");
     if (cmd.Has("out"))
-      ThrowBadInput("--out needs --checkpoints or --eps-sweep (a plain eval writes no files; "
-                    "--json prints its results as one JSON object)");
+      ThrowBadInput(
+          "--out needs --checkpoints or --eps-sweep (a plain eval writes no files; "
+          "--json prints its results as one JSON object)");
   }
   // The policy's checkpoint header, read once (for the physics note and the recorded follower
   // too); none for the built-in scripted and random subgoals, which drive the SE-MDP loop.
