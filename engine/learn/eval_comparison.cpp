@@ -61,13 +61,19 @@ Json PairedJson(const PairedDifference& d) {
 
 }  // namespace
 
-EvalRecord ParseEvalRecord(const std::string& json_text, const std::string& source) {
-  Json j;
+Json ParseJsonFile(const std::string& json_text, const std::string& source) {
   try {
-    j = Json::Parse(json_text);
+    return Json::Parse(json_text);
   } catch (const Error& e) {
     Bad(source, e.what());
   }
+}
+
+EvalRecord ParseEvalRecord(const std::string& json_text, const std::string& source) {
+  return EvalRecordFromJson(ParseJsonFile(json_text, source), source);
+}
+
+EvalRecord EvalRecordFromJson(const Json& j, const std::string& source) {
   if (!j.is_object()) Bad(source, "not an `semdp eval --json` result: not a JSON object");
   if (j.Has("sweep"))
     Bad(source, "an eps' sweep has no per-episode results to pair; compare single evaluations");

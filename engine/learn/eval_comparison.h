@@ -27,6 +27,10 @@ struct EvalRecord {
 // not JSON, a missing or mistyped key, per-episode lists whose length is not "episodes", or an
 // eps' sweep (it has no per-episode lists).
 EvalRecord ParseEvalRecord(const std::string& json_text, const std::string& source);
+// The same for JSON already parsed.
+EvalRecord EvalRecordFromJson(const Json& j, const std::string& source);
+// Json::Parse with `source` in front of a parse error (semdp::Error, bad input).
+Json ParseJsonFile(const std::string& json_text, const std::string& source);
 
 // b[i] - a[i] over the episodes: mean, standard error of that mean (sample deviation over
 // sqrt(n), 0 for one episode) and in how many episodes b is above, below or equal to a.
