@@ -4,9 +4,10 @@
 Usage: results/check-readme-numbers.py [REPO_ROOT]
 
 Read: Table IV in README.md, the SE-MDP rows of assets/policies/README.md, the rows of
-results/ENV-semdp-*/README.md that name this policy, another seed or the paper, and the
-kept-actor loop tables of results/*-follower-*/README.md. Their numbers are typed from
-`semdp eval` JSON files in results/NAME/: eval_lidar.json (Table IV's 100 episodes),
+results/ENV-semdp-*/README.md that name this policy, another seed or the paper, the kept-actor
+loop tables of results/*-follower-*/README.md, and the paired rows of two runs' checkpoint
+sweeps in a results README paragraph that names its `compare_*_checkpoints.json` (`semdp
+compare-evals` of the two sweeps). Their numbers are typed from `semdp eval` JSON files in results/NAME/: eval_lidar.json (Table IV's 100 episodes),
 eval_lidar_500.json, eval_fixed_lambda.json, eval_truth.json (w/ gt), loop_*.json (a follower
 in the loop), and from results/paper.csv for the paper. Each number must be its source rounded
 to the decimals written. Means over seeds are recomputed from the seeds' files (spread: the
@@ -355,6 +356,52 @@ def check_follower_readmes(c):
                 c.evaluation(where, name, file, reward=reward, se=se, cost=cost, flipped=flips)
 
 
+def check_paired_checkpoints(c):
+    """results/*/README.md: a paragraph that names a `compare_*_checkpoints.json` (`semdp
+    compare-evals` of two checkpoint sweeps) gives its rows as "D +- SE at XM", optionally
+    followed by "(B against A)": the paired reward difference, its standard error and the two
+    means of the row whose interval starts at X million env steps."""
+    base = os.path.join(c.root, "results")
+    named = re.compile(r"`(compare_[\w-]+_checkpoints\.json)`")
+    row = re.compile(N + r" \+- " + N + r" at (\d+(?:\.\d+)?)M(?: \(" + N + " against " + N
+                     + r"\))?")
+    for name in sorted(os.listdir(base)):
+        path = os.path.join(base, name, "README.md")
+        if not os.path.isfile(path):
+            continue
+        line = 1
+        for block in read_text(path).split("\n\n"):
+            where = f"{os.path.relpath(path, c.root)}:{line}"
+            line += block.count("\n") + 2
+            files = set(named.findall(block))
+            if not files:
+                continue
+            if len(files) > 1:
+                c.errors.append(f"{where}: a paragraph names {len(files)} checkpoint comparisons")
+                continue
+            file = files.pop()
+            data, src = c.source(name, file)
+            if data is None:
+                c.checked += 1
+                c.errors.append(f"{where}: paired checkpoint rows given, but {src} does not exist")
+                continue
+            rows = {r.get("interval_start"): r for r in data.get("rows", [])
+                    if isinstance(r, dict)}
+            for m in row.finditer(" ".join(block.split())):
+                start = round(float(m[3]) * 1e6)
+                r = rows.get(start)
+                if r is None:
+                    c.checked += 1
+                    c.errors.append(f"{where}: {src} has no row at {m[3]}M")
+                    continue
+                d = r.get("reward_difference", {})
+                c.number(where, f"paired reward difference at {m[3]}M", m[1], d.get("mean"), src)
+                c.number(where, f"its standard error at {m[3]}M", m[2], d.get("se"), src)
+                if m[4] is not None:
+                    c.number(where, f"B's reward at {m[3]}M", m[4], r.get("reward_b"), src)
+                    c.number(where, f"A's reward at {m[3]}M", m[5], r.get("reward_a"), src)
+
+
 def main(argv):
     if len(argv) > 2 or (len(argv) == 2 and argv[1].startswith("-")):
         print("usage: results/check-readme-numbers.py [REPO_ROOT]", file=sys.stderr)
@@ -368,18 +415,21 @@ def main(argv):
     check_results_readmes(c)
     after_results = c.checked
     check_follower_readmes(c)
+    after_followers = c.checked
+    check_paired_checkpoints(c)
     counts = (after_readme, after_policies - after_readme, after_results - after_policies,
-              c.checked - after_results)
+              after_followers - after_results, c.checked - after_followers)
     # A pattern that stopped matching would check nothing and pass: refuse that.
     for what, n in zip(("README.md's Table IV", "assets/policies/README.md",
-                        "results/*-semdp-*/README.md", "results/*-follower-*/README.md"), counts):
+                        "results/*-semdp-*/README.md", "results/*-follower-*/README.md",
+                        "the paired checkpoint paragraphs of results/*/README.md"), counts):
         if n == 0:
             c.errors.append(f"no number checked in {what}: has its format changed?")
     for e in c.errors:
         print(e)
     print(f"checked {c.checked} numbers (Table IV {counts[0]}, policies {counts[1]}, results "
-          f"READMEs {counts[2]}, follower READMEs {counts[3]}): {len(c.errors)} "
-          f"mismatch{'es' if len(c.errors) != 1 else ''}")
+          f"READMEs {counts[2]}, follower READMEs {counts[3]}, paired checkpoint rows "
+          f"{counts[4]}): {len(c.errors)} mismatch{'es' if len(c.errors) != 1 else ''}")
     return 1 if c.errors else 0
 
 

@@ -80,6 +80,22 @@ sed -i 's/| `actor_0000900660` | 15.21 +- 1.53, 20 |/| `actor_0000900660` | 15.2
 expect_mismatch "a follower table's flips" \
   "^results/Ant-follower-push-1M-seed0/README.md:[0-9]*: Ant-follower-push-1M-seed0 flipped episodes is 21"
 
+# The paired rows of two runs' checkpoint sweeps: a difference, and a mean in "(B against A)".
+copy
+sed -i 's/-1.43 +- 0.22 at 2.5M (0.08 against 1.51)/-1.42 +- 0.22 at 2.5M (0.08 against 1.51)/' \
+  "$t/r/results/AntPush1-push-terminal-run-seed0/README.md"
+expect_mismatch "a paired checkpoint difference" \
+  "^results/AntPush1-push-terminal-run-seed0/README.md:[0-9]*: paired reward difference at 2.5M is -1.42"
+copy
+sed -i 's/at 2.5M (0.08 against 1.51)/at 2.5M (0.08 against 1.52)/' \
+  "$t/r/results/AntPush1-push-terminal-run-seed0/README.md"
+expect_mismatch "a paired checkpoint row's mean" \
+  "^results/AntPush1-push-terminal-run-seed0/README.md:[0-9]*: A's reward at 2.5M is 1.52"
+copy
+rm "$t/r/results/AntPush1-push-terminal-run-seed0/compare_flipnotterm_checkpoints.json"
+expect_mismatch "a missing checkpoint comparison" \
+  "paired checkpoint rows given, but results/AntPush1-push-terminal-run-seed0/compare_flipnotterm_checkpoints.json does not exist"
+
 # A source changed, not the text: the 500-episode evaluation of CarPush1.
 copy
 python3 - "$t/r/results/CarPush1-semdp-9M-seed0/eval_lidar_500.json" <<'EOF'
