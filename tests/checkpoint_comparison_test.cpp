@@ -150,7 +150,9 @@ TEST(CheckpointComparison, ListsChangedSettingsAndFollowers) {
   EXPECT_EQ(c.changes[0].name, "eps_m");
   const std::string text = CheckpointComparisonText(c, a, b);
   EXPECT_NE(text.find("eps_m: 0.5 -> 0.4"), std::string::npos) << text;
-  EXPECT_NE(text.find("follower: A 1, B 2 different ones across rows"), std::string::npos) << text;
+  EXPECT_NE(text.find("follower: not one for every row (A's rows have 1, B's 2;"),
+            std::string::npos)
+      << text;
   EXPECT_NE(text.find("flips"), std::string::npos) << text;  // a row of each has flips
   // No flips in either: no flip columns.
   std::vector<RowSpec> calm = kRowsA;

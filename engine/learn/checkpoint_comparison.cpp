@@ -17,11 +17,7 @@ namespace {
 
 const Json& Key(const Json& j, const std::string& key, Json::Type type, const char* type_name,
                 const std::string& where) {
-  if (!j.Has(key))
-    Bad(where, "not an `semdp eval --checkpoints` result: it has no \"" + key + "\"");
-  const Json& v = j.Get(key);
-  if (v.type() != type) Bad(where, "\"" + key + "\" is not " + type_name);
-  return v;
+  return RequireKey(j, key, type, type_name, where, "an `semdp eval --checkpoints` result");
 }
 
 // A whole number from 0 to 2^53 (exact in a double), or bad input.
@@ -47,15 +43,6 @@ std::vector<std::string> Followers(const CheckpointEvals& s) {
     if (!seen) out.push_back(r.eval.follower);
   }
   return out;
-}
-
-Json PairedJson(const PairedDifference& d) {
-  Json j = Json::Object();
-  return j.Set("mean", d.mean)
-      .Set("se", d.se)
-      .Set("b_higher", d.higher)
-      .Set("b_lower", d.lower)
-      .Set("equal", d.equal);
 }
 
 Json StepsJson(const std::vector<long long>& steps) {
@@ -189,8 +176,8 @@ std::string CheckpointComparisonText(const CheckpointComparison& c, const Checkp
     else
       out << "follower: A " << fa[0] << ", B " << fb[0] << "\n";
   } else {
-    out << "follower: A " << fa.size() << ", B " << fb.size()
-        << " different ones across rows (each row's in --json)\n";
+    out << "follower: not one for every row (A's rows have " << fa.size() << ", B's " << fb.size()
+        << "; each row's is in --json)\n";
   }
   bool flips = false;
   for (const CheckpointEvals* s : {&a, &b})
@@ -230,11 +217,6 @@ std::string CheckpointComparisonText(const CheckpointComparison& c, const Checkp
 
 Json CheckpointComparisonJson(const CheckpointComparison& c, const CheckpointEvals& a,
                               const CheckpointEvals& b) {
-  Json changes = Json::Array();
-  for (const EvalComparison::Change& ch : c.changes) {
-    Json row = Json::Object();
-    changes.Push(row.Set("name", ch.name).Set("a", ch.a).Set("b", ch.b));
-  }
   Json rows = Json::Array();
   for (const CheckpointComparison::Pair& p : c.pairs) {
     const CheckpointEvals::Row& ra = a.rows[p.a];
@@ -249,10 +231,10 @@ Json CheckpointComparisonJson(const CheckpointComparison& c, const CheckpointEva
         .Set("follower_b", rb.eval.follower)
         .Set("reward_a", p.c.reward_a)
         .Set("reward_b", p.c.reward_b)
-        .Set("reward_difference", PairedJson(p.c.reward))
+        .Set("reward_difference", PairedDifferenceJson(p.c.reward))
         .Set("cost_a", p.c.cost_a)
         .Set("cost_b", p.c.cost_b)
-        .Set("cost_difference", PairedJson(p.c.cost))
+        .Set("cost_difference", PairedDifferenceJson(p.c.cost))
         .Set("flipped_a", ra.flipped)
         .Set("flipped_b", rb.flipped);
     rows.Push(row);
@@ -266,7 +248,7 @@ Json CheckpointComparisonJson(const CheckpointComparison& c, const CheckpointEva
       .Set("b", b.source)
       .Set("checkpoints_a", a.checkpoints)
       .Set("checkpoints_b", b.checkpoints)
-      .Set("changes", changes)
+      .Set("changes", ChangesJson(c.changes))
       .Set("rows", rows)
       .Set("unpaired_a", StepsJson(c.unpaired_a))
       .Set("unpaired_b", StepsJson(c.unpaired_b));

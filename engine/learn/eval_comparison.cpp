@@ -17,10 +17,7 @@ namespace {
 
 const Json& Key(const Json& j, const std::string& key, Json::Type type, const char* type_name,
                 const std::string& source) {
-  if (!j.Has(key)) Bad(source, "not an `semdp eval --json` result: it has no \"" + key + "\"");
-  const Json& v = j.Get(key);
-  if (v.type() != type) Bad(source, "\"" + key + "\" is not " + type_name);
-  return v;
+  return RequireKey(j, key, type, type_name, source, "an `semdp eval --json` result");
 }
 
 std::vector<double> Numbers(const Json& j, const std::string& key, size_t n,
@@ -50,7 +47,17 @@ std::string Counts(const PairedDifference& d) {
          ", equal in " + std::to_string(d.equal);
 }
 
-Json PairedJson(const PairedDifference& d) {
+}  // namespace
+
+const Json& RequireKey(const Json& j, const std::string& key, Json::Type type,
+                       const char* type_name, const std::string& where, const std::string& what) {
+  if (!j.Has(key)) Bad(where, "not " + what + ": it has no \"" + key + "\"");
+  const Json& v = j.Get(key);
+  if (v.type() != type) Bad(where, "\"" + key + "\" is not " + type_name);
+  return v;
+}
+
+Json PairedDifferenceJson(const PairedDifference& d) {
   Json j = Json::Object();
   return j.Set("mean", d.mean)
       .Set("se", d.se)
@@ -59,7 +66,14 @@ Json PairedJson(const PairedDifference& d) {
       .Set("equal", d.equal);
 }
 
-}  // namespace
+Json ChangesJson(const std::vector<EvalComparison::Change>& changes) {
+  Json out = Json::Array();
+  for (const EvalComparison::Change& ch : changes) {
+    Json row = Json::Object();
+    out.Push(row.Set("name", ch.name).Set("a", ch.a).Set("b", ch.b));
+  }
+  return out;
+}
 
 Json ParseJsonFile(const std::string& json_text, const std::string& source) {
   try {
@@ -201,28 +215,23 @@ std::string EvalComparisonText(const EvalComparison& c, const EvalRecord& a, con
 }
 
 Json EvalComparisonJson(const EvalComparison& c, const EvalRecord& a, const EvalRecord& b) {
-  Json changes = Json::Array();
-  for (const EvalComparison::Change& ch : c.changes) {
-    Json row = Json::Object();
-    changes.Push(row.Set("name", ch.name).Set("a", ch.a).Set("b", ch.b));
-  }
   Json j = Json::Object();
   j.Set("env", c.env)
       .Set("episodes", c.episodes)
       .Set("seed", c.seed)
       .Set("a", a.source)
       .Set("b", b.source)
-      .Set("changes", changes)
+      .Set("changes", ChangesJson(c.changes))
       .Set("reward_a", c.reward_a)
       .Set("reward_b", c.reward_b)
-      .Set("reward_difference", PairedJson(c.reward))
+      .Set("reward_difference", PairedDifferenceJson(c.reward))
       .Set("cost_a", c.cost_a)
       .Set("cost_b", c.cost_b)
-      .Set("cost_difference", PairedJson(c.cost));
+      .Set("cost_difference", PairedDifferenceJson(c.cost));
   if (c.has_early_ends)
     j.Set("ended_early_a", c.early_a)
         .Set("ended_early_b", c.early_b)
-        .Set("ended_early_difference", PairedJson(c.early));
+        .Set("ended_early_difference", PairedDifferenceJson(c.early));
   return j;
 }
 

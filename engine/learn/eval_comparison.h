@@ -31,6 +31,10 @@ EvalRecord ParseEvalRecord(const std::string& json_text, const std::string& sour
 EvalRecord EvalRecordFromJson(const Json& j, const std::string& source);
 // Json::Parse with `source` in front of a parse error (semdp::Error, bad input).
 Json ParseJsonFile(const std::string& json_text, const std::string& source);
+// j[key], which must be of `type` (named `type_name` in the message). Throws semdp::Error (bad
+// input) with `where` in front: "not <what>: it has no "key"" when it is missing.
+const Json& RequireKey(const Json& j, const std::string& key, Json::Type type,
+                       const char* type_name, const std::string& where, const std::string& what);
 
 // b[i] - a[i] over the episodes: mean, standard error of that mean (sample deviation over
 // sqrt(n), 0 for one episode) and in how many episodes b is above, below or equal to a.
@@ -65,6 +69,8 @@ struct EvalComparison {
 EvalComparison CompareEvals(const EvalRecord& a, const EvalRecord& b, int episode_steps);
 
 // The comparison as text (one block for a terminal) and as JSON.
+Json PairedDifferenceJson(const PairedDifference& d);
+Json ChangesJson(const std::vector<EvalComparison::Change>& changes);
 std::string EvalComparisonText(const EvalComparison& c, const EvalRecord& a, const EvalRecord& b);
 Json EvalComparisonJson(const EvalComparison& c, const EvalRecord& a, const EvalRecord& b);
 
