@@ -7,6 +7,7 @@
 #include "app/commands.h"
 #include "engine/core/error.h"
 #include "engine/core/files.h"
+#include "engine/core/line_plot.h"
 #include "engine/env/env.h"
 #include "engine/learn/checkpoint_comparison.h"
 #include "engine/learn/eval_comparison.h"
@@ -31,10 +32,16 @@ int RunCompareEvals(const Args& args) {
         "for two checkpoint sweeps: pair their rows in intervals of N env steps (default: the "
         "sweeps' own --every)",
         ""},
-       {"out", "FILE", "also write the comparison's JSON here (atomically)", ""}});
+       {"out", "FILE", "also write the comparison's JSON here (atomically)", ""},
+       {"plot", "FILE.png",
+        "for two checkpoint sweeps: also draw both reward curves, the paired difference (+- one "
+        "standard error) and both cost curves against env steps",
+        ""}});
   if (!cmd.Parse(args)) return 0;
   const std::string out = cmd.Has("out") ? cmd.Get("out") : "";
   if (!out.empty()) CheckOutputPath(out);
+  const std::string plot = cmd.Has("plot") ? cmd.Get("plot") : "";
+  if (!plot.empty()) CheckOutputPath(plot);
   const long long every = cmd.Has("every") ? cmd.GetInt64("every", 1) : 0;
   // An eval result holds about 60 bytes per episode: 64 MiB is a million episodes.
   constexpr long long kMaxBytes = 64LL << 20;
@@ -55,8 +62,11 @@ int RunCompareEvals(const Args& args) {
     const learn::CheckpointComparison c = learn::CompareCheckpointEvals(a, b, every, kEpisodeSteps);
     j = learn::CheckpointComparisonJson(c, a, b);
     text = learn::CheckpointComparisonText(c, a, b);
+    if (!plot.empty()) WritePlotPng(plot, learn::CheckpointComparisonPanels(c, a, b));
   } else {
-    if (cmd.Has("every")) ThrowBadInput("--every is for two checkpoint sweeps");
+    for (const char* option : {"every", "plot"})
+      if (cmd.Has(option))
+        ThrowBadInput("--" + std::string(option) + " is for two checkpoint sweeps");
     const learn::EvalRecord a = learn::EvalRecordFromJson(ja, path_a);
     const learn::EvalRecord b = learn::EvalRecordFromJson(jb, path_b);
     const learn::EvalComparison c = learn::CompareEvals(a, b, kEpisodeSteps);
@@ -71,6 +81,7 @@ int RunCompareEvals(const Args& args) {
     WriteFileAtomic(out, j.Dump(2) + "\n");
     if (!cmd.Has("json")) std::printf("wrote %s\n", out.c_str());
   }
+  if (!plot.empty() && !cmd.Has("json")) std::printf("wrote %s\n", plot.c_str());
   return 0;
 }
 

@@ -4,6 +4,7 @@
 #include "engine/learn/checkpoint_comparison.h"
 
 #include <gtest/gtest.h>
+#include <stb_image.h>
 
 #include <cmath>
 #include <filesystem>
@@ -167,6 +168,42 @@ TEST(CheckpointComparison, ListsChangedSettingsAndFollowers) {
   EXPECT_NE(calm_text.find("settings: the same"), std::string::npos) << calm_text;
 }
 
+// The figure's data by hand, from the rows above: each run's means at its own rows' steps, the
+// paired difference at the mean of each pair's two steps with its band, and the runs named by
+// their folders.
+TEST(CheckpointComparison, PlotPanelsHoldEachRunsMeansAndThePairedDifference) {
+  CheckpointEvals a = Sweep(SweepJson("AntPush1", 500000, 1000, kRowsA), "a.json");
+  CheckpointEvals b = Sweep(SweepJson("AntPush1", 500000, 1000, kRowsB), "b.json");
+  a.checkpoints = "runs/AntPush1-x-9M-0/actors/";
+  b.checkpoints = "elsewhere";
+  const std::vector<PlotPanel> panels =
+      CheckpointComparisonPanels(CompareCheckpointEvals(a, b, 0, 1000), a, b);
+  ASSERT_EQ(panels.size(), 3u);
+  const PlotPanel& reward = panels[0];
+  EXPECT_EQ(reward.title, "AntPush1 reward, 2 episodes per row (A blue, B orange)");
+  ASSERT_EQ(reward.series.size(), 2u);
+  EXPECT_EQ(reward.series[0].x, (std::vector<double>{500100, 1000200, 1500000, 1700000}));
+  EXPECT_EQ(reward.series[0].y, (std::vector<double>{2, 2, 4, 5}));
+  EXPECT_EQ(reward.series[1].x, (std::vector<double>{500900, 1000000, 2000050}));
+  EXPECT_EQ(reward.series[1].y, (std::vector<double>{4, 1.5, 0}));
+  EXPECT_EQ(reward.series[0].label, "");  // the legend is the cost panel's
+  const PlotPanel& diff = panels[1];
+  ASSERT_EQ(diff.series.size(), 4u);  // zero line, band below, band above, difference
+  EXPECT_EQ(diff.series[3].x, (std::vector<double>{500500, 1000100}));
+  EXPECT_EQ(diff.series[3].y, (std::vector<double>{2, -0.5}));
+  // Standard errors 1 and 0.5 (worked out in the first test).
+  EXPECT_EQ(diff.series[1].y, (std::vector<double>{1, -1}));
+  EXPECT_EQ(diff.series[2].y, (std::vector<double>{3, 0}));
+  EXPECT_EQ(diff.series[0].x, (std::vector<double>{500500, 1000100}));
+  EXPECT_EQ(diff.series[0].y, (std::vector<double>{0, 0}));
+  const PlotPanel& cost = panels[2];
+  ASSERT_EQ(cost.series.size(), 2u);
+  EXPECT_EQ(cost.series[0].y, (std::vector<double>{1, 0, 0.5, 0}));
+  EXPECT_EQ(cost.series[1].y, (std::vector<double>{0, 1.5, 0}));
+  EXPECT_EQ(cost.series[0].label, "A: AntPush1-x-9M-0");
+  EXPECT_EQ(cost.series[1].label, "B: elsewhere");
+}
+
 std::string ErrorOf(const std::function<void()>& f) {
   try {
     f();
@@ -243,8 +280,8 @@ TEST(CheckpointComparison, RefusesWhatIsNotACheckpointSweep) {
 
 // The command on the sweeps of two real runs (PointGoal1, seeds 4 and 5, 3000 and 2000 env
 // steps, an actor kept every 1000): each line is the rows' own means and the mean of their
-// per-episode differences; the third actor of the longer run has no partner. Bad input is one
-// line and exit 2.
+// per-episode differences; the third actor of the longer run has no partner; --plot draws the
+// three panels. Bad input is one line and exit 2.
 TEST(CompareEvalsCommand, PairsTheRowsOfTwoRealCheckpointSweeps) {
   const std::string dir = testing::FreshTempDir("compare_sweeps");
   TrainOptions first = ShortRun(dir + "/a", 3000, /*eval_every=*/0);
@@ -287,9 +324,17 @@ TEST(CompareEvalsCommand, PairsTheRowsOfTwoRealCheckpointSweeps) {
   ASSERT_EQ(c.Get("unpaired_a").size(), 1u);
   EXPECT_EQ(c.Get("unpaired_a")[0].AsNumber(), 3000);
   EXPECT_EQ(c.Get("unpaired_b").size(), 0u);
-  r = testing::RunSemdp("compare-evals " + sa + " " + sb + " --every 1000");
+  r = testing::RunSemdp("compare-evals " + sa + " " + sb + " --every 1000 --plot " + dir +
+                        "/c.png");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("not paired (env steps): A 3000; B none"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("wrote " + dir + "/c.png"), std::string::npos) << r.out;
+  int w = 0, h = 0, n = 0;
+  unsigned char* px = stbi_load((dir + "/c.png").c_str(), &w, &h, &n, 3);
+  ASSERT_NE(px, nullptr);
+  stbi_image_free(px);
+  EXPECT_EQ(w, 900);  // three panels of 900 x 300
+  EXPECT_EQ(h, 900);
 
   r = testing::RunSemdp("eval PointGoal1 --episodes 3 --seed 7 --json > " + dir + "/one.json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -298,7 +343,9 @@ TEST(CompareEvalsCommand, PairsTheRowsOfTwoRealCheckpointSweeps) {
        {sa + " " + sb,  // both --every 0 and no --every
         sa + " " + sb + " --every 0", sa + " " + sb + " --every -5", sa + " " + sb + " --every x",
         sa + " " + dir + "/one.json --every 1000", dir + "/one.json " + dir + "/one.json --every 5",
-        sa + " " + dir + "/bad.json --every 1000"}) {
+        sa + " " + dir + "/bad.json --every 1000",
+        dir + "/one.json " + dir + "/one.json --plot " + dir + "/p.png",
+        sa + " " + sb + " --every 1000 --plot " + dir}) {
     r = testing::RunSemdp("compare-evals " + bad);
     EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.err;
     EXPECT_EQ(testing::CountLines(r.err), 1) << bad << ": " << r.err;

@@ -1,7 +1,9 @@
 #include "engine/learn/checkpoint_comparison.h"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <set>
 #include <sstream>
@@ -43,6 +45,19 @@ std::vector<std::string> Followers(const CheckpointEvals& s) {
     if (!seen) out.push_back(r.eval.follower);
   }
   return out;
+}
+
+// A run's name for a legend: the folder of its actors/ (runs/NAME/actors -> NAME), else the
+// folder itself.
+std::string RunName(const std::string& checkpoints) {
+  std::filesystem::path p = std::filesystem::path(checkpoints).lexically_normal();
+  if (p.filename().empty()) p = p.parent_path();  // a trailing slash
+  if (p.filename() == "actors" && !p.parent_path().filename().empty()) p = p.parent_path();
+  return p.filename().string();
+}
+
+void SetRgb(const std::array<unsigned char, 3>& rgb, PlotSeries* s) {
+  for (int k = 0; k < 3; ++k) s->rgb[k] = rgb[k];
 }
 
 Json StepsJson(const std::vector<long long>& steps) {
@@ -156,6 +171,58 @@ CheckpointComparison CompareCheckpointEvals(const CheckpointEvals& a, const Chec
     ThrowBadInput(a.source + " and " + b.source + " have no interval of " + std::to_string(every) +
                   " env steps with a row of both");
   return c;
+}
+
+std::vector<PlotPanel> CheckpointComparisonPanels(const CheckpointComparison& c,
+                                                  const CheckpointEvals& a,
+                                                  const CheckpointEvals& b) {
+  const auto means = [](const CheckpointEvals& s, bool reward, const std::string& label,
+                        std::array<unsigned char, 3> rgb) {
+    PlotSeries out;
+    out.label = label;
+    out.dots = true;
+    SetRgb(rgb, &out);
+    for (const CheckpointEvals::Row& r : s.rows) {
+      const std::vector<double>& v = reward ? r.eval.rewards : r.eval.costs;
+      double sum = 0;
+      for (double x : v) sum += x;
+      out.x.push_back(static_cast<double>(r.env_steps));
+      out.y.push_back(sum / static_cast<double>(v.size()));
+    }
+    return out;
+  };
+  constexpr std::array<unsigned char, 3> kBlue = {40, 90, 200}, kOrange = {230, 120, 20};
+  // The legend (in the cost panel, whose title is short enough to leave it room) names each
+  // run by its folder; the reward panel's title says which colour is which.
+  const std::string label_a = "A: " + RunName(a.checkpoints);
+  const std::string label_b = "B: " + RunName(b.checkpoints);
+  const std::string x_label = "env steps of training";
+  PlotPanel reward{
+      c.env + " reward, " + std::to_string(c.episodes) + " episodes per row (A blue, B orange)",
+      x_label,
+      {means(a, true, "", kBlue), means(b, true, "", kOrange)}};
+  PlotPanel cost{c.env + " cost",
+                 x_label,
+                 {means(a, false, label_a, kBlue), means(b, false, label_b, kOrange)}};
+
+  PlotSeries diff, lo, hi, zero;
+  diff.label = "B - A";
+  diff.dots = true;
+  lo.label = "+- one standard error";
+  SetRgb({20, 130, 60}, &diff);
+  SetRgb({150, 210, 160}, &lo);
+  SetRgb({150, 210, 160}, &hi);
+  SetRgb({150, 150, 150}, &zero);
+  for (const CheckpointComparison::Pair& p : c.pairs) {
+    const double x = 0.5 * static_cast<double>(a.rows[p.a].env_steps + b.rows[p.b].env_steps);
+    diff.x.push_back(x), diff.y.push_back(p.c.reward.mean);
+    lo.x.push_back(x), lo.y.push_back(p.c.reward.mean - p.c.reward.se);
+    hi.x.push_back(x), hi.y.push_back(p.c.reward.mean + p.c.reward.se);
+  }
+  zero.x = {diff.x.front(), diff.x.back()};
+  zero.y = {0, 0};
+  PlotPanel difference{"reward B - A, paired", x_label, {zero, lo, hi, diff}};
+  return {reward, difference, cost};
 }
 
 std::string CheckpointComparisonText(const CheckpointComparison& c, const CheckpointEvals& a,

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/core/json.h"
+#include "engine/core/line_plot.h"
 #include "engine/learn/eval_comparison.h"
 
 namespace semdp::learn {
@@ -61,6 +62,15 @@ struct CheckpointComparison {
 // and the sweeps' own do not give one.
 CheckpointComparison CompareCheckpointEvals(const CheckpointEvals& a, const CheckpointEvals& b,
                                             long long every, int episode_steps);
+
+// The comparison as plot panels (WritePlotPng): each sweep's reward means at its rows' env
+// steps (every row, paired or not; A blue, B orange), the paired reward difference B - A with a
+// band of +- one standard error at the mean of each pair's two env steps (and a grey zero
+// line), then each sweep's cost means, with a legend that names the runs (runs/NAME/actors:
+// NAME).
+std::vector<PlotPanel> CheckpointComparisonPanels(const CheckpointComparison& c,
+                                                  const CheckpointEvals& a,
+                                                  const CheckpointEvals& b);
 
 // The comparison as a table (text) and as JSON.
 std::string CheckpointComparisonText(const CheckpointComparison& c, const CheckpointEvals& a,
