@@ -106,6 +106,27 @@ TEST(LinePlot, DotsLandAtTheirPointsAndNoLineJoinsThem) {
   stbi_image_free(px);
 }
 
+// One point (a sweep of a single actor): it sits mid-axis on an axis 10% of its x wide, not on
+// the left edge of an axis one unit wide. By hand: x 475000 .. 525000 over 70 .. 180 px puts
+// 500000 at 125 px; y 1.5 .. 2.5 padded by 5% over 110 .. 30 px puts 2 at 70 px.
+TEST(LinePlot, ASinglePointSitsMidAxis) {
+  const std::string path = testing::TempPath("plot_one.png");
+  PlotSeries s{"", {500000}, {2}, {200, 0, 0}};
+  s.dots = true;
+  WritePlotPng(path, {{"", "", {s}}}, 200, 150);
+  int w = 0, h = 0, n = 0;
+  unsigned char* px = stbi_load(path.c_str(), &w, &h, &n, 3);
+  std::remove(path.c_str());
+  ASSERT_NE(px, nullptr);
+  auto red = [&](int x, int y) {
+    const unsigned char* p = px + 3 * (static_cast<size_t>(y) * w + x);
+    return p[0] == 200 && p[1] == 0 && p[2] == 0;
+  };
+  EXPECT_TRUE(red(125, 70));
+  EXPECT_FALSE(red(71, 70));  // the left edge, where a one-unit axis put it
+  stbi_image_free(px);
+}
+
 // A series is in the legend, right of the title, only with a label: by hand, with the title ""
 // the first legend swatch is the line from x 110 to 130 px at y 14 px, above the plot area.
 TEST(LinePlot, OnlyLabelledSeriesAreInTheLegend) {

@@ -107,7 +107,13 @@ void WritePlotPng(const std::string& path, const std::vector<PlotPanel>& panels,
         ymax = std::max(ymax, s.y[i]);
       }
     if (xmin > xmax) xmin = 0, xmax = 1, ymin = 0, ymax = 1;
-    if (xmax - xmin < 1e-12) xmax = xmin + 1;
+    // One x (a sweep of one actor, say): centre it on an axis 10% of its size wide (at least 1),
+    // so the ticks have round values to name rather than one value repeated.
+    if (xmax - xmin < 1e-12) {
+      const double half = std::max(0.5, 0.05 * std::fabs(xmin));
+      xmin -= half;
+      xmax += half;
+    }
     if (ymax - ymin < 1e-12) ymin -= 0.5, ymax += 0.5;
     const double pad = 0.05 * (ymax - ymin);
     ymin -= pad;
