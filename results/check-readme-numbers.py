@@ -7,12 +7,13 @@ Read: Table IV in README.md, the SE-MDP rows of assets/policies/README.md, the r
 results/ENV-semdp-*/README.md that name this policy, another seed or the paper, the kept-actor
 loop tables of results/*-follower-*/README.md, and the paired rows of two runs' checkpoint
 sweeps in a results README paragraph that names its `compare_*_checkpoints.json` (`semdp
-compare-evals` of the two sweeps). Their numbers are typed from `semdp eval` JSON files in results/NAME/: eval_lidar.json (Table IV's 100 episodes),
-eval_lidar_500.json, eval_fixed_lambda.json, eval_truth.json (w/ gt), loop_*.json (a follower
-in the loop), and from results/paper.csv for the paper. Each number must be its source rounded
-to the decimals written. Means over seeds are recomputed from the seeds' files (spread: the
-population standard deviation of the seeds' means, as results/table4.csv gives it). In Table IV
-every decimal must be one that was checked, so that text the patterns do not read fails.
+compare-evals` of the two sweeps). Their numbers are typed from `semdp eval` JSON files in
+results/NAME/: eval_lidar.json (Table IV's 100 episodes), eval_lidar_500.json,
+eval_fixed_lambda.json, eval_truth.json (w/ gt), loop_*.json (a follower in the loop), and from
+results/paper.csv for the paper. Each number must be its source rounded to the decimals written.
+Means over seeds are recomputed from the seeds' files (spread: the population standard deviation
+of the seeds' means, as results/table4.csv gives it). In Table IV every decimal must be one that
+was checked, so that text the patterns do not read fails.
 
 Exit 0 when all match, 1 when one does not (each mismatch on its own line), 2 on bad input.
 """

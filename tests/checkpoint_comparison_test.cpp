@@ -275,7 +275,7 @@ TEST(CheckpointComparison, RefusesWhatIsNotACheckpointSweep) {
             std::string::npos);
   std::string not_object = good;
   not_object.replace(not_object.find("\"rows\":[") + 8, 0, "7,");
-  EXPECT_NE(message(not_object).find("x.json: rows[0] is not an object"), std::string::npos);
+  EXPECT_NE(message(not_object).find("x.json: rows[0]: not an object"), std::string::npos);
 }
 
 // The command on the sweeps of two real runs (PointGoal1, seeds 4 and 5, 3000 and 2000 env

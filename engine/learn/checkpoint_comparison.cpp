@@ -87,16 +87,16 @@ CheckpointEvals CheckpointEvalsFromJson(const Json& j, const std::string& source
   for (size_t i = 0; i < rows.size(); ++i) {
     const std::string where = source + ": rows[" + std::to_string(i) + "]";
     const Json& row = rows[i];
-    if (!row.is_object()) ThrowBadInput(where + " is not an object");
+    if (!row.is_object()) Bad(where, "not an object");
     CheckpointEvals::Row r;
     r.env_steps = WholeNumber(row, "env_steps", where);
     if (i > 0 && r.env_steps <= s.rows.back().env_steps)
-      ThrowBadInput(where + ": env steps " + std::to_string(r.env_steps) + " after " +
-                    std::to_string(s.rows.back().env_steps) + ": rows are not in step order");
+      Bad(where, "env steps " + std::to_string(r.env_steps) + " after " +
+                     std::to_string(s.rows.back().env_steps) + ": rows are not in step order");
     if (row.Has("flipped_episodes")) {
       const long long flipped = WholeNumber(row, "flipped_episodes", where);
       if (static_cast<double>(flipped) > episodes.AsNumber())
-        ThrowBadInput(where + ": \"flipped_episodes\" is above \"episodes\"");
+        Bad(where, "\"flipped_episodes\" is above \"episodes\"");
       r.flipped = static_cast<int>(flipped);
     }
     // The row as the one evaluation it is, so that its lists are checked as eval's are.
@@ -142,18 +142,15 @@ CheckpointComparison CompareCheckpointEvals(const CheckpointEvals& a, const Chec
     if (ch.name != "policy" && ch.name != "follower") c.changes.push_back(ch);
 
   // The first row of each sweep in each interval; the rest are left unpaired.
-  const auto first_in_interval = [every](const CheckpointEvals& s, std::vector<long long>* rest) {
+  const auto first_in_interval = [every](const CheckpointEvals& s, std::set<long long>* rest) {
     std::map<long long, size_t> first;
     for (size_t i = 0; i < s.rows.size(); ++i)
-      if (!first.emplace(s.rows[i].env_steps / every, i).second)
-        rest->push_back(s.rows[i].env_steps);
+      if (!first.emplace(s.rows[i].env_steps / every, i).second) rest->insert(s.rows[i].env_steps);
     return first;
   };
-  std::vector<long long> second_a, second_b;
-  const std::map<long long, size_t> fa = first_in_interval(a, &second_a);
-  const std::map<long long, size_t> fb = first_in_interval(b, &second_b);
-  std::set<long long> unpaired_a(second_a.begin(), second_a.end());
-  std::set<long long> unpaired_b(second_b.begin(), second_b.end());
+  std::set<long long> unpaired_a, unpaired_b;
+  const std::map<long long, size_t> fa = first_in_interval(a, &unpaired_a);
+  const std::map<long long, size_t> fb = first_in_interval(b, &unpaired_b);
   for (const auto& [k, ia] : fa) {
     const auto it = fb.find(k);
     if (it == fb.end()) {
