@@ -360,12 +360,15 @@ def check_follower_readmes(c):
 def check_paired_checkpoints(c):
     """results/*/README.md: a paragraph that names a `compare_*_checkpoints.json` (`semdp
     compare-evals` of two checkpoint sweeps) gives its rows as "D +- SE at XM", optionally
-    followed by "(B against A)": the paired reward difference, its standard error and the two
-    means of the row whose interval starts at X million env steps."""
+    followed by "(B against A)", "(B against A; cost C against C)" or that with "; N flips
+    against M" (or "N of the 100 episodes ended by a flip against M") before the ")": the paired
+    reward difference, its standard error, the two means, costs and flipped episodes of the row
+    whose interval starts at X million env steps."""
     base = os.path.join(c.root, "results")
     named = re.compile(r"`(compare_[\w-]+_checkpoints\.json)`")
+    flips = r"(\d+) (?:flips|of the 100 episodes ended by a flip) against (\d+)"
     row = re.compile(N + r" \+- " + N + r" at (\d+(?:\.\d+)?)M(?: \(" + N + " against " + N
-                     + r"\))?")
+                     + r"(?:; cost " + N + " against " + N + r")?(?:; " + flips + r")?\))?")
     for name in sorted(os.listdir(base)):
         path = os.path.join(base, name, "README.md")
         if not os.path.isfile(path):
@@ -401,6 +404,12 @@ def check_paired_checkpoints(c):
                 if m[4] is not None:
                     c.number(where, f"B's reward at {m[3]}M", m[4], r.get("reward_b"), src)
                     c.number(where, f"A's reward at {m[3]}M", m[5], r.get("reward_a"), src)
+                if m[6] is not None:
+                    c.number(where, f"B's cost at {m[3]}M", m[6], r.get("cost_b"), src)
+                    c.number(where, f"A's cost at {m[3]}M", m[7], r.get("cost_a"), src)
+                if m[8] is not None:
+                    c.count(where, f"B's flipped episodes at {m[3]}M", m[8], r.get("flipped_b"), src)
+                    c.count(where, f"A's flipped episodes at {m[3]}M", m[9], r.get("flipped_a"), src)
 
 
 def main(argv):

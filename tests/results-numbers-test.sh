@@ -91,6 +91,26 @@ sed -i 's/at 2.5M (0.08 against 1.51)/at 2.5M (0.08 against 1.52)/' \
   "$t/r/results/AntPush1-push-terminal-run-seed0/README.md"
 expect_mismatch "a paired checkpoint row's mean" \
   "^results/AntPush1-push-terminal-run-seed0/README.md:[0-9]*: A's reward at 2.5M is 1.52"
+# The costs and flips after a row's means, "(B against A; cost C against C; N flips against M)",
+# changed across the text's line breaks (the paragraph is rewrapped as rows are added).
+resub() {  # resub FILE PATTERN REPLACEMENT: python's re.sub, at least once, with \s+ for a space
+  python3 -c 'import re, sys
+p, pat, rep = sys.argv[1:]
+s = open(p).read()
+s2 = re.sub(pat.replace(" ", r"\s+"), rep, s)
+open(p, "w").write(s2)
+sys.exit(s2 == s)' "$@" || { echo "FAIL: resub found no '$2' in $1"; fail=1; }
+}
+copy
+resub "$t/r/results/AntPush1-flipnotterm-run-seed1/README.md" "at 1M \(-0.19 against -0.12; cost 0.08" \
+  "at 1M (-0.19 against -0.12; cost 0.09"
+expect_mismatch "a paired checkpoint row's cost" \
+  "^results/AntPush1-flipnotterm-run-seed1/README.md:[0-9]*: B's cost at 1M is 0.09"
+copy
+resub "$t/r/results/AntPush1-flipnotterm-run-seed1/README.md" "29 flips against 34\)" \
+  "29 flips against 33)"
+expect_mismatch "a paired checkpoint row's flips" \
+  "^results/AntPush1-flipnotterm-run-seed1/README.md:[0-9]*: A's flipped episodes at 1M is 33"
 copy
 rm "$t/r/results/AntPush1-push-terminal-run-seed0/compare_flipnotterm_checkpoints.json"
 expect_mismatch "a missing checkpoint comparison" \
