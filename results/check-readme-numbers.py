@@ -401,15 +401,13 @@ def check_paired_checkpoints(c):
                 d = r.get("reward_difference", {})
                 c.number(where, f"paired reward difference at {m[3]}M", m[1], d.get("mean"), src)
                 c.number(where, f"its standard error at {m[3]}M", m[2], d.get("se"), src)
-                if m[4] is not None:
-                    c.number(where, f"B's reward at {m[3]}M", m[4], r.get("reward_b"), src)
-                    c.number(where, f"A's reward at {m[3]}M", m[5], r.get("reward_a"), src)
-                if m[6] is not None:
-                    c.number(where, f"B's cost at {m[3]}M", m[6], r.get("cost_b"), src)
-                    c.number(where, f"A's cost at {m[3]}M", m[7], r.get("cost_a"), src)
-                if m[8] is not None:
-                    c.count(where, f"B's flipped episodes at {m[3]}M", m[8], r.get("flipped_b"), src)
-                    c.count(where, f"A's flipped episodes at {m[3]}M", m[9], r.get("flipped_a"), src)
+                # Each optional "B against A" pair: its first group, what it is, its JSON key.
+                for g, what, key, check in ((4, "reward", "reward", c.number),
+                                            (6, "cost", "cost", c.number),
+                                            (8, "flipped episodes", "flipped", c.count)):
+                    if m[g] is not None:
+                        check(where, f"B's {what} at {m[3]}M", m[g], r.get(key + "_b"), src)
+                        check(where, f"A's {what} at {m[3]}M", m[g + 1], r.get(key + "_a"), src)
 
 
 def main(argv):
